@@ -1,0 +1,40 @@
+# mrsc: principled design of controllers for minimalist multi-robot systems (Jones 2005).
+# Layers, dependencies pointing down only: lib <- verifier <- synth <- cli.
+cmake_minimum_required(VERSION 3.25)
+project(mrsc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MRSC_BUILD_TESTS "Build the Catch2 tests" ON)
+option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MRSC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(lib)
+add_subdirectory(verifier)
+add_subdirectory(synth)
+add_subdirectory(cli)
+
+if(MRSC_BUILD_TESTS)
+  enable_testing()
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+if(MRSC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

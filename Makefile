@@ -1,0 +1,46 @@
+# mrsc: the two set-up commands of the README (make demo, make test) and make build.
+# Each installs missing Debian packages (as root), configures and builds with CMake.
+
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+BUILD   ?= build
+ASAN    ?= build-asan
+CMAKE   ?= cmake
+
+.PHONY: all deps build build-asan test test-fast test-asan demo demo-construction bench clean
+
+all: build
+
+deps:
+	@./scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt: | deps
+	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	$(CMAKE) --build $(BUILD) -j $(JOBS)
+
+$(ASAN)/CMakeCache.txt: | deps
+	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF
+
+build-asan: deps $(ASAN)/CMakeCache.txt
+	$(CMAKE) --build $(ASAN) -j $(JOBS)
+
+# Every test through ctest: once on the release build, once under AddressSanitizer + UBSan.
+test: build build-asan
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -LE slow
+
+test-fast: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The headline job: simulate an example model and analyse it exactly.
+demo: build
+	./$(BUILD)/bin/mrsc check examples/aliasing/internal-state.yaml
+	./$(BUILD)/bin/mrsc simulate examples/aliasing/internal-state.yaml --robots 3 --trials 100000 --seed 1 --quiet
+
+bench: build
+	./$(BUILD)/bin/mrsc-bench
+
+clean:
+	rm -rf $(BUILD) $(ASAN)

@@ -1,0 +1,87 @@
+# Finds every third-party dependency of mrsc; a missing one stops configure naming its Debian package.
+# All come from Debian 12 packages; scripts/install-deps.sh installs them (make build runs it).
+
+function(mrsc_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR
+      "mrsc: ${what} not found. Install the Debian package '${package}' "
+      "(apt-get install ${package}), or run 'make build', which installs what is missing when run as root.")
+  endif()
+endfunction()
+
+find_package(PkgConfig QUIET)
+
+# Eigen (header-only): sparse matrices, iterative solvers, the UMFPACK/KLU wrappers.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+mrsc_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
+
+# Boost.Graph (header-only part): strong components, vertex colouring.
+find_package(Boost 1.74 QUIET)
+if(Boost_FOUND AND NOT EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/strong_components.hpp")
+  set(Boost_FOUND FALSE)
+endif()
+mrsc_require(Boost_FOUND "Boost.Graph" libboost-graph-dev)
+
+# SuiteSparse: UMFPACK and KLU (sparse LU), SLIP_LU (exact rational LU).
+find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
+find_path(SLIPLU_INCLUDE_DIR SLIP_LU.h PATH_SUFFIXES suitesparse)
+foreach(lib umfpack klu amd colamd btf cholmod suitesparseconfig sliplu)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib})
+  if(NOT SUITESPARSE_${lib}_LIBRARY)
+    set(SUITESPARSE_INCLUDE_DIR SUITESPARSE_INCLUDE_DIR-NOTFOUND)
+  endif()
+endforeach()
+if(SUITESPARSE_INCLUDE_DIR AND SLIPLU_INCLUDE_DIR)
+  set(SuiteSparse_OK TRUE)
+else()
+  set(SuiteSparse_OK FALSE)
+endif()
+mrsc_require(SuiteSparse_OK "SuiteSparse (UMFPACK, KLU, SLIP_LU)" libsuitesparse-dev)
+add_library(mrsc_suitesparse INTERFACE)
+target_include_directories(mrsc_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(mrsc_suitesparse INTERFACE
+  ${SUITESPARSE_sliplu_LIBRARY} ${SUITESPARSE_umfpack_LIBRARY} ${SUITESPARSE_klu_LIBRARY}
+  ${SUITESPARSE_btf_LIBRARY} ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_amd_LIBRARY}
+  ${SUITESPARSE_colamd_LIBRARY} ${SUITESPARSE_suitesparseconfig_LIBRARY})
+
+# GMP: exact rational probabilities (the rational solver, exact decimals from the model file).
+find_path(GMPXX_INCLUDE_DIR gmpxx.h)
+find_library(GMP_LIBRARY gmp)
+find_library(GMPXX_LIBRARY gmpxx)
+if(GMPXX_INCLUDE_DIR AND GMP_LIBRARY AND GMPXX_LIBRARY)
+  set(GMP_OK TRUE)
+else()
+  set(GMP_OK FALSE)
+endif()
+mrsc_require(GMP_OK "GMP with C++ bindings (gmpxx)" libgmp-dev)
+add_library(mrsc_gmp INTERFACE)
+target_include_directories(mrsc_gmp SYSTEM INTERFACE ${GMPXX_INCLUDE_DIR})
+target_link_libraries(mrsc_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+# yaml-cpp: the model file (it keeps line/column marks for error messages).
+find_package(yaml-cpp 0.6 QUIET)
+mrsc_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+
+# CLI11: the mrsc command line.
+find_package(CLI11 2.1 QUIET)
+mrsc_require(CLI11_FOUND "CLI11" libcli11-dev)
+
+# nlohmann/json: every --json output.
+find_package(nlohmann_json 3.9 QUIET)
+mrsc_require(nlohmann_json_FOUND "nlohmann/json" nlohmann-json3-dev)
+
+# NLopt: bound-constrained optimisation for gradient synthesis.
+find_package(NLopt 2.6 QUIET)
+mrsc_require(NLopt_FOUND "NLopt (C++)" libnlopt-cxx-dev)
+
+find_package(Threads REQUIRED)
+
+if(MRSC_BUILD_TESTS)
+  find_package(Catch2 2.13 QUIET)
+  mrsc_require(Catch2_FOUND "Catch2 v2" catch2)
+endif()
+
+if(MRSC_BUILD_BENCH)
+  find_package(benchmark 1.5 QUIET)
+  mrsc_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
+endif()

@@ -1,0 +1,134 @@
+// Writes a Model as `mrsc/1` YAML (read back by ModelReader to the same model) and prints rules
+// in the dissertation's table notation (Tables 5.1-5.4).
+#include "parse/ModelWriter.hpp"
+
+#include <cctype>
+#include <sstream>
+
+namespace mrsc {
+namespace {
+
+bool plain_safe(const std::string& s) {
+  if (s.empty()) return false;
+  static const char* const kNullish[] = {"null", "Null", "NULL", "~"};
+  for (const char* n : kNullish)
+    if (s == n) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out.push_back('\\');
+    out.push_back(c);
+  }
+  out.push_back('"');
+  return out;
+}
+
+// A key or value in the YAML file: plain when that reads back as the same text, else quoted.
+std::string y(const std::string& s) { return plain_safe(s) ? s : quoted(s); }
+
+std::string istate_name(const Controller& c, IStateId m) { return m == kAnyIState ? "*" : c.istates.name(m); }
+
+std::string outcome_name(const Model& m, const Outcome& o) {
+  switch (o.kind) {
+    case Outcome::Kind::Fail: return "fail";
+    case Outcome::Kind::Stay: return "stay";
+    case Outcome::Kind::Task: return m.state_name(o.target);
+  }
+  return "fail";
+}
+
+}  // namespace
+
+std::string display_name(const std::string& name) { return name; }
+
+std::string rule_text(const Model& model, const IStateRule& r) {
+  const Controller& c = *model.controller;
+  return "IState(" + istate_name(c, r.in) + ", " + model.obs_name(r.on) + ", " + c.istates.name(r.to) + ") = " + r.p.text();
+}
+
+std::string rule_text(const Model& model, const CommRule& r) {
+  const Controller& c = *model.controller;
+  return "Comm(" + model.obs_name(r.on) + ", " + c.messages.name(r.send) + ") = " + r.p.text();
+}
+
+std::string rule_text(const Model& model, const ActRule& r) {
+  const Controller& c = *model.controller;
+  std::string needs;
+  for (MessageId m : r.needs) needs += (needs.empty() ? "" : ", ") + c.messages.name(m);
+  return "Act(" + model.obs_name(r.on) + ", " + istate_name(c, r.in) + ", {" + needs + "}, " + model.action_name(r.action) +
+         ") = " + r.p.text();
+}
+
+std::string write_model_yaml(const Model& m) {
+  std::ostringstream o;
+  o << "format: mrsc/1\n";
+  if (!m.name.empty()) o << "name: " << quoted(m.name) << "\n";
+  o << "robots: " << m.robots << "\n";
+  o << "world:\n";
+  o << "  unlisted: " << (m.world.P.unlisted == UnlistedPolicy::Fail ? "fail" : "stay") << "\n";
+  o << "  states:\n";
+  for (StateId s = 0; s < m.state_count(); ++s) {
+    if (m.task.is_terminal(s)) continue;
+    o << "    " << y(m.state_name(s)) << ":\n";
+    const auto& obs = m.world.O.of(s);
+    if (obs.empty()) {
+      o << "      observe: {}\n";
+    } else {
+      o << "      observe:\n";
+      for (const auto& w : obs) o << "        " << y(m.obs_name(w.obs)) << ": " << w.p.text() << "\n";
+    }
+    const auto& acts = m.world.P.by_state[static_cast<std::size_t>(s)];
+    if (!acts.empty()) {
+      o << "      act:\n";
+      for (const auto& e : acts) {
+        o << "        " << y(m.action_name(e.action)) << ": {";
+        for (std::size_t i = 0; i < e.outcomes.size(); ++i)
+          o << (i ? ", " : "") << y(outcome_name(m, e.outcomes[i])) << ": " << e.outcomes[i].p.text();
+        o << "}\n";
+      }
+    }
+  }
+  bool any_trigger = false;
+  for (const auto& spec : m.world.action_specs) any_trigger = any_trigger || spec.trigger.has_value();
+  if (any_trigger) {
+    o << "  actions:\n";
+    for (ActionId a = 0; a < m.world.actions.size(); ++a) {
+      const auto& spec = m.world.action_specs[static_cast<std::size_t>(a)];
+      if (spec.trigger) o << "    " << y(m.action_name(a)) << ": {trigger: " << y(m.obs_name(*spec.trigger)) << "}\n";
+    }
+  }
+  o << "task:\n";
+  o << "  start: " << y(m.state_name(m.task.start)) << "\n";
+  o << "  terminal: [";
+  for (std::size_t i = 0; i < m.task.terminals.size(); ++i) o << (i ? ", " : "") << y(m.state_name(m.task.terminals[i]));
+  o << "]\n";
+  if (m.task.edges.empty()) {
+    o << "  edges: []\n";
+  } else {
+    o << "  edges:\n";
+    for (const auto& e : m.task.edges) o << "    - [" << y(m.state_name(e.from)) << ", " << y(m.state_name(e.to)) << "]\n";
+  }
+  if (m.controller) {
+    const Controller& c = *m.controller;
+    o << "controller:\n";
+    o << "  class: " << (c.declared ? c.declared->str() : classify(c).str()) << "\n";
+    o << "  initial: " << y(c.istates.name(c.initial)) << "\n";
+    auto list = [&](const char* key, const auto& rules) {
+      if (rules.empty()) return;
+      o << "  " << key << ":\n";
+      for (const auto& r : rules) o << "    - " << quoted(rule_text(m, r)) << "\n";
+    };
+    list("istate", c.istate);
+    list("comm", c.comm);
+    list("act", c.act);
+  }
+  return o.str();
+}
+
+}  // namespace mrsc

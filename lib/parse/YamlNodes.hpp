@@ -1,0 +1,52 @@
+// Strict access to yaml-cpp nodes for the mrsc readers: marks as SourceLoc, duplicate and unknown
+// keys rejected, scalars never auto-converted (`off`, `yes`, `no` stay text). Shared by every reader.
+#pragma once
+
+#include "model/Errors.hpp"
+#include "model/Probability.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace mrsc::yaml {
+
+// Parses text as YAML; every yaml-cpp failure (syntax, nesting depth) becomes an InputError.
+YAML::Node load(const std::string& text, const std::string& file);
+
+class Context {
+public:
+  explicit Context(std::string file) : file_(std::move(file)) {}
+
+  const std::string& file() const { return file_; }
+  SourceLoc loc(const YAML::Node& n) const;
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const;
+
+  // The entries of a map in file order; rejects a non-map, non-scalar keys, duplicate keys, and
+  // (when `allowed` is non-empty) keys outside `allowed`. `what` names the map in messages.
+  std::vector<std::pair<YAML::Node, YAML::Node>> entries(const YAML::Node& map, const std::string& what,
+                                                         std::initializer_list<std::string_view> allowed = {}) const;
+  // The value of a required key (after entries() has checked the map).
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const;
+
+  // A scalar's text; rejects maps, sequences and null (`~` or an empty value).
+  std::string scalar(const YAML::Node& n, const std::string& what) const;
+  // A sequence's items; rejects anything else.
+  std::vector<YAML::Node> items(const YAML::Node& n, const std::string& what) const;
+  // A probability in [0, 1], exactly (decimal or fraction).
+  Probability probability(const YAML::Node& n, const std::string& what) const;
+  // A whole number in [lo, hi].
+  long long integer(const YAML::Node& n, const std::string& what, long long lo, long long hi) const;
+
+  // True when the scalar was written in quotes (so rule-text offsets shift by one column).
+  static bool quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+
+private:
+  std::string file_;
+};
+
+}  // namespace mrsc::yaml

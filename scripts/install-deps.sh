@@ -1,0 +1,28 @@
+#!/bin/sh
+# Installs the Debian packages mrsc builds against, when any is missing (make build/test/demo run this).
+# As root it runs apt-get; otherwise it prints the command to run and fails.
+set -eu
+
+PACKAGES="cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
+libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libnlopt-cxx-dev libbenchmark-dev"
+
+missing=""
+for p in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $p"
+  fi
+done
+
+if [ -z "$missing" ]; then
+  exit 0
+fi
+
+echo "mrsc: missing Debian packages:$missing" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  echo "mrsc: run as root:  apt-get update && apt-get install -y$missing" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+# shellcheck disable=SC2086
+apt-get install -y -q --no-install-recommends $missing

@@ -1,0 +1,5 @@
+# tests/lib: one subdirectory per area of lib/.
+add_subdirectory(model)
+add_subdirectory(parse)
+add_subdirectory(montecarlo)
+add_subdirectory(construction)

@@ -1,0 +1,1 @@
+mrsc_add_test(test_lib_model SOURCES probability_test.cpp controller_class_test.cpp LIBS mrsc_model)

@@ -1,0 +1,3 @@
+# tests/verifier
+add_subdirectory(chain)
+add_subdirectory(solver)

@@ -1,0 +1,5 @@
+# verifier/: chain compilation, linear solvers, design checks. Depends on lib/ only.
+add_subdirectory(solver)
+add_subdirectory(chain)
+add_library(mrsc_verifier INTERFACE)
+target_link_libraries(mrsc_verifier INTERFACE mrsc_chain mrsc_solver)

@@ -1,0 +1,66 @@
+// The compiled absorbing Markov chain: transient states (task state, count vector), one round per
+// step, and two absorbing states, success and failure. Plain data; built by build_chain().
+#pragma once
+
+#include "model/Model.hpp"
+#include "verifier/chain/ApplyStage.hpp"
+#include "verifier/chain/RoundKernel.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mrsc {
+
+template <class Scalar>
+struct SparseRows {
+  std::vector<std::int64_t> begin{0};  // row i is [begin[i], begin[i+1])
+  std::vector<int> index;
+  std::vector<Scalar> value;
+};
+
+template <class Scalar>
+struct AbsorbingChain {
+  int robots = 0;
+  int istates = 0;  // length of each count vector (the controller's internal state values)
+  int initial = 0;  // the initial chain state: (start, all robots in the initial internal state)
+
+  // Per transient chain state.
+  std::vector<StateId> task_state;
+  std::vector<std::uint32_t> counts;  // flat: istates per state
+  std::vector<Scalar> to_success;     // one-round probability of success
+  std::vector<Scalar> to_failure;     // one-round probability of failure
+
+  SparseRows<Scalar> transitions;   // Q: transient -> transient, rows by source
+  SparseRows<Scalar> success_at;    // index = terminal task state id; sums to to_success
+  SparseRows<Scalar> entries;       // index = task state id entered during the round (for reach)
+  // Failure attribution (--explain only): index = act rule, paired with the task state where the
+  // failing action was applied.
+  std::vector<std::int64_t> failure_begin{0};
+  std::vector<FailureSource<Scalar>> failure_sources;
+
+  double build_seconds = 0.0;
+  KernelStats kernel;
+
+  int size() const { return static_cast<int>(task_state.size()); }
+  std::int64_t transition_count() const { return static_cast<std::int64_t>(transitions.value.size()); }
+  const std::uint32_t* counts_of(int i) const { return &counts[static_cast<std::size_t>(i) * static_cast<std::size_t>(istates)]; }
+  // exit_i = 1 - sum_j Q_ij, the one-round absorption probability, summed exactly from its parts.
+  Scalar exit(int i) const { return to_success[static_cast<std::size_t>(i)] + to_failure[static_cast<std::size_t>(i)]; }
+};
+
+struct BuildOptions {
+  std::uint64_t max_states = 10'000'000;  // --max-states: a LimitError when exceeded
+  bool track_rules = false;               // attribute failures to Act rules (--explain)
+};
+
+// Builds the chain of the model's controller with model.robots robots, exploring only states
+// reachable from the initial state. Throws LimitError past max_states, AnalysisError when a round's
+// distribution does not sum to 1 (an internal check), InputError when the model has no controller.
+template <class Scalar>
+AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& options);
+
+// "(S1, m0:3 m1:5)": a chain state for messages and exports.
+template <class Scalar>
+std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& chain, int i);
+
+}  // namespace mrsc

@@ -1,0 +1,160 @@
+// The apply stage (docs/semantics.md step 5) by exact recursion over the remaining multiset of
+// actions: a uniformly random order is "draw the next action uniformly from those left".
+#include "verifier/chain/ApplyStage.hpp"
+
+#include <algorithm>
+
+namespace mrsc {
+
+template <class Scalar>
+EffectTable<Scalar>::EffectTable(const Model& model) : model_(model) {}
+
+template <class Scalar>
+const std::vector<Effect<Scalar>>& EffectTable<Scalar>::of(StateId s, ActionId a) {
+  std::uint64_t key = (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(a);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  std::vector<Effect<Scalar>> out;
+  auto add = [&](typename Effect<Scalar>::Kind kind, StateId target, const Scalar& p) {
+    if (is_zero(p)) return;
+    for (auto& e : out)
+      if (e.kind == kind && e.target == target) {
+        e.p += p;
+        return;
+      }
+    out.push_back(Effect<Scalar>{kind, target, p});
+  };
+  using K = typename Effect<Scalar>::Kind;
+  const ActionEffect* listed = model_.world.P.find(s, a);
+  if (!listed) {
+    add(model_.world.P.unlisted == UnlistedPolicy::Fail ? K::Failure : K::Stay, -1, Scalar(1));
+  } else {
+    for (const Outcome& o : listed->outcomes) {
+      Scalar p = prob<Scalar>(o.p);
+      switch (o.kind) {
+        case Outcome::Kind::Stay: add(K::Stay, -1, p); break;
+        case Outcome::Kind::Fail: add(K::Failure, -1, p); break;
+        case Outcome::Kind::Task:
+          if (o.target == s) add(K::Stay, -1, p);
+          else if (!model_.task.is_edge(s, o.target)) add(K::Failure, -1, p);  // leaves the task (Section 3.3)
+          else if (model_.task.is_terminal(o.target)) add(K::Success, o.target, p);
+          else add(K::Move, o.target, p);
+          break;
+      }
+    }
+  }
+  return cache_.emplace(key, std::move(out)).first->second;
+}
+
+template <class Scalar>
+std::size_t ApplyStage<Scalar>::KeyHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::uint32_t x : v) {
+    h ^= x;
+    h *= 1099511628211ull;
+  }
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+template <class Scalar>
+ApplyStage<Scalar>::ApplyStage(const Model& model, EffectTable<Scalar>& effects, std::vector<ActionId> action_of_act, bool track_failures)
+    : model_(model), effects_(effects), action_of_act_(std::move(action_of_act)), track_failures_(track_failures) {}
+
+namespace {
+
+template <class Scalar, class Key>
+void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& k, const Scalar& p) {
+  for (auto& [key, value] : into)
+    if (key == k) {
+      value += p;
+      return;
+    }
+  into.emplace_back(k, p);
+}
+
+}  // namespace
+
+template <class Scalar>
+const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vector<std::pair<int, std::uint32_t>>& K) {
+  std::vector<std::uint32_t> key;
+  key.reserve(1 + 2 * K.size());
+  key.push_back(static_cast<std::uint32_t>(s));
+  std::uint32_t total = 0;
+  for (const auto& [t, c] : K) {
+    key.push_back(static_cast<std::uint32_t>(t));
+    key.push_back(c);
+    total += c;
+  }
+  auto found = memo_.find(key);
+  if (found != memo_.end()) return found->second;
+
+  ApplyResult<Scalar> r;
+  r.failure = Scalar(0);
+  if (total == 0) {
+    r.end.emplace_back(s, Scalar(1));
+  } else {
+    using EK = typename Effect<Scalar>::Kind;
+    for (std::size_t i = 0; i < K.size(); ++i) {
+      // The next action applied is one of the K_t robots of act type t: probability K_t / |K|.
+      Scalar pick = Scalar(K[i].second) / Scalar(total);
+      std::vector<std::pair<int, std::uint32_t>> rest = K;
+      if (--rest[i].second == 0) rest.erase(rest.begin() + static_cast<long>(i));
+      int act = K[i].first;
+      // Copy: the recursion below may insert into the effect cache.
+      std::vector<Effect<Scalar>> effects = effects_.of(s, action_of_act_[static_cast<std::size_t>(act)]);
+      for (const auto& e : effects) {
+        Scalar p = pick * e.p;
+        switch (e.kind) {
+          case EK::Failure:
+            r.failure += p;
+            if (track_failures_) {
+              bool merged = false;
+              for (auto& f : r.failures)
+                if (f.at == s && f.act == act) {
+                  f.p += p;
+                  merged = true;
+                  break;
+                }
+              if (!merged) r.failures.push_back(FailureSource<Scalar>{s, act, p});
+            }
+            break;
+          case EK::Success:
+            accumulate(r.entries, e.target, p);
+            accumulate(r.success, e.target, p);
+            break;
+          case EK::Stay:
+          case EK::Move: {
+            StateId next = e.kind == EK::Stay ? s : e.target;
+            if (e.kind == EK::Move) accumulate(r.entries, next, p);
+            ApplyResult<Scalar> sub = apply(next, rest);  // copy: the memo may rehash
+            for (const auto& [st, q] : sub.end) accumulate(r.end, st, Scalar(p * q));
+            for (const auto& [st, q] : sub.success) accumulate(r.success, st, Scalar(p * q));
+            for (const auto& [st, q] : sub.entries) accumulate(r.entries, st, Scalar(p * q));
+            r.failure += p * sub.failure;
+            if (track_failures_)
+              for (const auto& f : sub.failures) {
+                bool merged = false;
+                Scalar q = p * f.p;
+                for (auto& g : r.failures)
+                  if (g.at == f.at && g.act == f.act) {
+                    g.p += q;
+                    merged = true;
+                    break;
+                  }
+                if (!merged) r.failures.push_back(FailureSource<Scalar>{f.at, f.act, q});
+              }
+            break;
+          }
+        }
+      }
+    }
+  }
+  return memo_.emplace(std::move(key), std::move(r)).first->second;
+}
+
+template class EffectTable<double>;
+template class EffectTable<mpq_class>;
+template class ApplyStage<double>;
+template class ApplyStage<mpq_class>;
+
+}  // namespace mrsc

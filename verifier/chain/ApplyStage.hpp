@@ -1,0 +1,80 @@
+// Step 5 of docs/semantics.md: the acting robots' actions applied one at a time in a uniformly
+// random order, each outcome drawn from the CURRENT state's P(s_cur, a, .), with mid-round ends.
+#pragma once
+
+#include "model/Model.hpp"
+#include "verifier/chain/Scalar.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace mrsc {
+
+// What one action does in one task state, with the task's verdict already applied.
+template <class Scalar>
+struct Effect {
+  enum class Kind { Stay, Move, Success, Failure };
+  Kind kind = Kind::Stay;
+  StateId target = -1;  // Move and Success: the task state entered
+  Scalar p{};
+};
+
+// P(s, a, .) of the model, resolved: `stay` and s itself are Stay, `fail` and non-edge task states
+// are Failure, edges are Move or (terminal) Success; unlisted actions follow world.unlisted.
+template <class Scalar>
+class EffectTable {
+public:
+  explicit EffectTable(const Model& model);
+  const std::vector<Effect<Scalar>>& of(StateId s, ActionId a);
+
+private:
+  const Model& model_;
+  std::unordered_map<std::uint64_t, std::vector<Effect<Scalar>>> cache_;
+};
+
+// Where a round's failure happened, for attribution (--explain): the task state s_cur at the moment
+// and the act type (action or Act rule) that caused it.
+template <class Scalar>
+struct FailureSource {
+  StateId at = -1;
+  int act = -1;
+  Scalar p{};
+};
+
+// The distribution of what the apply stage does to the task, for one start state and one multiset
+// of act types. Entries count every task state entered (the start excluded), for reach.
+template <class Scalar>
+struct ApplyResult {
+  std::vector<std::pair<StateId, Scalar>> end;      // the round ends here, task still running
+  std::vector<std::pair<StateId, Scalar>> success;  // the terminal state reached
+  Scalar failure{};
+  std::vector<std::pair<StateId, Scalar>> entries;  // expected entries into each task state
+  std::vector<FailureSource<Scalar>> failures;      // split of `failure` (when tracked)
+};
+
+// Apply(s, K) for a multiset K of act types, memoised over (s, K): a pure function of the model,
+// shared by every chain state. Recursion: the next action is act type t with probability K_t / |K|.
+template <class Scalar>
+class ApplyStage {
+public:
+  ApplyStage(const Model& model, EffectTable<Scalar>& effects, std::vector<ActionId> action_of_act, bool track_failures);
+
+  // K as (act type, count) pairs sorted by act type, every count > 0.
+  const ApplyResult<Scalar>& apply(StateId s, const std::vector<std::pair<int, std::uint32_t>>& K);
+
+  std::size_t memo_size() const { return memo_.size(); }
+  void clear() { memo_.clear(); }
+
+private:
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
+  };
+  const Model& model_;
+  EffectTable<Scalar>& effects_;
+  std::vector<ActionId> action_of_act_;
+  bool track_failures_;
+  std::unordered_map<std::vector<std::uint32_t>, ApplyResult<Scalar>, KeyHash> memo_;
+};
+
+}  // namespace mrsc

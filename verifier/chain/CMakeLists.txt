@@ -1,0 +1,8 @@
+# verifier/chain: the exact round kernel and the compiled absorbing chain (docs/exact-analysis.md).
+add_library(mrsc_chain STATIC
+  RobotOutcomes.cpp
+  ApplyStage.cpp
+  RoundKernel.cpp
+  ChainBuilder.cpp)
+target_include_directories(mrsc_chain PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrsc_chain PUBLIC mrsc_model)

@@ -1,0 +1,159 @@
+// Compiles task + controller + N robots into the absorbing chain of docs/exact-analysis.md by
+// breadth-first exploration from the initial state, one RoundKernel call per reachable state.
+#include "model/Errors.hpp"
+#include "verifier/chain/AbsorbingChain.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace mrsc {
+namespace {
+
+struct KeyHash {
+  std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint32_t x : v) {
+      h ^= x;
+      h *= 1099511628211ull;
+    }
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+
+// The kernel's own check that a round's distribution is a distribution.
+void check_row_sum(const Model& model, int robots, double sum, const std::string& where) {
+  double tol = 1e-9 * (robots + 1.0) + 1e-12;  // the reader allows 1e-9 per distribution
+  if (!(std::fabs(sum - 1.0) <= tol)) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "internal check failed: one round from " << where << " has total probability " << sum
+      << " instead of 1 (model " << model.file << "); please report this";
+    throw AnalysisError(o.str());
+  }
+}
+void check_row_sum(const Model& model, int, const mpq_class& sum, const std::string& where) {
+  if (sum != 1)
+    throw AnalysisError("internal check failed: one round from " + where + " has exact total probability " + sum.get_str() +
+                        " instead of 1 (model " + model.file + "); please report this");
+}
+
+}  // namespace
+
+template <class Scalar>
+std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& chain, int i) {
+  std::string out = "(" + model.state_name(chain.task_state[static_cast<std::size_t>(i)]);
+  const std::uint32_t* n = chain.counts_of(i);
+  const Controller& c = *model.controller;
+  bool first = true;
+  for (int m = 0; m < chain.istates; ++m) {
+    if (n[m] == 0) continue;
+    out += first ? ", " : " ";
+    out += c.istates.name(m) + ":" + std::to_string(n[m]);
+    first = false;
+  }
+  return out + ")";
+}
+
+template <class Scalar>
+AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& options) {
+  if (!model.controller) throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller to analyse");
+  auto t0 = std::chrono::steady_clock::now();
+  AbsorbingChain<Scalar> chain;
+  chain.robots = model.robots;
+  chain.istates = model.controller->istates.size();
+  const std::size_t M = static_cast<std::size_t>(chain.istates);
+
+  RoundKernel<Scalar> kernel(model, options.track_rules);
+  std::unordered_map<std::vector<std::uint32_t>, int, KeyHash> index;
+  std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
+
+  auto intern = [&](StateId s, const std::uint32_t* n) -> int {
+    std::vector<std::uint32_t> key(M + 1);
+    key[0] = static_cast<std::uint32_t>(s);
+    std::copy(n, n + M, key.begin() + 1);
+    auto [it, inserted] = index.try_emplace(std::move(key), chain.size());
+    if (inserted) {
+      if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) {
+        double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::ostringstream o;
+        o << "the chain has more than --max-states " << options.max_states << " states: stopped after reaching "
+          << chain.size() << " states (" << chain.transitions.begin.size() - 1 << " explored) in " << secs << " s. "
+          << "States so far per task state:";
+        for (StateId t = 0; t < model.state_count(); ++t)
+          if (per_task_state[static_cast<std::size_t>(t)] > 0) o << " " << model.state_name(t) << " " << per_task_state[static_cast<std::size_t>(t)];
+        o << ". Raise --max-states (memory is about 200 bytes per state plus transitions), lower --robots, or use mrsc simulate.";
+        throw LimitError(o.str());
+      }
+      chain.task_state.push_back(s);
+      chain.counts.insert(chain.counts.end(), n, n + M);
+      ++per_task_state[static_cast<std::size_t>(s)];
+    }
+    return it->second;
+  };
+
+  std::vector<std::uint32_t> initial(M, 0u);
+  initial[static_cast<std::size_t>(model.controller->initial)] = static_cast<std::uint32_t>(model.robots);
+  chain.initial = intern(model.task.start, initial.data());
+
+  RoundDistribution<Scalar> round;
+  std::vector<std::uint32_t> n(M);
+  for (int i = 0; i < chain.size(); ++i) {  // states are appended while exploring: breadth first
+    StateId s = chain.task_state[static_cast<std::size_t>(i)];
+    std::copy(chain.counts_of(i), chain.counts_of(i) + M, n.begin());
+    kernel.round(s, n.data(), round);
+
+    Scalar total(0);
+    // Merge targets by chain index (several (s', n') keys cannot collide, but keep rows sorted).
+    std::map<int, Scalar> row;
+    for (std::size_t k = 0; k < round.size(); ++k) {
+      if (!is_positive(round.target_p[k])) continue;
+      int j = intern(round.target_state[k], &round.target_counts[k * M]);
+      row[j] += round.target_p[k];
+      total += round.target_p[k];
+    }
+    for (const auto& [j, p] : row) {
+      chain.transitions.index.push_back(j);
+      chain.transitions.value.push_back(p);
+    }
+    chain.transitions.begin.push_back(static_cast<std::int64_t>(chain.transitions.value.size()));
+
+    Scalar success(0);
+    for (const auto& [t, p] : round.success) {
+      if (!is_positive(p)) continue;
+      chain.success_at.index.push_back(t);
+      chain.success_at.value.push_back(p);
+      success += p;
+    }
+    chain.success_at.begin.push_back(static_cast<std::int64_t>(chain.success_at.value.size()));
+    for (const auto& [t, p] : round.entries) {
+      if (!is_positive(p)) continue;
+      chain.entries.index.push_back(t);
+      chain.entries.value.push_back(p);
+    }
+    chain.entries.begin.push_back(static_cast<std::int64_t>(chain.entries.value.size()));
+    for (const auto& f : round.failures)
+      if (is_positive(f.p)) chain.failure_sources.push_back(f);
+    chain.failure_begin.push_back(static_cast<std::int64_t>(chain.failure_sources.size()));
+
+    Scalar failure = is_positive(round.failure) ? round.failure : Scalar(0);
+    chain.to_success.push_back(success);
+    chain.to_failure.push_back(failure);
+    total += success;
+    total += failure;
+    check_row_sum(model, model.robots, total, "chain state " + describe_state(model, chain, i));
+  }
+  chain.kernel = kernel.stats();
+  chain.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return chain;
+}
+
+template AbsorbingChain<double> build_chain<double>(const Model&, const BuildOptions&);
+template AbsorbingChain<mpq_class> build_chain<mpq_class>(const Model&, const BuildOptions&);
+template std::string describe_state<double>(const Model&, const AbsorbingChain<double>&, int);
+template std::string describe_state<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, int);
+
+}  // namespace mrsc

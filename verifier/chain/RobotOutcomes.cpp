@@ -1,0 +1,155 @@
+// One robot's round, steps 1-4 of docs/semantics.md, as exact probabilities: observe, IState with
+// fall-through (Fig. 3.3 lines 6-8), Comm (lines 9-11), Act given Cr (lines 12-14).
+#include "verifier/chain/RobotOutcomes.hpp"
+
+#include "model/Errors.hpp"
+
+#include <algorithm>
+
+namespace mrsc {
+
+namespace {
+constexpr int kMaxRelevantMessages = 16;  // 2^16 message sets per task state; beyond is a LimitError
+}
+
+template <class Scalar>
+RobotOutcomes<Scalar>::RobotOutcomes(const Model& model, bool track_rules)
+    : model_(model), track_rules_(track_rules), rules_(static_cast<std::size_t>(model.state_count())) {}
+
+template <class Scalar>
+int RobotOutcomes<Scalar>::act_type_count() const {
+  return track_rules_ ? static_cast<int>(model_.controller->act.size()) : model_.world.actions.size();
+}
+
+template <class Scalar>
+const TaskStateRules<Scalar>& RobotOutcomes<Scalar>::rules(StateId s) {
+  auto& slot = rules_[static_cast<std::size_t>(s)];
+  if (slot) return *slot;
+  auto t = std::make_unique<TaskStateRules<Scalar>>();
+  const Controller& c = *model_.controller;
+  Scalar observed(0);
+  for (const auto& w : model_.world.O.of(s)) {
+    if (w.p.is_zero()) continue;
+    typename TaskStateRules<Scalar>::Observation o;
+    o.x = w.obs;
+    o.p = prob<Scalar>(w.p);
+    observed += o.p;
+    for (std::size_t i = 0; i < c.istate.size(); ++i)
+      if (c.istate[i].on == w.obs) o.istate.push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < c.comm.size(); ++i)
+      if (c.comm[i].on == w.obs) o.comm.push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < c.act.size(); ++i)
+      if (c.act[i].on == w.obs) o.act.push_back(static_cast<int>(i));
+    t->observations.push_back(std::move(o));
+  }
+  // "Nothing observed" takes the rest; sums within the reader's 1e-9 tolerance above 1 leave none.
+  t->nothing = Scalar(1) - observed;
+  if (!is_positive(t->nothing)) t->nothing = Scalar(0);
+
+  std::vector<char> needed(static_cast<std::size_t>(c.messages.size()), 0), sendable(needed);
+  for (const auto& o : t->observations) {
+    for (int i : o.act)
+      for (MessageId m : c.act[static_cast<std::size_t>(i)].needs) needed[static_cast<std::size_t>(m)] = 1;
+    for (int i : o.comm)
+      if (!c.comm[static_cast<std::size_t>(i)].p.is_zero()) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
+  }
+  t->local_of_message.assign(needed.size(), -1);
+  for (MessageId m = 0; m < c.messages.size(); ++m)
+    if (needed[static_cast<std::size_t>(m)] && sendable[static_cast<std::size_t>(m)]) {
+      t->local_of_message[static_cast<std::size_t>(m)] = static_cast<int>(t->relevant.size());
+      t->relevant.push_back(m);
+    }
+  if (static_cast<int>(t->relevant.size()) > kMaxRelevantMessages)
+    throw LimitError("task state '" + model_.state_name(s) + "' has " + std::to_string(t->relevant.size()) +
+                     " messages that are both sent and needed there; the exact engine handles at most " +
+                     std::to_string(kMaxRelevantMessages) + " (use mrsc simulate)");
+  slot = std::move(t);
+  return *slot;
+}
+
+template <class Scalar>
+const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId s, IStateId m, std::uint32_t S) {
+  const TaskStateRules<Scalar>& t = rules(s);
+  std::uint64_t key = (static_cast<std::uint64_t>(s) << 44) ^ (static_cast<std::uint64_t>(m) << 20) ^ S;
+  auto found = cache_.find(key);
+  if (found != cache_.end()) return found->second;
+
+  const Controller& c = *model_.controller;
+  std::vector<RobotOutcome<Scalar>> out;
+  auto add = [&](IStateId next, int act, int message, const Scalar& p) {
+    if (is_zero(p)) return;
+    for (auto& o : out)
+      if (o.next == next && o.act == act && o.message == message) {
+        o.p += p;
+        return;
+      }
+    out.push_back(RobotOutcome<Scalar>{next, act, message, p});
+  };
+
+  // Step 1: observe nothing (matches no rule: keeps m, sends nothing, competency action).
+  add(m, kNoAct, kNoMessage, t.nothing);
+
+  for (const auto& o : t.observations) {
+    // Step 2: IState, ordered with fall-through; `*` matches any m; the rest keeps m.
+    std::vector<std::pair<IStateId, Scalar>> next;
+    Scalar go_on(1);
+    for (int i : o.istate) {
+      const IStateRule& r = c.istate[static_cast<std::size_t>(i)];
+      if (r.in != kAnyIState && r.in != m) continue;
+      Scalar fire = go_on * prob<Scalar>(r.p);
+      if (!is_zero(fire)) next.emplace_back(r.to, fire);
+      go_on -= fire;
+    }
+    if (!is_zero(go_on)) next.emplace_back(m, go_on);
+
+    // Step 3: Comm, ordered with fall-through; at most one message. Relevant messages outside S
+    // contradict Cr = S and are dropped; irrelevant ones are as good as none.
+    std::vector<std::pair<int, Scalar>> sent;  // local message index or kNoMessage
+    Scalar silent(1);
+    for (int i : o.comm) {
+      const CommRule& r = c.comm[static_cast<std::size_t>(i)];
+      Scalar fire = silent * prob<Scalar>(r.p);
+      silent -= fire;
+      if (is_zero(fire)) continue;
+      int local = t.local_of_message[static_cast<std::size_t>(r.send)];
+      if (local < 0) {
+        sent.emplace_back(kNoMessage, fire);
+      } else if (S & (1u << local)) {
+        sent.emplace_back(local, fire);
+      }
+    }
+    if (!is_zero(silent)) sent.emplace_back(kNoMessage, silent);
+
+    for (const auto& [m2, p_m2] : next) {
+      // Step 4: Act, ordered with fall-through, on the UPDATED internal state, every needed message
+      // in Cr = S; if none fires, the competency action.
+      std::vector<std::pair<int, Scalar>> acts;
+      Scalar idle(1);
+      for (int i : o.act) {
+        const ActRule& r = c.act[static_cast<std::size_t>(i)];
+        if (r.in != kAnyIState && r.in != m2) continue;
+        bool have = true;
+        for (MessageId need : r.needs) {
+          int local = t.local_of_message[static_cast<std::size_t>(need)];
+          if (local < 0 || !(S & (1u << local))) have = false;
+        }
+        if (!have) continue;
+        Scalar fire = idle * prob<Scalar>(r.p);
+        idle -= fire;
+        if (!is_zero(fire)) acts.emplace_back(track_rules_ ? i : r.action, fire);
+      }
+      if (!is_zero(idle)) acts.emplace_back(kNoAct, idle);
+      for (const auto& [msg, p_msg] : sent)
+        for (const auto& [act, p_act] : acts) {
+          Scalar p = o.p * p_m2 * p_msg * p_act;
+          add(m2, act, msg, p);
+        }
+    }
+  }
+  return cache_.emplace(key, std::move(out)).first->second;
+}
+
+template class RobotOutcomes<double>;
+template class RobotOutcomes<mpq_class>;
+
+}  // namespace mrsc

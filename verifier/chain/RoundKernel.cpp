@@ -1,0 +1,377 @@
+// One round of docs/semantics.md from a chain state (s, n), exactly, without enumerating robots.
+// Conditioning on the round's exact relevant message set S keeps every term non-negative.
+//
+// Why conditioning works (docs/exact-analysis.md, "Messages"): a robot's Act choice depends on Cr,
+// which depends on all robots. For a fixed S, restrict each robot to outcomes whose relevant
+// message lies in S (its acts computed with Cr = S) and track the union U of the messages sent;
+// the configurations with U = S are exactly those where Cr = S, each with its true probability.
+// Summing over all S gives the round's distribution. Robots in one internal state are i.i.d.
+#include "verifier/chain/RoundKernel.hpp"
+
+#include "model/Errors.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace mrsc {
+namespace {
+
+constexpr std::uint64_t kMaxCompositions = 50'000'000;  // per class and round: a LimitError beyond
+
+std::vector<ActionId> act_table(const Model& model, bool track_rules) {
+  std::vector<ActionId> t;
+  if (track_rules) {
+    for (const auto& r : model.controller->act) t.push_back(r.action);
+  } else {
+    for (ActionId a = 0; a < model.world.actions.size(); ++a) t.push_back(a);
+  }
+  return t;
+}
+
+template <class Scalar, class Key>
+void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& k, const Scalar& p) {
+  for (auto& [key, value] : into)
+    if (key == k) {
+      value += p;
+      return;
+    }
+  into.emplace_back(k, p);
+}
+
+// Position of local message bit `local` among the set bits of S, i.e. its bit in the compressed mask.
+std::uint32_t compressed_bit(std::uint32_t S, int local) {
+  if (local < 0) return 0;
+  std::uint32_t below = S & ((1u << local) - 1u);
+  return 1u << __builtin_popcount(below);
+}
+
+}  // namespace
+
+template <class Scalar>
+std::size_t RoundKernel<Scalar>::VecHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::uint32_t x : v) {
+    h ^= x;
+    h *= 1099511628211ull;
+  }
+  return static_cast<std::size_t>(h ^ (h >> 31));
+}
+
+template <class Scalar>
+RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules)
+    : model_(model),
+      track_rules_(track_rules),
+      istates_(model.controller->istates.size()),
+      outcomes_(model, track_rules),
+      effects_(model),
+      apply_(model, effects_, act_table(model, track_rules), track_rules) {}
+
+template <class Scalar>
+bool RoundKernel<Scalar>::inert(StateId s, IStateId m, std::uint32_t relevant_mask) {
+  // A class is inert in s if, whatever Cr is, its robots keep m, send no relevant message and do
+  // not act: they cannot change anything, so they need not be combined.
+  for (std::uint32_t S = 0;; S = (S - relevant_mask) & relevant_mask) {
+    const auto& o = outcomes_.outcomes(s, m, S);
+    if (o.size() != 1 || o[0].next != m || o[0].act != kNoAct || o[0].message != kNoMessage || !(o[0].p == Scalar(1)))
+      return false;
+    if (S == relevant_mask) break;
+  }
+  return true;
+}
+
+template <class Scalar>
+void RoundKernel<Scalar>::add_target(StateId s, const std::vector<std::uint32_t>& counts, const Scalar& p,
+                                     RoundDistribution<Scalar>& out) {
+  if (is_zero(p)) return;
+  std::vector<std::uint32_t> key;
+  key.reserve(counts.size() + 1);
+  key.push_back(static_cast<std::uint32_t>(s));
+  key.insert(key.end(), counts.begin(), counts.end());
+  auto [it, inserted] = target_index_.try_emplace(std::move(key), out.target_p.size());
+  if (inserted) {
+    out.target_state.push_back(s);
+    out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
+    out.target_p.push_back(p);
+  } else {
+    out.target_p[it->second] += p;
+  }
+}
+
+template <class Scalar>
+void RoundKernel<Scalar>::add_failure(StateId at, int act, const Scalar& p, RoundDistribution<Scalar>& out) {
+  out.failure += p;
+  if (!track_rules_) return;
+  for (auto& f : out.failures)
+    if (f.at == at && f.act == act) {
+      f.p += p;
+      return;
+    }
+  out.failures.push_back(FailureSource<Scalar>{at, act, p});
+}
+
+template <class Scalar>
+void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out) {
+  out.istates = istates_;
+  out.target_state.clear();
+  out.target_counts.clear();
+  out.target_p.clear();
+  out.success.clear();
+  out.entries.clear();
+  out.failures.clear();
+  out.failure = Scalar(0);
+  target_index_.clear();
+
+  const auto& rules = outcomes_.rules(s);
+  std::uint32_t relevant_mask = rules.relevant.empty() ? 0u : ((1u << rules.relevant.size()) - 1u);
+  std::vector<IStateId> active;
+  for (IStateId m = 0; m < istates_; ++m)
+    if (n[m] > 0 && !inert(s, m, relevant_mask)) active.push_back(m);
+
+  // Every subset S of the relevant messages, as the round's exact Cr (restricted to them).
+  for (std::uint32_t S = 0;; S = (S - relevant_mask) & relevant_mask) {
+    if (active.size() <= 1) {
+      IStateId m = active.empty() ? 0 : active[0];
+      iid_path(s, m, active.empty() ? 0u : n[m], n, S, out);
+    } else {
+      multinomial_path(s, active, n, S, out);
+    }
+    if (S == relevant_mask) break;
+  }
+  if (active.size() <= 1) ++stats_.iid_rounds;
+  else ++stats_.multinomial_rounds;
+}
+
+// One active class: its robots are i.i.d., and a uniformly random order of all robots makes the
+// sequence of their outcomes i.i.d. too, so the round is a walk over robot positions 1..robots
+// carrying (s_cur, messages sent so far, counts of new internal states). O(robots) for N = 1000.
+template <class Scalar>
+void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S,
+                                   RoundDistribution<Scalar>& out) {
+  static const std::vector<RobotOutcome<Scalar>> kNone;
+  const auto& types = robots > 0 ? outcomes_.outcomes(s, m, S) : kNone;
+  const int q = __builtin_popcount(S);
+  const std::uint32_t full = (1u << q) - 1u;
+  const std::size_t width = std::size_t{1} << q;
+
+  // Completion weights: R[k][Q] = total weight of k further robots whose messages, joined to Q,
+  // make exactly S. Needed wherever the walk ends early (success, failure) or counts an entry.
+  std::vector<Scalar> mu(static_cast<std::size_t>(q) + 1, Scalar(0));  // [0] = no relevant message
+  std::vector<std::uint32_t> type_bit(types.size());
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    type_bit[i] = compressed_bit(S, types[i].message);
+    int slot = types[i].message < 0 ? 0 : 1 + __builtin_ctz(type_bit[i]);
+    mu[static_cast<std::size_t>(slot)] += types[i].p;
+  }
+  std::vector<Scalar> R((static_cast<std::size_t>(robots) + 1) * width, Scalar(0));
+  R[full] = Scalar(1);
+  for (std::uint32_t k = 1; k <= robots; ++k) {
+    Scalar* row = &R[k * width];
+    const Scalar* prev = &R[(k - 1) * width];
+    for (std::uint32_t Q = 0; Q < width; ++Q) {
+      Scalar v = mu[0] * prev[Q];
+      for (int b = 0; b < q; ++b) v += mu[static_cast<std::size_t>(b) + 1] * prev[Q | (1u << b)];
+      row[Q] = v;
+    }
+  }
+
+  // The distinct new internal states, to count them only when there is more than one.
+  std::vector<IStateId> next_values;
+  for (const auto& t : types)
+    if (std::find(next_values.begin(), next_values.end(), t.next) == next_values.end()) next_values.push_back(t.next);
+  const bool track_counts = next_values.size() > 1;
+  std::vector<std::size_t> next_slot(types.size(), 0);
+  for (std::size_t i = 0; i < types.size(); ++i)
+    next_slot[i] = static_cast<std::size_t>(std::find(next_values.begin(), next_values.end(), types[i].next) - next_values.begin());
+
+  // Walk state key: [s_cur, Q, counts of next_values (when tracked)].
+  KeyMap layer, next_layer;
+  std::vector<std::uint32_t> start{static_cast<std::uint32_t>(s), 0u};
+  if (track_counts) start.resize(2 + next_values.size(), 0u);
+  layer.emplace(start, Scalar(1));
+  using EK = typename Effect<Scalar>::Kind;
+  std::vector<std::uint32_t> key2;
+  for (std::uint32_t j = 0; j < robots; ++j) {
+    const Scalar* completion = &R[(robots - j - 1) * width];
+    next_layer.clear();
+    for (const auto& [key, mass] : layer) {
+      StateId s_cur = static_cast<StateId>(key[0]);
+      std::uint32_t Q = key[1];
+      for (std::size_t i = 0; i < types.size(); ++i) {
+        const auto& t = types[i];
+        std::uint32_t Q2 = Q | type_bit[i];
+        Scalar w = mass * t.p;
+        key2 = key;
+        key2[1] = Q2;
+        if (track_counts) ++key2[2 + next_slot[i]];
+        if (t.act == kNoAct) {
+          next_layer[key2] += w;
+          continue;
+        }
+        for (const auto& e : effects_.of(s_cur, outcomes_.action_of(t.act))) {
+          Scalar p = w * e.p;
+          switch (e.kind) {
+            case EK::Stay:
+              next_layer[key2] += p;
+              break;
+            case EK::Move: {
+              accumulate(out.entries, e.target, Scalar(p * completion[Q2]));
+              key2[0] = static_cast<std::uint32_t>(e.target);
+              next_layer[key2] += p;
+              key2[0] = static_cast<std::uint32_t>(s_cur);
+              break;
+            }
+            case EK::Success: {
+              Scalar c = p * completion[Q2];
+              accumulate(out.entries, e.target, c);
+              accumulate(out.success, e.target, c);
+              break;
+            }
+            case EK::Failure:
+              add_failure(s_cur, t.act, Scalar(p * completion[Q2]), out);
+              break;
+          }
+        }
+      }
+    }
+    std::swap(layer, next_layer);
+  }
+
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(istates_));
+  for (const auto& [key, mass] : layer) {
+    if (key[1] != full) continue;  // the messages sent were not exactly S
+    for (IStateId k = 0; k < istates_; ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
+    if (robots > 0) {
+      if (track_counts) {
+        for (std::size_t v = 0; v < next_values.size(); ++v) counts[static_cast<std::size_t>(next_values[v])] += key[2 + v];
+      } else if (!next_values.empty()) {
+        counts[static_cast<std::size_t>(next_values[0])] += robots;
+      }
+    }
+    add_target(static_cast<StateId>(key[0]), counts, mass, out);
+  }
+}
+
+// Several active classes: each class's robots fall into outcome types by a multinomial law; the
+// classes are combined by convolution keyed by (messages sent, new counts, multiset of acts), and the
+// apply stage is evaluated once per multiset of acts.
+template <class Scalar>
+void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId>& active, const std::uint32_t* n,
+                                           std::uint32_t S, RoundDistribution<Scalar>& out) {
+  const int q = __builtin_popcount(S);
+  const std::uint32_t full = (1u << q) - 1u;
+  const std::size_t M = static_cast<std::size_t>(istates_);
+  // Key layout: [Q, n'_0 .. n'_{M-1}, act_1, count_1, act_2, count_2, ...] with acts ascending.
+  auto merge = [&](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    std::vector<std::uint32_t> k;
+    k.reserve(a.size() + b.size());
+    k.push_back(a[0] | b[0]);
+    for (std::size_t i = 0; i < M; ++i) k.push_back(a[1 + i] + b[1 + i]);
+    std::size_t i = 1 + M, j = 1 + M;
+    while (i < a.size() || j < b.size()) {
+      if (j >= b.size() || (i < a.size() && a[i] < b[j])) {
+        k.push_back(a[i]);
+        k.push_back(a[i + 1]);
+        i += 2;
+      } else if (i >= a.size() || b[j] < a[i]) {
+        k.push_back(b[j]);
+        k.push_back(b[j + 1]);
+        j += 2;
+      } else {
+        k.push_back(a[i]);
+        k.push_back(a[i + 1] + b[j + 1]);
+        i += 2;
+        j += 2;
+      }
+    }
+    return k;
+  };
+
+  KeyMap conv;
+  {
+    std::vector<std::uint32_t> zero(1 + M, 0u);
+    conv.emplace(zero, Scalar(1));
+  }
+  for (IStateId m : active) {
+    const auto& types = outcomes_.outcomes(s, m, S);
+    const std::uint32_t robots = n[m];
+    if (types.empty()) return;  // no outcome of this class is consistent with Cr = S
+    const std::size_t T = types.size();
+    // Powers p_t^k for k = 0..robots.
+    std::vector<std::vector<Scalar>> power(T);
+    for (std::size_t t = 0; t < T; ++t) {
+      power[t].assign(robots + 1, Scalar(1));
+      for (std::uint32_t k = 1; k <= robots; ++k) power[t][k] = power[t][k - 1] * types[t].p;
+    }
+    KeyMap cls;
+    std::vector<std::uint32_t> c(T, 0);
+    std::uint64_t enumerated = 0;
+    // Compositions c_0 + ... + c_{T-1} = robots, with weight robots! / prod c_t! * prod p_t^c_t.
+    std::function<void(std::size_t, std::uint32_t, Scalar)> rec = [&](std::size_t t, std::uint32_t left, Scalar weight) {
+      if (t + 1 == T) {
+        c[t] = left;
+        weight *= power[t][left];
+        if (is_zero(weight)) return;
+        if (++enumerated > kMaxCompositions)
+          throw LimitError("one round from task state '" + model_.state_name(s) + "' combines more than " +
+                           std::to_string(kMaxCompositions) + " outcome compositions of one internal state; the exact engine cannot handle this many robots with this controller (use mrsc simulate, or fewer --robots)");
+        std::vector<std::uint32_t> key(1 + M, 0u);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> acts;
+        for (std::size_t i = 0; i < T; ++i) {
+          if (c[i] == 0) continue;
+          key[0] |= compressed_bit(S, types[i].message);
+          key[1 + static_cast<std::size_t>(types[i].next)] += c[i];
+          if (types[i].act != kNoAct) {
+            auto a = static_cast<std::uint32_t>(types[i].act);
+            auto it = std::find_if(acts.begin(), acts.end(), [&](const auto& x) { return x.first == a; });
+            if (it == acts.end()) acts.emplace_back(a, c[i]);
+            else it->second += c[i];
+          }
+        }
+        std::sort(acts.begin(), acts.end());
+        for (const auto& [a, k] : acts) {
+          key.push_back(a);
+          key.push_back(k);
+        }
+        cls[key] += weight;
+        return;
+      }
+      for (std::uint32_t k = 0; k <= left; ++k) {
+        c[t] = k;
+        Scalar w = weight * binomial<Scalar>(left, k) * power[t][k];
+        if (!is_zero(w)) rec(t + 1, left - k, w);
+      }
+    };
+    rec(0, robots, Scalar(1));
+    stats_.compositions += enumerated;
+    KeyMap next;
+    for (const auto& [a, pa] : conv)
+      for (const auto& [b, pb] : cls) next[merge(a, b)] += pa * pb;
+    conv = std::move(next);
+  }
+
+  std::vector<std::uint32_t> counts(M);
+  std::vector<std::pair<int, std::uint32_t>> K;
+  for (const auto& [key, P] : conv) {
+    if (key[0] != full) continue;  // the messages sent were not exactly S
+    for (std::size_t i = 0; i < M; ++i) counts[i] = key[1 + i];
+    for (IStateId m = 0; m < istates_; ++m)
+      if (n[m] > 0 && std::find(active.begin(), active.end(), m) == active.end()) counts[static_cast<std::size_t>(m)] += n[m];
+    K.clear();
+    for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
+    // Copy: later apply() calls may rehash the memo.
+    ApplyResult<Scalar> r = apply_.apply(s, K);
+    for (const auto& [st, p] : r.end) add_target(st, counts, Scalar(P * p), out);
+    for (const auto& [st, p] : r.success) accumulate(out.success, st, Scalar(P * p));
+    for (const auto& [st, p] : r.entries) accumulate(out.entries, st, Scalar(P * p));
+    if (track_rules_) {
+      for (const auto& f : r.failures) add_failure(f.at, f.act, Scalar(P * f.p), out);
+    } else {
+      out.failure += P * r.failure;
+    }
+  }
+}
+
+template class RoundKernel<double>;
+template class RoundKernel<mpq_class>;
+
+}  // namespace mrsc

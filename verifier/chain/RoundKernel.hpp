@@ -1,0 +1,73 @@
+// The exact one-round transition distribution of the counting-abstraction chain: from (s, n) to
+// (s', n'), success or failure, combining the robots as multinomials (docs/exact-analysis.md).
+#pragma once
+
+#include "model/Model.hpp"
+#include "verifier/chain/ApplyStage.hpp"
+#include "verifier/chain/RobotOutcomes.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace mrsc {
+
+// Everything one round from one chain state can do. Targets are end-of-round states that are still
+// running; `success` is split by terminal state; `entries` counts task states entered (for reach).
+template <class Scalar>
+struct RoundDistribution {
+  int istates = 0;                     // length of each count vector
+  std::vector<StateId> target_state;   // one per target
+  std::vector<std::uint32_t> target_counts;  // flat, istates per target
+  std::vector<Scalar> target_p;
+  std::vector<std::pair<StateId, Scalar>> success;
+  Scalar failure{};
+  std::vector<std::pair<StateId, Scalar>> entries;
+  std::vector<FailureSource<Scalar>> failures;  // only when rules are tracked
+
+  std::size_t size() const { return target_p.size(); }
+};
+
+struct KernelStats {
+  std::uint64_t iid_rounds = 0;          // chain states done by the one-active-class path
+  std::uint64_t multinomial_rounds = 0;  // chain states done by the multinomial path
+  std::uint64_t compositions = 0;        // class compositions enumerated
+};
+
+template <class Scalar>
+class RoundKernel {
+public:
+  // track_rules: act types are Act rule indices, and failures are attributed (for --explain).
+  RoundKernel(const Model& model, bool track_rules);
+
+  // One round from task state s with count vector n (n[m] robots in internal state m).
+  void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
+
+  const KernelStats& stats() const { return stats_; }
+  int istates() const { return istates_; }
+  ActionId action_of(int act) const { return outcomes_.action_of(act); }
+
+private:
+  struct VecHash {
+    std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
+  };
+  using KeyMap = std::unordered_map<std::vector<std::uint32_t>, Scalar, VecHash>;
+
+  bool inert(StateId s, IStateId m, std::uint32_t relevant_mask);
+  void iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out);
+  void multinomial_path(StateId s, const std::vector<IStateId>& active, const std::uint32_t* n, std::uint32_t S,
+                        RoundDistribution<Scalar>& out);
+  void add_target(StateId s, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
+  void add_failure(StateId at, int act, const Scalar& p, RoundDistribution<Scalar>& out);
+
+  const Model& model_;
+  bool track_rules_;
+  int istates_;
+  RobotOutcomes<Scalar> outcomes_;
+  EffectTable<Scalar> effects_;
+  ApplyStage<Scalar> apply_;
+  std::unordered_map<std::vector<std::uint32_t>, std::size_t, VecHash> target_index_;  // per round
+  KernelStats stats_;
+};
+
+}  // namespace mrsc
