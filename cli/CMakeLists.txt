@@ -11,5 +11,5 @@ add_executable(mrsc
   ConstructionCommand.cpp
   Output.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_montecarlo mrsc_construction mrsc_parse
+target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,137 @@
+// `mrsc analyze MODEL`: the exact analysis (docs/exact-analysis.md) as a table or one JSON object.
+// Options go into AnalysisOptions; everything else is verifier/analysis.
+#include "Commands.hpp"
+#include "Output.hpp"
+
+#include "model/Errors.hpp"
+#include "verifier/analysis/Analysis.hpp"
+#include "verifier/solver/SolverOptions.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace mrsc::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string model;
+  std::optional<long long> robots;
+  std::string solver = "topological";
+  long long max_states = 10'000'000;
+  std::optional<long long> horizon;
+  bool json = false;
+};
+
+std::string g(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+nlohmann::json num(const Number& n) { return n.value; }
+
+int run_analyze(const AnalyzeOptions& opt) {
+  ReadResult r = load_model(opt.model, opt.json);
+  Model& m = r.model;
+  apply_robots(m, opt.robots);
+  require_controller(m);
+  AnalysisOptions a;
+  a.solver.kind = solver::parse_solver_kind(opt.solver);
+  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
+  a.build.max_states = static_cast<std::uint64_t>(opt.max_states);
+  if (opt.horizon) {
+    if (*opt.horizon < 0 || *opt.horizon > 100'000'000) throw InputError("--horizon must be a number of rounds between 0 and 100000000");
+    a.horizon = static_cast<long>(*opt.horizon);
+  }
+  AnalysisResult res = analyze(m, a);
+
+  if (opt.json) {
+    nlohmann::json j;
+    j["model"] = opt.model;
+    j["robots"] = res.robots;
+    j["p_success"] = num(res.p_success);
+    j["p_failure"] = num(res.p_failure);
+    j["p_stuck"] = num(res.p_stuck);
+    nlohmann::json term = nlohmann::json::object(), reach = nlohmann::json::object();
+    for (const auto& [t, p] : res.terminal) term[m.state_name(t)] = num(p);
+    for (StateId s = 0; s < m.state_count(); ++s) reach[m.state_name(s)] = num(res.reach[static_cast<std::size_t>(s)]);
+    j["terminal"] = term;
+    j["reach"] = reach;
+    j["expected_rounds"] = res.expected_rounds ? nlohmann::json(res.expected_rounds->value) : nlohmann::json(nullptr);
+    j["expected_rounds_success"] = res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->value) : nlohmann::json(nullptr);
+    if (res.horizon)
+      j["horizon"] = {{"rounds", res.horizon->rounds}, {"p_success", res.horizon->p_success.value}, {"p_failure", res.horizon->p_failure.value}};
+    j["states"] = res.states;
+    j["transitions"] = res.transitions;
+    j["stuck_states"] = res.stuck_states;
+    j["solver"] = res.solver;
+    j["residual"] = res.residual;
+    j["build_seconds"] = res.build_seconds;
+    j["solve_seconds"] = res.solve_seconds;
+    if (res.p_success.exact) {
+      j["p_success_exact"] = res.p_success.exact->get_str();
+      j["p_failure_exact"] = res.p_failure.exact->get_str();
+      j["p_stuck_exact"] = res.p_stuck.exact->get_str();
+      nlohmann::json te = nlohmann::json::object(), re = nlohmann::json::object();
+      for (const auto& [t, p] : res.terminal) te[m.state_name(t)] = p.exact->get_str();
+      for (StateId s = 0; s < m.state_count(); ++s) re[m.state_name(s)] = res.reach[static_cast<std::size_t>(s)].exact->get_str();
+      j["terminal_exact"] = te;
+      j["reach_exact"] = re;
+      j["expected_rounds_exact"] = res.expected_rounds ? nlohmann::json(res.expected_rounds->exact->get_str()) : nlohmann::json(nullptr);
+      j["expected_rounds_success_exact"] =
+          res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+
+  auto line = [](const std::string& label, const Number& n) {
+    std::printf("  %-22s %s", label.c_str(), g(n.value).c_str());
+    if (n.exact) std::printf("   (exactly %s)", n.exact->get_str().c_str());
+    std::printf("\n");
+  };
+  std::printf("%s%s\n", opt.model.c_str(), m.name.empty() ? "" : (" \"" + m.name + "\"").c_str());
+  std::printf("  robots                 %d\n", res.robots);
+  std::printf("  chain                  %d states, %lld transitions, built in %.3f s\n", res.states,
+              static_cast<long long>(res.transitions), res.build_seconds);
+  std::printf("  solver                 %s, residual %.3g%s, solved in %.3f s\n", res.solver.c_str(), res.residual,
+              res.exact ? " (verified exactly)" : "", res.solve_seconds);
+  std::printf("\n");
+  line("P(success)", res.p_success);
+  line("P(failure)", res.p_failure);
+  line("P(stuck)", res.p_stuck);
+  if (res.stuck_states > 0)
+    std::printf("  %-22s %d chain states cannot end (see mrsc check)\n", "", res.stuck_states);
+  if (res.expected_rounds) line("E[rounds]", *res.expected_rounds);
+  else std::printf("  %-22s infinite (P(stuck) > 0)\n", "E[rounds]");
+  if (res.expected_rounds_success) line("E[rounds | success]", *res.expected_rounds_success);
+  else std::printf("  %-22s undefined (P(success) = 0)\n", "E[rounds | success]");
+  if (res.horizon) {
+    line("P(success within " + std::to_string(res.horizon->rounds) + ")", res.horizon->p_success);
+    line("P(failure within " + std::to_string(res.horizon->rounds) + ")", res.horizon->p_failure);
+  }
+  std::printf("\n  %-22s %s\n", "terminal state", "P(ending there)");
+  for (const auto& [t, p] : res.terminal) std::printf("  %-22s %s\n", m.state_name(t).c_str(), g(p.value).c_str());
+  std::printf("\n  %-22s %s\n", "task state", "P(reached)");
+  for (StateId s = 0; s < m.state_count(); ++s)
+    std::printf("  %-22s %s\n", m.state_name(s).c_str(), g(res.reach[static_cast<std::size_t>(s)].value).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& app, Runner& run) {
+  auto opt = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Exact analysis: compile the model into an absorbing Markov chain and solve it");
+  cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
+  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
+  cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  cmd->add_option("--horizon", opt->horizon, "Also report P(success/failure within K rounds)");
+  cmd->add_flag("--json", opt->json, "Print one JSON object");
+  cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
+}
+
+}  // namespace mrsc::cli

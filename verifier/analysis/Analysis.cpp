@@ -1,0 +1,261 @@
+// The exact analysis as a narrated pipeline: build the chain -> find the closed classes -> take the
+// transient block -> solve (I - Q) h = b forward and (I - Q)^T v = e_start -> read off the answers.
+#include "verifier/analysis/Analysis.hpp"
+
+#include "model/Errors.hpp"
+#include "verifier/analysis/TransientSystem.hpp"
+#include "verifier/solver/RationalSolver.hpp"
+#include "verifier/solver/SolverFactory.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace mrsc {
+namespace {
+
+using solver::Columns;
+
+// One solver per number type behind the same two calls.
+template <class Scalar>
+struct Solver;
+
+template <>
+struct Solver<double> {
+  explicit Solver(const solver::SolverOptions& o) : impl(solver::make_solver(o)) {}
+  solver::SolveResult forward(const TransientSystem<double>& s, const Columns<double>& B, Columns<double>& X) {
+    return impl->solve(s.Q, s.exit, B, X);
+  }
+  solver::SolveResult adjoint(const TransientSystem<double>& s, const Columns<double>& C, Columns<double>& Y) {
+    return impl->solve_transposed(s.Q, s.exit, C, Y);
+  }
+  std::string name() const { return std::string(impl->name()); }
+  std::unique_ptr<solver::LinearSolver> impl;
+};
+
+template <>
+struct Solver<mpq_class> {
+  // Rationals are checked exactly: every row of the chain sums to exactly 1.
+  static solver::SolverOptions exact_rows(solver::SolverOptions o) {
+    o.row_sum_tolerance = 0.0;
+    return o;
+  }
+  explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
+  solver::SolveResult forward(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& B, Columns<mpq_class>& X) {
+    return impl.solve(s.Q, s.exit, B, X);
+  }
+  solver::SolveResult adjoint(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
+    return impl.solve_transposed(s.Q, s.exit, C, Y);
+  }
+  std::string name() const { return "rational"; }
+  solver::RationalSolver impl;
+};
+
+Number number(double x) { return Number{x, std::nullopt}; }
+Number number(const mpq_class& x) { return Number{x.get_d(), x}; }
+
+void require_ok(const solver::SolveResult& r, const std::string& solver, const std::string& what) {
+  if (r.ok()) return;
+  std::ostringstream o;
+  o << "the " << solver << " solver did not solve " << what << ": " << solver::to_string(r.status);
+  if (!r.detail.empty()) o << " (" << r.detail << ")";
+  if (r.status == solver::SolveStatus::ResidualTooLarge) o << "; residual " << r.residual;
+  o << ". No answer is given; try --solver lu or --solver rational";
+  throw AnalysisError(o.str());
+}
+
+// Absolute agreement expected between two ways of computing one double quantity.
+constexpr double kConsistency = 1e-9;
+
+void require_close(double a, double b, const std::string& what) {
+  if (!(std::fabs(a - b) <= kConsistency)) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "internal consistency check failed: " << what << " (" << a << " vs " << b << "); please report this";
+    throw AnalysisError(o.str());
+  }
+}
+void require_close(const mpq_class& a, const mpq_class& b, const std::string& what) {
+  if (a != b)
+    throw AnalysisError("internal consistency check failed: " + what + " (" + a.get_str() + " vs " + b.get_str() + "); please report this");
+}
+
+// P(success/failure within K rounds) by transient iteration of the distribution over chain states,
+// in doubles for every solver (exact fractions of K-step probabilities grow without bound).
+template <class Scalar>
+AnalysisResult::Horizon horizon(const AbsorbingChain<Scalar>& chain, long K) {
+  const int n = chain.size();
+  std::vector<double> pi(static_cast<std::size_t>(n), 0.0), next(static_cast<std::size_t>(n));
+  pi[static_cast<std::size_t>(chain.initial)] = 1.0;
+  double succ = 0.0, fail = 0.0;
+  std::vector<double> q(chain.transitions.value.size());
+  for (std::size_t k = 0; k < q.size(); ++k) q[k] = to_double(chain.transitions.value[k]);
+  std::vector<double> ts(static_cast<std::size_t>(n)), tf(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    ts[static_cast<std::size_t>(i)] = to_double(chain.to_success[static_cast<std::size_t>(i)]);
+    tf[static_cast<std::size_t>(i)] = to_double(chain.to_failure[static_cast<std::size_t>(i)]);
+  }
+  for (long round = 0; round < K; ++round) {
+    std::fill(next.begin(), next.end(), 0.0);
+    double mass = 0.0;
+    for (int i = 0; i < n; ++i) {
+      double p = pi[static_cast<std::size_t>(i)];
+      if (p == 0.0) continue;
+      succ += p * ts[static_cast<std::size_t>(i)];
+      fail += p * tf[static_cast<std::size_t>(i)];
+      for (std::int64_t e = chain.transitions.begin[static_cast<std::size_t>(i)]; e < chain.transitions.begin[static_cast<std::size_t>(i) + 1]; ++e)
+        next[static_cast<std::size_t>(chain.transitions.index[static_cast<std::size_t>(e)])] += p * q[static_cast<std::size_t>(e)];
+      mass += p;
+    }
+    std::swap(pi, next);
+    if (mass == 0.0) break;  // everything absorbed: later rounds add nothing
+  }
+  AnalysisResult::Horizon h;
+  h.rounds = K;
+  h.p_success = number(succ);
+  h.p_failure = number(fail);
+  return h;
+}
+
+template <class Scalar>
+AnalysisResult run(const Model& model, const AnalysisOptions& options) {
+  AnalysisResult out;
+  out.robots = model.robots;
+
+  // 1. Compile task + controller + N robots (verifier/chain).
+  AbsorbingChain<Scalar> chain = build_chain<Scalar>(model, options.build);
+  out.states = chain.size();
+  out.transitions = chain.transition_count();
+  out.build_seconds = chain.build_seconds;
+  out.kernel = chain.kernel;
+  auto t0 = std::chrono::steady_clock::now();
+
+  // 2. Closed classes by graph search; the rest is the transient block.
+  TransientSystem<Scalar> sys = transient_system(chain);
+  for (int i = 0; i < chain.size(); ++i)
+    if (!sys.can_end[static_cast<std::size_t>(i)]) ++out.stuck_states;
+  const int n = sys.size();
+  const int start = sys.block_of[static_cast<std::size_t>(chain.initial)];
+
+  // 3. Solve forward for the absorption probabilities (success, failure, trapped) of every state,
+  //    and the adjoint for the expected number of rounds spent in each state from the start.
+  Solver<Scalar> solver(options.solver);
+  out.solver = solver.name();
+  Columns<Scalar> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0))), X;
+  for (int b = 0; b < n; ++b) {
+    int i = sys.chain_of[static_cast<std::size_t>(b)];
+    B[0][static_cast<std::size_t>(b)] = chain.to_success[static_cast<std::size_t>(i)];
+    B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
+    B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
+  }
+  Columns<Scalar> Y;
+  Scalar ps(0), pf(0), pstuck(1);
+  std::vector<Scalar> visits(static_cast<std::size_t>(n), Scalar(0));
+  if (start >= 0) {
+    auto r = solver.forward(sys, B, X);
+    require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
+    out.residual = r.residual;
+    out.exact = r.exact;
+    Columns<Scalar> C(1, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
+    C[0][static_cast<std::size_t>(start)] = Scalar(1);
+    auto r2 = solver.adjoint(sys, C, Y);
+    require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
+    out.residual = std::max(out.residual, r2.residual);
+    out.exact = out.exact && r2.exact;
+    visits = Y[0];
+    ps = X[0][static_cast<std::size_t>(start)];
+    pf = X[1][static_cast<std::size_t>(start)];
+    pstuck = X[2][static_cast<std::size_t>(start)];
+  }
+  // else: the initial state is itself in a closed class; the trial is stuck from the start.
+
+  // 4. Two independent routes to the same numbers must agree: the forward solution at the start and
+  //    the adjoint's expected visits times the one-round probabilities; and the three sum to 1.
+  Scalar ps_adj(0), pf_adj(0), pstuck_adj(start >= 0 ? 0 : 1);
+  for (int b = 0; b < n; ++b) {
+    ps_adj += visits[static_cast<std::size_t>(b)] * B[0][static_cast<std::size_t>(b)];
+    pf_adj += visits[static_cast<std::size_t>(b)] * B[1][static_cast<std::size_t>(b)];
+    pstuck_adj += visits[static_cast<std::size_t>(b)] * B[2][static_cast<std::size_t>(b)];
+  }
+  require_close(ps, ps_adj, "P(success) from the forward and the adjoint solve");
+  require_close(pf, pf_adj, "P(failure) from the forward and the adjoint solve");
+  require_close(pstuck, pstuck_adj, "P(stuck) from the forward and the adjoint solve");
+  require_close(Scalar(ps + pf + pstuck), Scalar(1), "P(success) + P(failure) + P(stuck) = 1");
+  out.p_success = number(ps);
+  out.p_failure = number(pf);
+  out.p_stuck = number(pstuck);
+
+  // 5. Per terminal state and per task state, from the expected visits: a task state is entered at
+  //    most once per trial, so P(reach u) = [u = start] + sum_i v_i * E[entries into u in a round from i].
+  std::vector<Scalar> terminal(static_cast<std::size_t>(model.state_count()), Scalar(0));
+  std::vector<Scalar> reach(static_cast<std::size_t>(model.state_count()), Scalar(0));
+  reach[static_cast<std::size_t>(model.task.start)] = Scalar(1);
+  for (int b = 0; b < n; ++b) {
+    int i = sys.chain_of[static_cast<std::size_t>(b)];
+    const Scalar& v = visits[static_cast<std::size_t>(b)];
+    for (std::int64_t k = chain.success_at.begin[static_cast<std::size_t>(i)]; k < chain.success_at.begin[static_cast<std::size_t>(i) + 1]; ++k)
+      terminal[static_cast<std::size_t>(chain.success_at.index[static_cast<std::size_t>(k)])] += v * chain.success_at.value[static_cast<std::size_t>(k)];
+    for (std::int64_t k = chain.entries.begin[static_cast<std::size_t>(i)]; k < chain.entries.begin[static_cast<std::size_t>(i) + 1]; ++k)
+      reach[static_cast<std::size_t>(chain.entries.index[static_cast<std::size_t>(k)])] += v * chain.entries.value[static_cast<std::size_t>(k)];
+  }
+  Scalar terminal_total(0);
+  for (StateId t : model.task.terminals) {
+    out.terminal.emplace_back(t, number(terminal[static_cast<std::size_t>(t)]));
+    terminal_total += terminal[static_cast<std::size_t>(t)];
+    require_close(reach[static_cast<std::size_t>(t)], terminal[static_cast<std::size_t>(t)], "reach of terminal " + model.state_name(t) + " equals P(ending there)");
+  }
+  require_close(terminal_total, ps, "the terminal states' probabilities sum to P(success)");
+  for (StateId s = 0; s < model.state_count(); ++s) out.reach.push_back(number(reach[static_cast<std::size_t>(s)]));
+
+  // 6. Expected rounds: E[T] = sum_i v_i (finite only when no closed class is reachable), and
+  //    E[T 1_success] = sum_k P(T > k, success) = sum_i v_i h_i.
+  if (start >= 0 && sys.closed_classes.empty()) {
+    Scalar t(0);
+    for (const auto& v : visits) t += v;
+    out.expected_rounds = number(t);
+  }
+  if (start >= 0 && is_positive(ps)) {
+    Scalar g(0);
+    for (int b = 0; b < n; ++b) g += visits[static_cast<std::size_t>(b)] * X[0][static_cast<std::size_t>(b)];
+    Scalar e = g / ps;
+    out.expected_rounds_success = number(e);
+  }
+  if (options.horizon) out.horizon = horizon(chain, *options.horizon);
+  out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace
+
+void require_exact_distributions(const Model& model) {
+  for (StateId s = 0; s < model.state_count(); ++s) {
+    if (model.task.is_terminal(s)) continue;
+    mpq_class sum(0);
+    for (const auto& w : model.world.O.of(s)) sum += w.p.exact();
+    if (sum > 1)
+      throw InputError(model.world.state_loc[static_cast<std::size_t>(s)],
+                       "the rational solver needs exact probabilities: the observation probabilities of state '" + model.state_name(s) +
+                           "' sum to " + exact_text(sum) + ", more than 1 (write them exactly, e.g. as fractions like 1/3)");
+    for (const auto& e : model.world.P.by_state[static_cast<std::size_t>(s)]) {
+      mpq_class total(0);
+      for (const auto& o : e.outcomes) total += o.p.exact();
+      if (total != 1)
+        throw InputError(e.loc, "the rational solver needs exact probabilities: the outcomes of " + model.action_name(e.action) +
+                                    " in state '" + model.state_name(s) + "' sum to " + exact_text(total) +
+                                    ", not exactly 1 (write them exactly, e.g. as fractions like 1/3)");
+    }
+  }
+}
+
+AnalysisResult analyze(const Model& model, const AnalysisOptions& options) {
+  if (!model.controller) throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller to analyse (add a `controller:` section, or use mrsc synth)");
+  if (options.horizon && *options.horizon < 0) throw InputError("--horizon must be a non-negative number of rounds");
+  if (options.solver.kind == solver::SolverKind::Rational) {
+    require_exact_distributions(model);
+    return run<mpq_class>(model, options);
+  }
+  return run<double>(model, options);
+}
+
+}  // namespace mrsc

@@ -1,0 +1,95 @@
+// Finds the closed classes of the chain with the solver layer's SCC routine (Boost.Graph), then
+// gathers Q and exit over the other transient states; exit is summed from non-negative parts.
+#include "verifier/analysis/TransientSystem.hpp"
+
+#include "verifier/solver/Components.hpp"
+
+namespace mrsc {
+
+template <class Scalar>
+int TransientSystem<Scalar>::trapped_states() const {
+  int n = 0;
+  for (const auto& c : closed_classes) n += static_cast<int>(c.size());
+  return n;
+}
+
+template <class Scalar>
+TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
+  const int n = chain.size();
+  const auto& T = chain.transitions;
+  solver::CsrMatrix<Scalar> full;
+  full.n = n;
+  full.row_begin = T.begin;
+  full.col = T.index;
+  full.val = T.value;
+  solver::SccResult scc = solver::transient_components(full);
+
+  TransientSystem<Scalar> sys;
+  std::vector<char> closed_comp(static_cast<std::size_t>(scc.count), 0);
+  for (int c = 0; c < scc.count; ++c) {
+    bool closed = true;
+    for (int i : scc.members(c)) {
+      if (is_positive(chain.to_success[static_cast<std::size_t>(i)]) || is_positive(chain.to_failure[static_cast<std::size_t>(i)])) closed = false;
+      for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; closed && k < T.begin[static_cast<std::size_t>(i) + 1]; ++k)
+        if (scc.component[static_cast<std::size_t>(T.index[static_cast<std::size_t>(k)])] != c) closed = false;
+      if (!closed) break;
+    }
+    if (closed) {
+      closed_comp[static_cast<std::size_t>(c)] = 1;
+      auto m = scc.members(c);
+      sys.closed_classes.emplace_back(m.begin(), m.end());
+    }
+  }
+
+  // can_end: components are numbered successors first, so one pass in increasing order sees every
+  // successor component before its predecessors.
+  std::vector<char> comp_can_end(static_cast<std::size_t>(scc.count), 0);
+  for (int c = 0; c < scc.count; ++c) {
+    char ok = 0;
+    for (int i : scc.members(c)) {
+      if (is_positive(chain.to_success[static_cast<std::size_t>(i)]) || is_positive(chain.to_failure[static_cast<std::size_t>(i)])) ok = 1;
+      for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; !ok && k < T.begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        int d = scc.component[static_cast<std::size_t>(T.index[static_cast<std::size_t>(k)])];
+        if (d != c && comp_can_end[static_cast<std::size_t>(d)]) ok = 1;
+      }
+      if (ok) break;
+    }
+    comp_can_end[static_cast<std::size_t>(c)] = ok;
+  }
+  sys.can_end.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) sys.can_end[static_cast<std::size_t>(i)] = comp_can_end[static_cast<std::size_t>(scc.component[static_cast<std::size_t>(i)])];
+
+  sys.block_of.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i)
+    if (!closed_comp[static_cast<std::size_t>(scc.component[static_cast<std::size_t>(i)])]) {
+      sys.block_of[static_cast<std::size_t>(i)] = sys.size();
+      sys.chain_of.push_back(i);
+    }
+  sys.Q.n = sys.size();
+  sys.Q.row_begin.push_back(0);
+  for (int i : sys.chain_of) {
+    Scalar trapped(0);
+    for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; k < T.begin[static_cast<std::size_t>(i) + 1]; ++k) {
+      int j = sys.block_of[static_cast<std::size_t>(T.index[static_cast<std::size_t>(k)])];
+      if (j < 0) {
+        trapped += T.value[static_cast<std::size_t>(k)];
+      } else {
+        sys.Q.col.push_back(j);
+        sys.Q.val.push_back(T.value[static_cast<std::size_t>(k)]);
+      }
+    }
+    sys.Q.row_begin.push_back(static_cast<std::int64_t>(sys.Q.col.size()));
+    Scalar e = chain.exit(i);
+    e += trapped;
+    sys.exit.push_back(e);
+    sys.to_trapped.push_back(trapped);
+  }
+  return sys;
+}
+
+template struct TransientSystem<double>;
+template struct TransientSystem<mpq_class>;
+template TransientSystem<double> transient_system<double>(const AbsorbingChain<double>&);
+template TransientSystem<mpq_class> transient_system<mpq_class>(const AbsorbingChain<mpq_class>&);
+
+}  // namespace mrsc
