@@ -58,6 +58,15 @@ add_library(mrsc_gmp INTERFACE)
 target_include_directories(mrsc_gmp SYSTEM INTERFACE ${GMPXX_INCLUDE_DIR})
 target_link_libraries(mrsc_gmp INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 
+# MPFR: SLIP_LU.h includes mpfr.h (libsliplu itself already links libmpfr).
+find_path(MPFR_INCLUDE_DIR mpfr.h)
+if(MPFR_INCLUDE_DIR)
+  set(MPFR_OK TRUE)
+else()
+  set(MPFR_OK FALSE)
+endif()
+mrsc_require(MPFR_OK "MPFR headers (needed by SuiteSparse's SLIP_LU.h)" libmpfr-dev)
+
 # yaml-cpp: the model file (it keeps line/column marks for error messages).
 find_package(yaml-cpp 0.6 QUIET)
 mrsc_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)

@@ -4,7 +4,7 @@
 set -eu
 
 PACKAGES="cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
-libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libnlopt-cxx-dev libbenchmark-dev"
+libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev"
 
 missing=""
 for p in $PACKAGES; do

@@ -1,3 +1,4 @@
-# tests/verifier
+# tests/verifier: mirrors verifier/.
 add_subdirectory(chain)
 add_subdirectory(solver)
+add_subdirectory(analysis)

@@ -1,5 +1,6 @@
 # verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export).
 add_library(mrsc_analysis STATIC
   TransientSystem.cpp
-  Analysis.cpp)
+  Analysis.cpp
+  Export.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver)

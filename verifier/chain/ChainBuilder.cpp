@@ -67,7 +67,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   chain.istates = model.controller->istates.size();
   const std::size_t M = static_cast<std::size_t>(chain.istates);
 
-  RoundKernel<Scalar> kernel(model, options.track_rules);
+  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path);
   std::unordered_map<std::vector<std::uint32_t>, int, KeyHash> index;
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 

@@ -58,9 +58,10 @@ std::size_t RoundKernel<Scalar>::VecHash::operator()(const std::vector<std::uint
 }
 
 template <class Scalar>
-RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules)
+RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path)
     : model_(model),
       track_rules_(track_rules),
+      iid_path_(iid_path),
       istates_(model.controller->istates.size()),
       outcomes_(model, track_rules),
       effects_(model),
@@ -128,8 +129,9 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
     if (n[m] > 0 && !inert(s, m, relevant_mask)) active.push_back(m);
 
   // Every subset S of the relevant messages, as the round's exact Cr (restricted to them).
+  const bool iid = active.empty() || (active.size() == 1 && iid_path_);
   for (std::uint32_t S = 0;; S = (S - relevant_mask) & relevant_mask) {
-    if (active.size() <= 1) {
+    if (iid) {
       IStateId m = active.empty() ? 0 : active[0];
       iid_path(s, m, active.empty() ? 0u : n[m], n, S, out);
     } else {
@@ -137,7 +139,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
     }
     if (S == relevant_mask) break;
   }
-  if (active.size() <= 1) ++stats_.iid_rounds;
+  if (iid) ++stats_.iid_rounds;
   else ++stats_.multinomial_rounds;
 }
 

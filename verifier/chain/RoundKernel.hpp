@@ -38,7 +38,8 @@ template <class Scalar>
 class RoundKernel {
 public:
   // track_rules: act types are Act rule indices, and failures are attributed (for --explain).
-  RoundKernel(const Model& model, bool track_rules);
+  // iid_path: use the O(N) walk when one class is active (off only to test it against the other).
+  RoundKernel(const Model& model, bool track_rules, bool iid_path = true);
 
   // One round from task state s with count vector n (n[m] robots in internal state m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
@@ -62,6 +63,7 @@ private:
 
   const Model& model_;
   bool track_rules_;
+  bool iid_path_;
   int istates_;
   RobotOutcomes<Scalar> outcomes_;
   EffectTable<Scalar> effects_;

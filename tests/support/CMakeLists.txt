@@ -1,0 +1,12 @@
+# tests/support: test-only code that checks the engines independently: the brute-force exact
+# evaluator of docs/semantics.md, the random model generator and a small in-code model builder.
+add_library(mrsc_test_support STATIC
+  BruteForce.cpp
+  ModelBuilder.cpp
+  RandomModel.cpp)
+target_include_directories(mrsc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(mrsc_test_support PUBLIC mrsc_model mrsc_gmp mrsc_parse)
+
+mrsc_add_test(test_support
+  SOURCES BruteForceTest.cpp RandomModelTest.cpp ReaderRoundTripTest.cpp
+  LIBS mrsc_test_support)

@@ -1,0 +1,1 @@
+mrsc_add_test(test_verifier_chain SOURCES kernel_test.cpp LIBS mrsc_chain mrsc_test_support mrsc_parse)

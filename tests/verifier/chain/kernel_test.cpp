@@ -1,0 +1,132 @@
+// Properties of the compiled chain itself: each round is a distribution, the O(N) walk and the
+// multinomial path agree exactly, and the --max-states guard stops the build with the numbers.
+#include "model/Errors.hpp"
+#include "parse/ModelReader.hpp"
+#include "support/RandomModel.hpp"
+#include "verifier/chain/AbsorbingChain.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <map>
+
+using namespace mrsc;
+
+namespace {
+
+std::string example(const char* name) { return std::string(MRSC_SOURCE_DIR) + "/examples/" + name; }
+
+template <class Scalar>
+Scalar row_total(const AbsorbingChain<Scalar>& c, int i) {
+  Scalar t = c.to_success[static_cast<std::size_t>(i)] + c.to_failure[static_cast<std::size_t>(i)];
+  for (auto k = c.transitions.begin[static_cast<std::size_t>(i)]; k < c.transitions.begin[static_cast<std::size_t>(i) + 1]; ++k)
+    t += c.transitions.value[static_cast<std::size_t>(k)];
+  return t;
+}
+
+// A chain by state names rather than build order: (task state, counts) -> its row.
+struct Row {
+  mpq_class success, failure;
+  std::map<std::vector<std::uint32_t>, mpq_class> to;
+  std::map<StateId, mpq_class> entries;
+  bool operator==(const Row&) const = default;
+};
+std::map<std::vector<std::uint32_t>, Row> canonical(const AbsorbingChain<mpq_class>& c) {
+  auto key = [&](int i) {
+    std::vector<std::uint32_t> k{static_cast<std::uint32_t>(c.task_state[static_cast<std::size_t>(i)])};
+    k.insert(k.end(), c.counts_of(i), c.counts_of(i) + c.istates);
+    return k;
+  };
+  std::map<std::vector<std::uint32_t>, Row> out;
+  for (int i = 0; i < c.size(); ++i) {
+    Row r;
+    r.success = c.to_success[static_cast<std::size_t>(i)];
+    r.failure = c.to_failure[static_cast<std::size_t>(i)];
+    for (auto k = c.transitions.begin[static_cast<std::size_t>(i)]; k < c.transitions.begin[static_cast<std::size_t>(i) + 1]; ++k)
+      r.to[key(c.transitions.index[static_cast<std::size_t>(k)])] += c.transitions.value[static_cast<std::size_t>(k)];
+    for (auto k = c.entries.begin[static_cast<std::size_t>(i)]; k < c.entries.begin[static_cast<std::size_t>(i) + 1]; ++k)
+      r.entries[c.entries.index[static_cast<std::size_t>(k)]] += c.entries.value[static_cast<std::size_t>(k)];
+    out[key(i)] = r;
+  }
+  return out;
+}
+
+// Two chains are the same if they have the same states and every probability is equal.
+void require_same_chain(const AbsorbingChain<mpq_class>& a, const AbsorbingChain<mpq_class>& b) {
+  REQUIRE(a.size() == b.size());
+  CHECK(canonical(a) == canonical(b));
+}
+
+}  // namespace
+
+TEST_CASE("every round of every random model is an exact probability distribution", "[chain]") {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    Model m = test::random_model(seed);
+    auto c = build_chain<mpq_class>(m, {});
+    for (int i = 0; i < c.size(); ++i) {
+      INFO("seed " << seed << " state " << describe_state(m, c, i));
+      CHECK(row_total(c, i) == 1);
+    }
+  }
+}
+
+TEST_CASE("the one-active-class walk and the multinomial path give the same chain exactly", "[chain]") {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    INFO("seed " << seed);
+    Model m = test::random_model(seed);
+    BuildOptions walk, multinomial;
+    multinomial.iid_path = false;
+    auto a = build_chain<mpq_class>(m, walk);
+    auto b = build_chain<mpq_class>(m, multinomial);
+    require_same_chain(a, b);
+    CHECK(b.kernel.iid_rounds <= a.kernel.iid_rounds);
+  }
+}
+
+TEST_CASE("attributing failures to rules splits each round's failure exactly", "[chain]") {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    INFO("seed " << seed);
+    Model m = test::random_model(seed);
+    BuildOptions tracked;
+    tracked.track_rules = true;
+    auto plain = build_chain<mpq_class>(m, {});
+    auto c = build_chain<mpq_class>(m, tracked);
+    REQUIRE(c.size() == plain.size());
+    CHECK(c.to_failure == plain.to_failure);
+    for (int i = 0; i < c.size(); ++i) {
+      mpq_class sum(0);
+      for (auto k = c.failure_begin[static_cast<std::size_t>(i)]; k < c.failure_begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        const auto& f = c.failure_sources[static_cast<std::size_t>(k)];
+        CHECK(f.act >= 0);
+        CHECK(f.act < static_cast<int>(m.controller->act.size()));
+        sum += f.p;
+      }
+      CHECK(sum == c.to_failure[static_cast<std::size_t>(i)]);
+    }
+  }
+}
+
+TEST_CASE("a stateless controller has one chain state per reachable task state, whatever N", "[chain]") {
+  Model m = read_model_file(example("aliasing/stateless.yaml")).model;
+  for (int n : {1, 2, 10, 1000}) {
+    m.robots = n;
+    auto c = build_chain<double>(m, {});
+    CHECK(c.size() <= m.state_count());
+    CHECK(c.istates == 1);
+  }
+}
+
+TEST_CASE("--max-states stops the build with the number reached and the growth so far", "[chain]") {
+  Model m = read_model_file(example("aliasing/internal-state.yaml")).model;
+  m.robots = 30;
+  BuildOptions o;
+  o.max_states = 10;
+  try {
+    build_chain<double>(m, o);
+    FAIL("no LimitError");
+  } catch (const LimitError& e) {
+    std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains("more than --max-states 10 states"));
+    CHECK_THAT(what, Catch::Contains("States so far per task state: S0"));
+    CHECK_THAT(what, Catch::Contains("Raise --max-states"));
+  }
+}

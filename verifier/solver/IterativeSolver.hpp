@@ -1,0 +1,31 @@
+// The iterative backend: Gauss-Seidel sweeps on A = I - Q (or its transpose) until the residual
+// ‖A x − b‖∞ ≤ tolerance · max(1, ‖b‖∞); missing it within the sweep limit is NotConverged.
+#pragma once
+
+#include "verifier/solver/LinearSolver.hpp"
+#include "verifier/solver/SolverOptions.hpp"
+
+namespace mrsc::solver {
+
+// Why Gauss-Seidel: A is a nonsingular M-matrix (diagonally dominant Z-matrix without closed classes,
+// Components.hpp), for which Gauss-Seidel converges from any start, monotonically from x = 0 for
+// b >= 0 (the value iteration of probabilistic model checkers). Self-loops are divided out exactly,
+// so a state that stays with probability 1 − 1e-15 costs nothing; slow convergence comes only from
+// cycles through several states with little exit, and then the sweep limit reports it honestly.
+class IterativeSolver final : public LinearSolver {
+public:
+  explicit IterativeSolver(const SolverOptions& options) : options_(options) {}
+
+  std::string_view name() const override { return "iterative"; }
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                    Columns<double>& X) override;
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const Columns<double>& C, Columns<double>& Y) override;
+
+private:
+  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                  Columns<double>& X, bool transposed) const;
+  SolverOptions options_;
+};
+
+}  // namespace mrsc::solver

@@ -1,0 +1,61 @@
+// Doubles in, exact rationals inside, correctly rounded doubles out. See RationalDoubleSolver.hpp.
+// Every finite double is a rational, so the conversion in is exact.
+#include "verifier/solver/RationalDoubleSolver.hpp"
+
+#include "verifier/solver/RationalSolver.hpp"
+#include "verifier/solver/SolveSteps.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mrsc::solver {
+
+namespace {
+std::vector<mpq_class> exact(const std::vector<double>& values) {
+  return std::vector<mpq_class>(values.begin(), values.end());
+}
+
+// The double nearest to q (mpq_class::get_d truncates towards zero).
+double nearest(const mpq_class& q) {
+  const double toward_zero = q.get_d();
+  if (!std::isfinite(toward_zero)) return toward_zero;
+  const double away = std::nextafter(toward_zero, sgn(q) >= 0 ? std::numeric_limits<double>::infinity()
+                                                              : -std::numeric_limits<double>::infinity());
+  if (!std::isfinite(away)) return toward_zero;
+  return abs(q - mpq_class(away)) < abs(q - mpq_class(toward_zero)) ? away : toward_zero;
+}
+}  // namespace
+
+SolveResult RationalDoubleSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                      const Columns<double>& B, Columns<double>& X, bool transposed) const {
+  SccResult scc;  // the double checks first: NaN and infinity have no rational value
+  if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
+
+  CsrMatrix<mpq_class> exact_Q{Q.n, Q.row_begin, Q.col, exact(Q.val)};
+  Columns<mpq_class> exact_B, exact_X;
+  for (const auto& b : B) exact_B.push_back(exact(b));
+  const RationalSolver rational(options_);
+  const SolveResult inner = transposed ? rational.solve_transposed(exact_Q, exact(exit), exact_B, exact_X)
+                                       : rational.solve(exact_Q, exact(exit), exact_B, exact_X);
+  X.assign(exact_X.size(), {});
+  for (std::size_t r = 0; r < exact_X.size(); ++r)
+    for (const mpq_class& v : exact_X[r]) X[r].push_back(nearest(v));
+  if (inner.status != SolveStatus::Converged)
+    return finish_solve(inner.status, inner.detail, 0, Q, exit, B, X, transposed, options_);
+  SolveResult result = finish_solve(SolveStatus::Converged, inner.detail + ", then rounded to nearest double", 0, Q,
+                                    exit, B, X, transposed, options_);
+  result.exact = true;
+  return result;
+}
+
+SolveResult RationalDoubleSolver::solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                        const Columns<double>& B, Columns<double>& X) {
+  return run(Q, exit, B, X, false);
+}
+
+SolveResult RationalDoubleSolver::solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                                   const Columns<double>& C, Columns<double>& Y) {
+  return run(Q, exit, C, Y, true);
+}
+
+}  // namespace mrsc::solver

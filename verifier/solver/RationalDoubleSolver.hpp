@@ -1,0 +1,28 @@
+// The rational backend behind the double interface (--solver rational with double input): the doubles
+// are taken as the exact rationals they are, solved exactly, and the answer rounded to nearest.
+#pragma once
+
+#include "verifier/solver/LinearSolver.hpp"
+#include "verifier/solver/SolverOptions.hpp"
+
+namespace mrsc::solver {
+
+class RationalDoubleSolver final : public LinearSolver {
+public:
+  explicit RationalDoubleSolver(const SolverOptions& options) : options_(options) {}
+
+  std::string_view name() const override { return "rational"; }
+  // exact = true in the result means the rational solution was verified exactly before rounding;
+  // residual is that of the rounded doubles, checked against options.residual_limit like any backend.
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                    Columns<double>& X) override;
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const Columns<double>& C, Columns<double>& Y) override;
+
+private:
+  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                  Columns<double>& X, bool transposed) const;
+  SolverOptions options_;
+};
+
+}  // namespace mrsc::solver

@@ -1,0 +1,52 @@
+// Input check, closed-class test and residual verdict, shared by the double backends.
+// See SolveSteps.hpp.
+#include "verifier/solver/SolveSteps.hpp"
+
+#include "verifier/solver/SystemChecks.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mrsc::solver {
+
+std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& B, const SolverOptions& options,
+                                              SccResult& scc, Columns<double>& X) {
+  if (!(options.residual_limit >= 0)) {
+    X.clear();
+    return SolveResult{SolveStatus::InvalidInput, 0.0, 0, "the residual limit must be a number >= 0"};
+  }
+  if (auto problem = find_input_problem(Q, exit, B, options.row_sum_tolerance)) {
+    X.clear();
+    return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
+  }
+  scc = transient_components(Q);
+  if (const int c = find_closed_component(Q, exit, scc); c >= 0) {
+    X.clear();
+    return SolveResult{SolveStatus::Singular, 0.0, 0,
+                       "I - Q is singular: " + describe_component(scc, c) +
+                           " never leave (exit 0 and no transition out): a closed class, not transient"};
+  }
+  return std::nullopt;
+}
+
+SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrMatrix<double>& Q,
+                         const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
+                         bool transposed, const SolverOptions& options) {
+  SolveResult result{status, 0.0, iterations, std::move(detail)};
+  if (status == SolveStatus::Singular || status == SolveStatus::InvalidInput) {
+    X.clear();
+    return result;
+  }
+  result.residual = residual_inf(Q, exit, X, B, transposed);
+  if (status == SolveStatus::Converged && !(result.residual <= options.residual_limit)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "residual %.3g exceeds the limit %.3g", result.residual,
+                  options.residual_limit);
+    result.status = SolveStatus::ResidualTooLarge;
+    result.detail = result.detail.empty() ? text : result.detail + "; " + text;
+  }
+  return result;
+}
+
+}  // namespace mrsc::solver

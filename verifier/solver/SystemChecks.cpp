@@ -1,0 +1,172 @@
+// Input validation and residuals of (I − Q) x = b, written once for double and for mpq_class.
+// See SystemChecks.hpp.
+#include "verifier/solver/SystemChecks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace mrsc::solver {
+
+namespace {
+
+std::string number_text(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+std::string number_text(const mpq_class& v) { return v.get_str(); }
+
+// Why an entry of Q or exit is not a probability-like number, or nullopt.
+std::optional<std::string> entry_problem(double v) {
+  if (!std::isfinite(v)) return "is not finite (" + number_text(v) + ")";
+  if (v < 0) return "is negative (" + number_text(v) + ")";
+  return std::nullopt;
+}
+std::optional<std::string> entry_problem(const mpq_class& v) {
+  if (sgn(v.get_den()) <= 0) return "has a denominator that is not positive";
+  if (gcd(v.get_num(), v.get_den()) != 1) return "is not in canonical form (call canonicalize())";
+  if (sgn(v) < 0) return "is negative (" + number_text(v) + ")";
+  return std::nullopt;
+}
+std::optional<std::string> rhs_problem(double v) {
+  if (!std::isfinite(v)) return "is not finite (" + number_text(v) + ")";
+  return std::nullopt;
+}
+std::optional<std::string> rhs_problem(const mpq_class& v) {
+  if (sgn(v.get_den()) <= 0) return "has a denominator that is not positive";
+  if (gcd(v.get_num(), v.get_den()) != 1) return "is not in canonical form (call canonicalize())";
+  return std::nullopt;
+}
+
+double magnitude(double v) { return std::fabs(v); }
+mpq_class magnitude(const mpq_class& v) { return abs(v); }
+
+template <class Scalar>
+std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+                                        const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+  const int n = Q.n;
+  if (n < 0) return "the matrix has a negative size (" + std::to_string(n) + ")";
+  if (n == 0 && Q.row_begin.empty() && Q.col.empty() && Q.val.empty() && exit.empty()) {
+    // A default-constructed, empty system: accepted as the empty transient set.
+    for (std::size_t k = 0; k < rhs.size(); ++k)
+      if (!rhs[k].empty()) return "right-hand side " + std::to_string(k) + " is not empty but n = 0";
+    return std::nullopt;
+  }
+  if (Q.row_begin.size() != static_cast<std::size_t>(n) + 1)
+    return "row_begin has " + std::to_string(Q.row_begin.size()) + " entries, expected n + 1 = " +
+           std::to_string(n + 1);
+  if (Q.col.size() != Q.val.size())
+    return "col has " + std::to_string(Q.col.size()) + " entries but val has " + std::to_string(Q.val.size());
+  if (Q.row_begin[0] != 0) return "row_begin[0] is " + std::to_string(Q.row_begin[0]) + ", expected 0";
+  for (int i = 0; i < n; ++i)
+    if (Q.row_begin[i + 1] < Q.row_begin[i])
+      return "row_begin decreases at row " + std::to_string(i);
+  if (Q.row_begin[n] != Q.nonzeros())
+    return "row_begin[n] is " + std::to_string(Q.row_begin[n]) + " but there are " +
+           std::to_string(Q.nonzeros()) + " entries";
+  if (exit.size() != static_cast<std::size_t>(n))
+    return "exit has " + std::to_string(exit.size()) + " entries, expected n = " + std::to_string(n);
+
+  for (int i = 0; i < n; ++i) {
+    const auto row = [i] { return "row " + std::to_string(i) + " of Q: "; };  // only built for a message
+    Scalar sum = exit[i];
+    if (auto why = entry_problem(exit[i])) return "exit[" + std::to_string(i) + "] " + *why;
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j < 0 || j >= n)
+        return row() + "column " + std::to_string(j) + " is outside [0, " + std::to_string(n) + ")";
+      if (auto why = entry_problem(Q.val[e])) return row() + "the entry in column " + std::to_string(j) + " " + *why;
+      sum += Q.val[e];
+    }
+    if (magnitude(Scalar(sum - 1)) > row_sum_tolerance)
+      return row() + "the entries plus exit[" + std::to_string(i) + "] sum to " + number_text(sum) +
+             ", not 1 (Q must be substochastic with exit_i = 1 - sum_j Q_ij)";
+  }
+
+  for (std::size_t k = 0; k < rhs.size(); ++k) {
+    if (rhs[k].size() != static_cast<std::size_t>(n))
+      return "right-hand side " + std::to_string(k) + " has " + std::to_string(rhs[k].size()) +
+             " entries, expected n = " + std::to_string(n);
+    for (int i = 0; i < n; ++i)
+      if (auto why = rhs_problem(rhs[k][i]))
+        return "right-hand side " + std::to_string(k) + ", entry " + std::to_string(i) + " " + *why;
+  }
+  return std::nullopt;
+}
+
+// R = A X − B (transposed: Aᵀ X − B) for X and B of the same, correct shape.
+template <class Scalar>
+Columns<Scalar> system_residual(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+                                const Columns<Scalar>& X, const Columns<Scalar>& B, bool transposed) {
+  const std::vector<Scalar> diag = system_diagonal(Q, exit);
+  Columns<Scalar> R(X.size());
+  for (std::size_t k = 0; k < X.size(); ++k) {
+    const std::vector<Scalar>& x = X[k];
+    std::vector<Scalar>& r = R[k];
+    r.resize(Q.n);
+    for (int i = 0; i < Q.n; ++i) r[i] = diag[i] * x[i] - B[k][i];
+    for (int i = 0; i < Q.n; ++i)
+      for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+        const int j = Q.col[e];
+        if (j == i) continue;
+        if (transposed)
+          r[j] -= Q.val[e] * x[i];  // (Aᵀ x)_j = A_jj x_j − Σ_{i≠j} Q_ij x_i
+        else
+          r[i] -= Q.val[e] * x[j];
+      }
+  }
+  return R;
+}
+
+template <class Scalar>
+bool has_shape(const Columns<Scalar>& X, const Columns<Scalar>& B, int n) {
+  if (X.size() != B.size()) return false;
+  for (std::size_t k = 0; k < X.size(); ++k)
+    if (X[k].size() != static_cast<std::size_t>(n) || B[k].size() != static_cast<std::size_t>(n)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& rhs, double row_sum_tolerance) {
+  if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
+  return find_problem(Q, exit, rhs, row_sum_tolerance);
+}
+
+std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
+                                              const std::vector<mpq_class>& exit,
+                                              const Columns<mpq_class>& rhs, double row_sum_tolerance) {
+  if (!(row_sum_tolerance >= 0) || !std::isfinite(row_sum_tolerance))
+    return "the row-sum tolerance must be a finite number >= 0";
+  return find_problem(Q, exit, rhs, mpq_class(row_sum_tolerance));
+}
+
+double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (!has_shape(X, B, Q.n)) return kInfinity;
+  for (const auto& x : X)
+    for (double v : x)
+      if (!std::isfinite(v)) return kInfinity;
+  double worst = 0.0;
+  for (const auto& r : system_residual(Q, exit, X, B, transposed))
+    for (double v : r) {
+      if (!std::isfinite(v)) return kInfinity;
+      worst = std::max(worst, std::fabs(v));
+    }
+  return worst;
+}
+
+mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
+                       const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed) {
+  if (!has_shape(X, B, Q.n)) return mpq_class(-1);
+  mpq_class worst = 0;
+  for (const auto& r : system_residual(Q, exit, X, B, transposed))
+    for (const mpq_class& v : r)
+      if (abs(v) > worst) worst = abs(v);
+  return worst;
+}
+
+}  // namespace mrsc::solver

@@ -1,0 +1,35 @@
+// The checks around every solve: is (Q, exit, right-hand sides) a well-formed system, and how large
+// is the residual of an answer. Shared by all backends so that they accept and reject the same input.
+#pragma once
+
+#include "verifier/solver/SparseSystem.hpp"
+
+#include <gmpxx.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mrsc::solver {
+
+// nullopt when the system is well formed, else one sentence naming the first problem: the CSR
+// structure (row_begin of size n + 1, non-decreasing from 0 to col.size() == val.size()), column
+// indices in [0, n), entries and exit finite and ≥ 0 (rationals with positive denominators, in
+// canonical form), |Σ_j Q_ij + exit_i − 1| ≤ row_sum_tolerance for every row, and every right-hand
+// side of length n with finite entries. Linear in the size of the input.
+std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& rhs, double row_sum_tolerance);
+// The row sums are checked in exact arithmetic against the exact value of row_sum_tolerance.
+std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
+                                              const std::vector<mpq_class>& exit,
+                                              const Columns<mpq_class>& rhs, double row_sum_tolerance);
+
+// ‖A X − B‖∞ over all columns (transposed: ‖Aᵀ X − B‖∞), A = I − Q with the diagonal of
+// SparseSystem.hpp; +infinity when X has the wrong shape or a value that is not finite.
+double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed);
+// The same in exact arithmetic: 0 exactly when X solves the system exactly; -1 for a wrong shape.
+mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
+                       const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed);
+
+}  // namespace mrsc::solver
