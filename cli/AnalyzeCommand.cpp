@@ -4,7 +4,9 @@
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
+#include "parse/ModelWriter.hpp"
 #include "verifier/analysis/Analysis.hpp"
+#include "verifier/analysis/Explain.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 
 #include <nlohmann/json.hpp>
@@ -21,6 +23,8 @@ struct AnalyzeOptions {
   std::string solver = "topological";
   long long max_states = 10'000'000;
   std::optional<long long> horizon;
+  bool explain = false;
+  long long paths = 5;
   bool json = false;
 };
 
@@ -31,6 +35,66 @@ std::string g(double x) {
 }
 
 nlohmann::json num(const Number& n) { return n.value; }
+
+std::string path_text(const Model& m, const FailurePath& p) {
+  std::string t = m.state_name(m.task.start);
+  for (const auto& step : p.steps)
+    t += " --[" + rule_text(m, m.controller->act[static_cast<std::size_t>(step.act)]) + "]--> " + m.state_name(step.entered);
+  return t + " --[" + rule_text(m, m.controller->act[static_cast<std::size_t>(p.rule)]) + "]--> fail";
+}
+
+nlohmann::json explain_json(const Model& m, const Explanation& e) {
+  nlohmann::json j;
+  j["p_failure"] = e.p_failure;
+  j["p_stuck"] = e.p_stuck;
+  nlohmann::json f = nlohmann::json::array();
+  for (const auto& x : e.failures) {
+    const ActRule& r = m.controller->act[static_cast<std::size_t>(x.rule)];
+    nlohmann::json shared = nlohmann::json::array();
+    for (StateId s : x.shared_with) shared.push_back(m.state_name(s));
+    f.push_back({{"state", m.state_name(x.at)}, {"rule", x.rule + 1}, {"rule_text", rule_text(m, r)}, {"action", m.action_name(r.action)},
+                 {"observation", m.obs_name(r.on)}, {"observation_shared_with", shared}, {"p", x.p}});
+  }
+  j["failures"] = f;
+  nlohmann::json bs = nlohmann::json::object();
+  for (const auto& [s, p] : e.failure_by_state) bs[m.state_name(s)] = p;
+  j["failure_by_state"] = bs;
+  nlohmann::json st = nlohmann::json::array();
+  for (const auto& s : e.stuck) st.push_back({{"state", m.state_name(s.state)}, {"p", s.p}, {"chain_states", s.chain_states}});
+  j["stuck"] = st;
+  nlohmann::json paths = nlohmann::json::array();
+  for (const auto& p : e.paths) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& step : p.steps) steps.push_back({{"rule", step.act + 1}, {"entered", m.state_name(step.entered)}});
+    paths.push_back({{"steps", steps}, {"fails_in", m.state_name(p.at)}, {"rule", p.rule + 1}, {"p", p.p}, {"text", path_text(m, p)}});
+  }
+  j["paths"] = paths;
+  j["paths_complete"] = e.paths_complete;
+  j["unexplored"] = e.unexplored;
+  return j;
+}
+
+void print_explanation(const Model& m, const Explanation& e) {
+  std::printf("\nwhere P(failure) = %s comes from (task state where the failing action was applied, Act rule)\n", g(e.p_failure).c_str());
+  if (e.failures.empty()) std::printf("  (no failures)\n");
+  for (const auto& x : e.failures) {
+    const ActRule& r = m.controller->act[static_cast<std::size_t>(x.rule)];
+    std::string shared;
+    for (StateId s : x.shared_with) shared += (shared.empty() ? "" : ", ") + m.state_name(s);
+    std::printf("  %-12s %-14s rule %d  %s\n", m.state_name(x.at).c_str(), g(x.p).c_str(), x.rule + 1, rule_text(m, r).c_str());
+    if (!shared.empty()) std::printf("  %-12s %-14s   through %s, which also occurs in %s (perceptual aliasing)\n", "", "", m.obs_name(r.on).c_str(), shared.c_str());
+  }
+  std::printf("\n  by task state\n");
+  for (const auto& [s, p] : e.failure_by_state) std::printf("  %-12s %s\n", m.state_name(s).c_str(), g(p).c_str());
+  std::printf("\nwhere P(stuck) = %s comes from (task state of the closed classes entered)\n", g(e.p_stuck).c_str());
+  if (e.stuck.empty()) std::printf("  (never stuck)\n");
+  for (const auto& s : e.stuck) std::printf("  %-12s %-14s %d chain states that never end\n", m.state_name(s.state).c_str(), g(s.p).c_str(), s.chain_states);
+  if (!e.paths.empty() || !e.paths_complete) {
+    std::printf("\nmost probable failure paths\n");
+    for (const auto& p : e.paths) std::printf("  %-14s %s\n", g(p.p).c_str(), path_text(m, p).c_str());
+    if (!e.paths_complete) std::printf("  (search stopped: path prefixes with probability %s were not explored; the paths above are lower bounds)\n", g(e.unexplored).c_str());
+  }
+}
 
 int run_analyze(const AnalyzeOptions& opt) {
   ReadResult r = load_model(opt.model, opt.json);
@@ -46,6 +110,16 @@ int run_analyze(const AnalyzeOptions& opt) {
     a.horizon = static_cast<long>(*opt.horizon);
   }
   AnalysisResult res = analyze(m, a);
+  std::optional<Explanation> ex;
+  if (opt.explain) {
+    if (opt.paths < 0 || opt.paths > 100000) throw InputError("--paths must be between 0 and 100000");
+    ExplainOptions eo;
+    eo.solver = a.solver;
+    if (eo.solver.kind == solver::SolverKind::Rational) eo.solver.kind = solver::SolverKind::Topological;
+    eo.build = a.build;
+    eo.paths = static_cast<int>(opt.paths);
+    ex = explain(m, eo);
+  }
 
   if (opt.json) {
     nlohmann::json j;
@@ -83,6 +157,7 @@ int run_analyze(const AnalyzeOptions& opt) {
       j["expected_rounds_success_exact"] =
           res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
     }
+    if (ex) j["explain"] = explain_json(m, *ex);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -117,6 +192,7 @@ int run_analyze(const AnalyzeOptions& opt) {
   std::printf("\n  %-22s %s\n", "task state", "P(reached)");
   for (StateId s = 0; s < m.state_count(); ++s)
     std::printf("  %-22s %s\n", m.state_name(s).c_str(), g(res.reach[static_cast<std::size_t>(s)].value).c_str());
+  if (ex) print_explanation(m, *ex);
   return 0;
 }
 
@@ -130,6 +206,8 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
   cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
   cmd->add_option("--horizon", opt->horizon, "Also report P(success/failure within K rounds)");
+  cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
+  cmd->add_option("--paths", opt->paths, "With --explain: how many failure paths to list")->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }

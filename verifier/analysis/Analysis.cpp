@@ -3,13 +3,10 @@
 #include "verifier/analysis/Analysis.hpp"
 
 #include "model/Errors.hpp"
-#include "verifier/analysis/TransientSystem.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "verifier/analysis/ChainSolution.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <memory>
 #include <sstream>
 
 namespace mrsc {
@@ -17,53 +14,8 @@ namespace {
 
 using solver::Columns;
 
-// One solver per number type behind the same two calls.
-template <class Scalar>
-struct Solver;
-
-template <>
-struct Solver<double> {
-  explicit Solver(const solver::SolverOptions& o) : impl(solver::make_solver(o)) {}
-  solver::SolveResult forward(const TransientSystem<double>& s, const Columns<double>& B, Columns<double>& X) {
-    return impl->solve(s.Q, s.exit, B, X);
-  }
-  solver::SolveResult adjoint(const TransientSystem<double>& s, const Columns<double>& C, Columns<double>& Y) {
-    return impl->solve_transposed(s.Q, s.exit, C, Y);
-  }
-  std::string name() const { return std::string(impl->name()); }
-  std::unique_ptr<solver::LinearSolver> impl;
-};
-
-template <>
-struct Solver<mpq_class> {
-  // Rationals are checked exactly: every row of the chain sums to exactly 1.
-  static solver::SolverOptions exact_rows(solver::SolverOptions o) {
-    o.row_sum_tolerance = 0.0;
-    return o;
-  }
-  explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
-  solver::SolveResult forward(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& B, Columns<mpq_class>& X) {
-    return impl.solve(s.Q, s.exit, B, X);
-  }
-  solver::SolveResult adjoint(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
-    return impl.solve_transposed(s.Q, s.exit, C, Y);
-  }
-  std::string name() const { return "rational"; }
-  solver::RationalSolver impl;
-};
-
 Number number(double x) { return Number{x, std::nullopt}; }
 Number number(const mpq_class& x) { return Number{x.get_d(), x}; }
-
-void require_ok(const solver::SolveResult& r, const std::string& solver, const std::string& what) {
-  if (r.ok()) return;
-  std::ostringstream o;
-  o << "the " << solver << " solver did not solve " << what << ": " << solver::to_string(r.status);
-  if (!r.detail.empty()) o << " (" << r.detail << ")";
-  if (r.status == solver::SolveStatus::ResidualTooLarge) o << "; residual " << r.residual;
-  o << ". No answer is given; try --solver lu or --solver rational";
-  throw AnalysisError(o.str());
-}
 
 // Absolute agreement expected between two ways of computing one double quantity.
 constexpr double kConsistency = 1e-9;
@@ -131,44 +83,34 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
   out.kernel = chain.kernel;
   auto t0 = std::chrono::steady_clock::now();
 
-  // 2. Closed classes by graph search; the rest is the transient block.
-  TransientSystem<Scalar> sys = transient_system(chain);
+  // 2-3. Closed classes by graph search, the rest is the transient block; solve it forward for the
+  //      absorption probabilities of every state and by the adjoint for the expected number of
+  //      rounds started in each state (ChainSolution.cpp).
+  ChainSolution<Scalar> sol = solve_chain(chain, options.solver);
+  const TransientSystem<Scalar>& sys = sol.sys;
   for (int i = 0; i < chain.size(); ++i)
     if (!sys.can_end[static_cast<std::size_t>(i)]) ++out.stuck_states;
   const int n = sys.size();
-  const int start = sys.block_of[static_cast<std::size_t>(chain.initial)];
-
-  // 3. Solve forward for the absorption probabilities (success, failure, trapped) of every state,
-  //    and the adjoint for the expected number of rounds spent in each state from the start.
-  Solver<Scalar> solver(options.solver);
-  out.solver = solver.name();
-  Columns<Scalar> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0))), X;
+  const int start = sol.start;
+  out.solver = sol.solver;
+  out.residual = sol.residual;
+  out.exact = sol.exact;
+  const std::vector<Scalar>& visits = sol.visits;
+  const Columns<Scalar>& X = sol.forward;
+  Scalar ps(0), pf(0), pstuck(1);
+  if (start >= 0) {
+    ps = X[0][static_cast<std::size_t>(start)];
+    pf = X[1][static_cast<std::size_t>(start)];
+    pstuck = X[2][static_cast<std::size_t>(start)];
+  }
+  // else: the initial state is itself in a closed class; the trial is stuck from the start.
+  std::vector<std::vector<Scalar>> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
   for (int b = 0; b < n; ++b) {
     int i = sys.chain_of[static_cast<std::size_t>(b)];
     B[0][static_cast<std::size_t>(b)] = chain.to_success[static_cast<std::size_t>(i)];
     B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
     B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
   }
-  Columns<Scalar> Y;
-  Scalar ps(0), pf(0), pstuck(1);
-  std::vector<Scalar> visits(static_cast<std::size_t>(n), Scalar(0));
-  if (start >= 0) {
-    auto r = solver.forward(sys, B, X);
-    require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
-    out.residual = r.residual;
-    out.exact = r.exact;
-    Columns<Scalar> C(1, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
-    C[0][static_cast<std::size_t>(start)] = Scalar(1);
-    auto r2 = solver.adjoint(sys, C, Y);
-    require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
-    out.residual = std::max(out.residual, r2.residual);
-    out.exact = out.exact && r2.exact;
-    visits = Y[0];
-    ps = X[0][static_cast<std::size_t>(start)];
-    pf = X[1][static_cast<std::size_t>(start)];
-    pstuck = X[2][static_cast<std::size_t>(start)];
-  }
-  // else: the initial state is itself in a closed class; the trial is stuck from the start.
 
   // 4. Two independent routes to the same numbers must agree: the forward solution at the start and
   //    the adjoint's expected visits times the one-round probabilities; and the three sum to 1.

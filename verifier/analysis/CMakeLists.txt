@@ -1,6 +1,8 @@
 # verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export).
 add_library(mrsc_analysis STATIC
   TransientSystem.cpp
+  ChainSolution.cpp
   Analysis.cpp
-  Export.cpp)
+  Export.cpp
+  Explain.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver)

@@ -34,9 +34,20 @@ struct AbsorbingChain {
   SparseRows<Scalar> success_at;    // index = terminal task state id; sums to to_success
   SparseRows<Scalar> entries;       // index = task state id entered during the round (for reach)
   // Failure attribution (--explain only): index = act rule, paired with the task state where the
-  // failing action was applied.
+  // failing action was applied and the moves of the round before it.
   std::vector<std::int64_t> failure_begin{0};
   std::vector<FailureSource<Scalar>> failure_sources;
+  // Also --explain only: the rounds that move the task, with their moves (segments), per state.
+  struct Move {
+    int to = -1;       // the chain state the round ends in
+    int segment = 0;   // the moves made (never empty here)
+    Scalar p{};
+  };
+  std::vector<std::int64_t> move_begin{0};
+  std::vector<Move> moves;
+  std::vector<std::int64_t> success_begin{0};
+  std::vector<RoundEnd<Scalar>> successes;     // terminal reached, with the round's moves
+  std::vector<std::vector<PathStep>> segments;  // segment id -> moves
 
   double build_seconds = 0.0;
   KernelStats kernel;

@@ -46,6 +46,42 @@ const std::vector<Effect<Scalar>>& EffectTable<Scalar>::of(StateId s, ActionId a
   return cache_.emplace(key, std::move(out)).first->second;
 }
 
+std::size_t SegmentTable::Hash::operator()(const std::vector<PathStep>& v) const noexcept {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& s : v) {
+    h ^= static_cast<std::uint32_t>(s.act);
+    h *= 1099511628211ull;
+    h ^= static_cast<std::uint32_t>(s.entered);
+    h *= 1099511628211ull;
+  }
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+int SegmentTable::intern(std::vector<PathStep> steps) {
+  if (steps.empty()) return 0;
+  auto it = index_.find(steps);
+  if (it != index_.end()) return it->second;
+  int id = static_cast<int>(segments_.size());
+  segments_.push_back(steps);
+  index_.emplace(std::move(steps), id);
+  return id;
+}
+
+int SegmentTable::append(int segment, PathStep step) {
+  if (!enabled_) return 0;
+  std::vector<PathStep> v = segments_[static_cast<std::size_t>(segment)];
+  v.push_back(step);
+  return intern(std::move(v));
+}
+
+int SegmentTable::prepend(PathStep step, int segment) {
+  if (!enabled_) return 0;
+  std::vector<PathStep> v{step};
+  const auto& rest = segments_[static_cast<std::size_t>(segment)];
+  v.insert(v.end(), rest.begin(), rest.end());
+  return intern(std::move(v));
+}
+
 template <class Scalar>
 std::size_t ApplyStage<Scalar>::KeyHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
   std::uint64_t h = 1469598103934665603ull;
@@ -57,8 +93,9 @@ std::size_t ApplyStage<Scalar>::KeyHash::operator()(const std::vector<std::uint3
 }
 
 template <class Scalar>
-ApplyStage<Scalar>::ApplyStage(const Model& model, EffectTable<Scalar>& effects, std::vector<ActionId> action_of_act, bool track_failures)
-    : model_(model), effects_(effects), action_of_act_(std::move(action_of_act)), track_failures_(track_failures) {}
+ApplyStage<Scalar>::ApplyStage(const Model& model, EffectTable<Scalar>& effects, SegmentTable& segments,
+                               std::vector<ActionId> action_of_act, bool track_failures)
+    : model_(model), effects_(effects), segments_(segments), action_of_act_(std::move(action_of_act)), track_failures_(track_failures) {}
 
 namespace {
 
@@ -70,6 +107,26 @@ void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& k, const S
       return;
     }
   into.emplace_back(k, p);
+}
+
+template <class Scalar>
+void accumulate_end(std::vector<RoundEnd<Scalar>>& into, StateId s, int segment, const Scalar& p) {
+  for (auto& e : into)
+    if (e.state == s && e.segment == segment) {
+      e.p += p;
+      return;
+    }
+  into.push_back(RoundEnd<Scalar>{s, segment, p});
+}
+
+template <class Scalar>
+void accumulate_failure(std::vector<FailureSource<Scalar>>& into, StateId at, int act, int segment, const Scalar& p) {
+  for (auto& f : into)
+    if (f.at == at && f.act == act && f.segment == segment) {
+      f.p += p;
+      return;
+    }
+  into.push_back(FailureSource<Scalar>{at, act, segment, p});
 }
 
 }  // namespace
@@ -91,7 +148,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vecto
   ApplyResult<Scalar> r;
   r.failure = Scalar(0);
   if (total == 0) {
-    r.end.emplace_back(s, Scalar(1));
+    r.end.push_back(RoundEnd<Scalar>{s, 0, Scalar(1)});
   } else {
     using EK = typename Effect<Scalar>::Kind;
     for (std::size_t i = 0; i < K.size(); ++i) {
@@ -107,42 +164,26 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vecto
         switch (e.kind) {
           case EK::Failure:
             r.failure += p;
-            if (track_failures_) {
-              bool merged = false;
-              for (auto& f : r.failures)
-                if (f.at == s && f.act == act) {
-                  f.p += p;
-                  merged = true;
-                  break;
-                }
-              if (!merged) r.failures.push_back(FailureSource<Scalar>{s, act, p});
-            }
+            if (track_failures_) accumulate_failure(r.failures, s, act, 0, p);
             break;
           case EK::Success:
             accumulate(r.entries, e.target, p);
-            accumulate(r.success, e.target, p);
+            accumulate_end(r.success, e.target, segments_.prepend(PathStep{act, e.target}, 0), p);
             break;
           case EK::Stay:
           case EK::Move: {
-            StateId next = e.kind == EK::Stay ? s : e.target;
-            if (e.kind == EK::Move) accumulate(r.entries, next, p);
+            const bool move = e.kind == EK::Move;
+            StateId next = move ? e.target : s;
+            if (move) accumulate(r.entries, next, p);
             ApplyResult<Scalar> sub = apply(next, rest);  // copy: the memo may rehash
-            for (const auto& [st, q] : sub.end) accumulate(r.end, st, Scalar(p * q));
-            for (const auto& [st, q] : sub.success) accumulate(r.success, st, Scalar(p * q));
+            // The sub-round's segments start at `next`; a move here comes first.
+            auto lift = [&](int seg) { return move ? segments_.prepend(PathStep{act, next}, seg) : seg; };
+            for (const auto& x : sub.end) accumulate_end(r.end, x.state, lift(x.segment), Scalar(p * x.p));
+            for (const auto& x : sub.success) accumulate_end(r.success, x.state, lift(x.segment), Scalar(p * x.p));
             for (const auto& [st, q] : sub.entries) accumulate(r.entries, st, Scalar(p * q));
             r.failure += p * sub.failure;
             if (track_failures_)
-              for (const auto& f : sub.failures) {
-                bool merged = false;
-                Scalar q = p * f.p;
-                for (auto& g : r.failures)
-                  if (g.at == f.at && g.act == f.act) {
-                    g.p += q;
-                    merged = true;
-                    break;
-                  }
-                if (!merged) r.failures.push_back(FailureSource<Scalar>{f.at, f.act, q});
-              }
+              for (const auto& f : sub.failures) accumulate_failure(r.failures, f.at, f.act, lift(f.segment), Scalar(p * f.p));
             break;
           }
         }

@@ -5,6 +5,7 @@
 #include "model/Model.hpp"
 #include "verifier/chain/Scalar.hpp"
 
+#include <compare>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -33,12 +34,51 @@ private:
   std::unordered_map<std::uint64_t, std::vector<Effect<Scalar>>> cache_;
 };
 
-// Where a round's failure happened, for attribution (--explain): the task state s_cur at the moment
-// and the act type (action or Act rule) that caused it.
+// One move of the task during a round: the act type that made it and the task state it entered.
+struct PathStep {
+  int act = -1;
+  StateId entered = -1;
+  friend auto operator<=>(const PathStep&, const PathStep&) = default;
+};
+
+// Interned sequences of moves within one round ("segments"), for failure paths (--explain). Id 0 is
+// the empty segment. When disabled every segment is 0, so nothing is split and nothing costs.
+class SegmentTable {
+public:
+  explicit SegmentTable(bool enabled) : enabled_(enabled), segments_(1) {}
+  bool enabled() const { return enabled_; }
+  int append(int segment, PathStep step);   // segment followed by step
+  int prepend(PathStep step, int segment);  // step followed by segment
+  const std::vector<PathStep>& steps(int id) const { return segments_[static_cast<std::size_t>(id)]; }
+  int size() const { return static_cast<int>(segments_.size()); }
+  const std::vector<std::vector<PathStep>>& all() const { return segments_; }
+
+private:
+  int intern(std::vector<PathStep> steps);
+  struct Hash {
+    std::size_t operator()(const std::vector<PathStep>& v) const noexcept;
+  };
+  bool enabled_;
+  std::vector<std::vector<PathStep>> segments_;
+  std::unordered_map<std::vector<PathStep>, int, Hash> index_;
+};
+
+// Where a round's failure happened, for attribution (--explain): the task state s_cur at the moment,
+// the act type (action or Act rule) that caused it, and the moves of the round before it.
 template <class Scalar>
 struct FailureSource {
   StateId at = -1;
   int act = -1;
+  int segment = 0;
+  Scalar p{};
+};
+
+// A way the round can end: in task state `state` (still running, or the terminal reached), after
+// the moves of `segment`.
+template <class Scalar>
+struct RoundEnd {
+  StateId state = -1;
+  int segment = 0;
   Scalar p{};
 };
 
@@ -46,8 +86,8 @@ struct FailureSource {
 // of act types. Entries count every task state entered (the start excluded), for reach.
 template <class Scalar>
 struct ApplyResult {
-  std::vector<std::pair<StateId, Scalar>> end;      // the round ends here, task still running
-  std::vector<std::pair<StateId, Scalar>> success;  // the terminal state reached
+  std::vector<RoundEnd<Scalar>> end;                // the round ends here, task still running
+  std::vector<RoundEnd<Scalar>> success;            // the terminal state reached
   Scalar failure{};
   std::vector<std::pair<StateId, Scalar>> entries;  // expected entries into each task state
   std::vector<FailureSource<Scalar>> failures;      // split of `failure` (when tracked)
@@ -58,7 +98,8 @@ struct ApplyResult {
 template <class Scalar>
 class ApplyStage {
 public:
-  ApplyStage(const Model& model, EffectTable<Scalar>& effects, std::vector<ActionId> action_of_act, bool track_failures);
+  ApplyStage(const Model& model, EffectTable<Scalar>& effects, SegmentTable& segments, std::vector<ActionId> action_of_act,
+             bool track_failures);
 
   // K as (act type, count) pairs sorted by act type, every count > 0.
   const ApplyResult<Scalar>& apply(StateId s, const std::vector<std::pair<int, std::uint32_t>>& K);
@@ -72,6 +113,7 @@ private:
   };
   const Model& model_;
   EffectTable<Scalar>& effects_;
+  SegmentTable& segments_;
   std::vector<ActionId> action_of_act_;
   bool track_failures_;
   std::unordered_map<std::vector<std::uint32_t>, ApplyResult<Scalar>, KeyHash> memo_;

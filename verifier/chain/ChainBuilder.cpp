@@ -114,21 +114,31 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       int j = intern(round.target_state[k], &round.target_counts[k * M]);
       row[j] += round.target_p[k];
       total += round.target_p[k];
+      if (options.track_rules && round.target_segment[k] != 0)
+        chain.moves.push_back(typename AbsorbingChain<Scalar>::Move{j, round.target_segment[k], round.target_p[k]});
     }
+    chain.move_begin.push_back(static_cast<std::int64_t>(chain.moves.size()));
     for (const auto& [j, p] : row) {
       chain.transitions.index.push_back(j);
       chain.transitions.value.push_back(p);
     }
     chain.transitions.begin.push_back(static_cast<std::int64_t>(chain.transitions.value.size()));
 
+    // Success per terminal state (the segments merged), and with its moves when tracked.
     Scalar success(0);
-    for (const auto& [t, p] : round.success) {
-      if (!is_positive(p)) continue;
+    std::map<StateId, Scalar> by_terminal;
+    for (const auto& e : round.success) {
+      if (!is_positive(e.p)) continue;
+      by_terminal[e.state] += e.p;
+      success += e.p;
+      if (options.track_rules) chain.successes.push_back(e);
+    }
+    for (const auto& [t, p] : by_terminal) {
       chain.success_at.index.push_back(t);
       chain.success_at.value.push_back(p);
-      success += p;
     }
     chain.success_at.begin.push_back(static_cast<std::int64_t>(chain.success_at.value.size()));
+    chain.success_begin.push_back(static_cast<std::int64_t>(chain.successes.size()));
     for (const auto& [t, p] : round.entries) {
       if (!is_positive(p)) continue;
       chain.entries.index.push_back(t);
@@ -147,6 +157,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     check_row_sum(model, model.robots, total, "chain state " + describe_state(model, chain, i));
   }
   chain.kernel = kernel.stats();
+  if (options.track_rules) chain.segments = kernel.segments().all();
   chain.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return chain;
 }

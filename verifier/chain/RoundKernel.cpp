@@ -65,7 +65,8 @@ RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_
       istates_(model.controller->istates.size()),
       outcomes_(model, track_rules),
       effects_(model),
-      apply_(model, effects_, act_table(model, track_rules), track_rules) {}
+      segments_(track_rules),
+      apply_(model, effects_, segments_, act_table(model, track_rules), track_rules) {}
 
 template <class Scalar>
 bool RoundKernel<Scalar>::inert(StateId s, IStateId m, std::uint32_t relevant_mask) {
@@ -81,16 +82,18 @@ bool RoundKernel<Scalar>::inert(StateId s, IStateId m, std::uint32_t relevant_ma
 }
 
 template <class Scalar>
-void RoundKernel<Scalar>::add_target(StateId s, const std::vector<std::uint32_t>& counts, const Scalar& p,
+void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p,
                                      RoundDistribution<Scalar>& out) {
   if (is_zero(p)) return;
   std::vector<std::uint32_t> key;
-  key.reserve(counts.size() + 1);
+  key.reserve(counts.size() + 2);
   key.push_back(static_cast<std::uint32_t>(s));
+  key.push_back(static_cast<std::uint32_t>(segment));
   key.insert(key.end(), counts.begin(), counts.end());
   auto [it, inserted] = target_index_.try_emplace(std::move(key), out.target_p.size());
   if (inserted) {
     out.target_state.push_back(s);
+    out.target_segment.push_back(segment);
     out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
     out.target_p.push_back(p);
   } else {
@@ -99,21 +102,32 @@ void RoundKernel<Scalar>::add_target(StateId s, const std::vector<std::uint32_t>
 }
 
 template <class Scalar>
-void RoundKernel<Scalar>::add_failure(StateId at, int act, const Scalar& p, RoundDistribution<Scalar>& out) {
+void RoundKernel<Scalar>::add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out) {
   out.failure += p;
   if (!track_rules_) return;
   for (auto& f : out.failures)
-    if (f.at == at && f.act == act) {
+    if (f.at == at && f.act == act && f.segment == segment) {
       f.p += p;
       return;
     }
-  out.failures.push_back(FailureSource<Scalar>{at, act, p});
+  out.failures.push_back(FailureSource<Scalar>{at, act, segment, p});
+}
+
+template <class Scalar>
+void RoundKernel<Scalar>::add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out) {
+  for (auto& e : out.success)
+    if (e.state == terminal && e.segment == segment) {
+      e.p += p;
+      return;
+    }
+  out.success.push_back(RoundEnd<Scalar>{terminal, segment, p});
 }
 
 template <class Scalar>
 void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out) {
   out.istates = istates_;
   out.target_state.clear();
+  out.target_segment.clear();
   out.target_counts.clear();
   out.target_p.clear();
   out.success.clear();
@@ -185,10 +199,10 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
   for (std::size_t i = 0; i < types.size(); ++i)
     next_slot[i] = static_cast<std::size_t>(std::find(next_values.begin(), next_values.end(), types[i].next) - next_values.begin());
 
-  // Walk state key: [s_cur, Q, counts of next_values (when tracked)].
+  // Walk state key: [s_cur, Q, segment of moves so far, counts of next_values (when tracked)].
   KeyMap layer, next_layer;
-  std::vector<std::uint32_t> start{static_cast<std::uint32_t>(s), 0u};
-  if (track_counts) start.resize(2 + next_values.size(), 0u);
+  std::vector<std::uint32_t> start{static_cast<std::uint32_t>(s), 0u, 0u};
+  if (track_counts) start.resize(3 + next_values.size(), 0u);
   layer.emplace(start, Scalar(1));
   using EK = typename Effect<Scalar>::Kind;
   std::vector<std::uint32_t> key2;
@@ -204,7 +218,8 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
         Scalar w = mass * t.p;
         key2 = key;
         key2[1] = Q2;
-        if (track_counts) ++key2[2 + next_slot[i]];
+        if (track_counts) ++key2[3 + next_slot[i]];
+        const int seg = static_cast<int>(key[2]);
         if (t.act == kNoAct) {
           next_layer[key2] += w;
           continue;
@@ -218,18 +233,20 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
             case EK::Move: {
               accumulate(out.entries, e.target, Scalar(p * completion[Q2]));
               key2[0] = static_cast<std::uint32_t>(e.target);
+              key2[2] = static_cast<std::uint32_t>(segments_.append(seg, PathStep{t.act, e.target}));
               next_layer[key2] += p;
               key2[0] = static_cast<std::uint32_t>(s_cur);
+              key2[2] = static_cast<std::uint32_t>(seg);
               break;
             }
             case EK::Success: {
               Scalar c = p * completion[Q2];
               accumulate(out.entries, e.target, c);
-              accumulate(out.success, e.target, c);
+              add_success(e.target, segments_.append(seg, PathStep{t.act, e.target}), c, out);
               break;
             }
             case EK::Failure:
-              add_failure(s_cur, t.act, Scalar(p * completion[Q2]), out);
+              add_failure(s_cur, t.act, seg, Scalar(p * completion[Q2]), out);
               break;
           }
         }
@@ -244,12 +261,12 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
     for (IStateId k = 0; k < istates_; ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
     if (robots > 0) {
       if (track_counts) {
-        for (std::size_t v = 0; v < next_values.size(); ++v) counts[static_cast<std::size_t>(next_values[v])] += key[2 + v];
+        for (std::size_t v = 0; v < next_values.size(); ++v) counts[static_cast<std::size_t>(next_values[v])] += key[3 + v];
       } else if (!next_values.empty()) {
         counts[static_cast<std::size_t>(next_values[0])] += robots;
       }
     }
-    add_target(static_cast<StateId>(key[0]), counts, mass, out);
+    add_target(static_cast<StateId>(key[0]), static_cast<int>(key[2]), counts, mass, out);
   }
 }
 
@@ -362,11 +379,11 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
     for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
     // Copy: later apply() calls may rehash the memo.
     ApplyResult<Scalar> r = apply_.apply(s, K);
-    for (const auto& [st, p] : r.end) add_target(st, counts, Scalar(P * p), out);
-    for (const auto& [st, p] : r.success) accumulate(out.success, st, Scalar(P * p));
+    for (const auto& x : r.end) add_target(x.state, x.segment, counts, Scalar(P * x.p), out);
+    for (const auto& x : r.success) add_success(x.state, x.segment, Scalar(P * x.p), out);
     for (const auto& [st, p] : r.entries) accumulate(out.entries, st, Scalar(P * p));
     if (track_rules_) {
-      for (const auto& f : r.failures) add_failure(f.at, f.act, Scalar(P * f.p), out);
+      for (const auto& f : r.failures) add_failure(f.at, f.act, f.segment, Scalar(P * f.p), out);
     } else {
       out.failure += P * r.failure;
     }

@@ -18,9 +18,10 @@ template <class Scalar>
 struct RoundDistribution {
   int istates = 0;                     // length of each count vector
   std::vector<StateId> target_state;   // one per target
+  std::vector<int> target_segment;     // the round's moves to get there (0 unless rules are tracked)
   std::vector<std::uint32_t> target_counts;  // flat, istates per target
   std::vector<Scalar> target_p;
-  std::vector<std::pair<StateId, Scalar>> success;
+  std::vector<RoundEnd<Scalar>> success;  // terminal state reached, with the round's moves
   Scalar failure{};
   std::vector<std::pair<StateId, Scalar>> entries;
   std::vector<FailureSource<Scalar>> failures;  // only when rules are tracked
@@ -46,6 +47,7 @@ public:
 
   const KernelStats& stats() const { return stats_; }
   int istates() const { return istates_; }
+  const SegmentTable& segments() const { return segments_; }
   ActionId action_of(int act) const { return outcomes_.action_of(act); }
 
 private:
@@ -58,8 +60,9 @@ private:
   void iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out);
   void multinomial_path(StateId s, const std::vector<IStateId>& active, const std::uint32_t* n, std::uint32_t S,
                         RoundDistribution<Scalar>& out);
-  void add_target(StateId s, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
-  void add_failure(StateId at, int act, const Scalar& p, RoundDistribution<Scalar>& out);
+  void add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
+  void add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
+  void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
 
   const Model& model_;
   bool track_rules_;
@@ -67,6 +70,7 @@ private:
   int istates_;
   RobotOutcomes<Scalar> outcomes_;
   EffectTable<Scalar> effects_;
+  SegmentTable segments_;
   ApplyStage<Scalar> apply_;
   std::unordered_map<std::vector<std::uint32_t>, std::size_t, VecHash> target_index_;  // per round
   KernelStats stats_;

@@ -91,7 +91,7 @@ TEST_CASE("attributing failures to rules splits each round's failure exactly", "
     auto plain = build_chain<mpq_class>(m, {});
     auto c = build_chain<mpq_class>(m, tracked);
     REQUIRE(c.size() == plain.size());
-    CHECK(c.to_failure == plain.to_failure);
+    CHECK(canonical(c) == canonical(plain));  // tracking changes nothing but the bookkeeping
     for (int i = 0; i < c.size(); ++i) {
       mpq_class sum(0);
       for (auto k = c.failure_begin[static_cast<std::size_t>(i)]; k < c.failure_begin[static_cast<std::size_t>(i) + 1]; ++k) {
@@ -101,6 +101,20 @@ TEST_CASE("attributing failures to rules splits each round's failure exactly", "
         sum += f.p;
       }
       CHECK(sum == c.to_failure[static_cast<std::size_t>(i)]);
+      // The recorded moves are exactly the transitions that change the task state, and each ends
+      // where its last step entered.
+      mpq_class moving(0), recorded(0);
+      for (auto k = c.transitions.begin[static_cast<std::size_t>(i)]; k < c.transitions.begin[static_cast<std::size_t>(i) + 1]; ++k)
+        if (c.task_state[static_cast<std::size_t>(c.transitions.index[static_cast<std::size_t>(k)])] != c.task_state[static_cast<std::size_t>(i)])
+          moving += c.transitions.value[static_cast<std::size_t>(k)];
+      for (auto k = c.move_begin[static_cast<std::size_t>(i)]; k < c.move_begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        const auto& mv = c.moves[static_cast<std::size_t>(k)];
+        recorded += mv.p;
+        const auto& steps = c.segments[static_cast<std::size_t>(mv.segment)];
+        REQUIRE_FALSE(steps.empty());
+        CHECK(steps.back().entered == c.task_state[static_cast<std::size_t>(mv.to)]);
+      }
+      CHECK(moving == recorded);
     }
   }
 }

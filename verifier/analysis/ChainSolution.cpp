@@ -1,0 +1,108 @@
+// The forward and adjoint solves of the exact analysis, with one solver adapter per number type
+// (make_solver for doubles, the RationalSolver for GMP rationals) and no answer without a verdict.
+#include "verifier/analysis/ChainSolution.hpp"
+
+#include "model/Errors.hpp"
+#include "verifier/solver/RationalSolver.hpp"
+#include "verifier/solver/SolverFactory.hpp"
+
+#include <memory>
+#include <sstream>
+
+namespace mrsc {
+namespace {
+
+using solver::Columns;
+
+template <class Scalar>
+struct Solver;
+
+template <>
+struct Solver<double> {
+  explicit Solver(const solver::SolverOptions& o) : impl(solver::make_solver(o)) {}
+  solver::SolveResult forward(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X) {
+    return impl->solve(Q, exit, B, X);
+  }
+  solver::SolveResult adjoint(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& C, Columns<double>& Y) {
+    return impl->solve_transposed(Q, exit, C, Y);
+  }
+  std::string name() const { return std::string(impl->name()); }
+  std::unique_ptr<solver::LinearSolver> impl;
+};
+
+template <>
+struct Solver<mpq_class> {
+  // Rationals are checked exactly: every row of the chain sums to exactly 1.
+  static solver::SolverOptions exact_rows(solver::SolverOptions o) {
+    o.row_sum_tolerance = 0.0;
+    return o;
+  }
+  explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
+  solver::SolveResult forward(const solver::CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const Columns<mpq_class>& B,
+                              Columns<mpq_class>& X) {
+    return impl.solve(Q, exit, B, X);
+  }
+  solver::SolveResult adjoint(const solver::CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const Columns<mpq_class>& C,
+                              Columns<mpq_class>& Y) {
+    return impl.solve_transposed(Q, exit, C, Y);
+  }
+  std::string name() const { return "rational"; }
+  solver::RationalSolver impl;
+};
+
+void require_ok(const solver::SolveResult& r, const std::string& solver, const std::string& what) {
+  if (r.ok()) return;
+  std::ostringstream o;
+  o << "the " << solver << " solver did not solve " << what << ": " << solver::to_string(r.status);
+  if (!r.detail.empty()) o << " (" << r.detail << ")";
+  if (r.status == solver::SolveStatus::ResidualTooLarge) o << "; residual " << r.residual;
+  o << ". No answer is given; try --solver lu or --solver rational";
+  throw AnalysisError(o.str());
+}
+
+}  // namespace
+
+template <class Scalar>
+ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const solver::SolverOptions& options) {
+  ChainSolution<Scalar> out;
+  out.sys = transient_system(chain);
+  const TransientSystem<Scalar>& sys = out.sys;
+  const int n = sys.size();
+  out.start = sys.block_of[static_cast<std::size_t>(chain.initial)];
+  Solver<Scalar> solver(options);
+  out.solver = solver.name();
+  out.visits.assign(static_cast<std::size_t>(n), Scalar(0));
+  if (out.start < 0) return out;  // the initial state is trapped: nothing to solve
+
+  Columns<Scalar> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
+  for (int b = 0; b < n; ++b) {
+    int i = sys.chain_of[static_cast<std::size_t>(b)];
+    B[0][static_cast<std::size_t>(b)] = chain.to_success[static_cast<std::size_t>(i)];
+    B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
+    B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
+  }
+  auto r = solver.forward(sys.Q, sys.exit, B, out.forward);
+  require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
+  Columns<Scalar> C(1, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0))), Y;
+  C[0][static_cast<std::size_t>(out.start)] = Scalar(1);
+  auto r2 = solver.adjoint(sys.Q, sys.exit, C, Y);
+  require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
+  out.visits = std::move(Y[0]);
+  out.residual = std::max(r.residual, r2.residual);
+  out.exact = r.exact && r2.exact;
+  return out;
+}
+
+std::vector<double> solve_visits(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                 const std::vector<double>& entrance, const solver::SolverOptions& options) {
+  Solver<double> solver(options);
+  Columns<double> C{entrance}, Y;
+  auto r = solver.adjoint(Q, exit, C, Y);
+  require_ok(r, solver.name(), "the expected visits of one task state's block");
+  return std::move(Y[0]);
+}
+
+template ChainSolution<double> solve_chain<double>(const AbsorbingChain<double>&, const solver::SolverOptions&);
+template ChainSolution<mpq_class> solve_chain<mpq_class>(const AbsorbingChain<mpq_class>&, const solver::SolverOptions&);
+
+}  // namespace mrsc

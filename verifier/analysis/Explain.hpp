@@ -1,0 +1,59 @@
+// `mrsc analyze --explain`: where P(failure) and P(stuck) come from, split by task state, action and
+// Act rule, and the most probable failure paths, all from the exact chain's expected visits.
+#pragma once
+
+#include "model/Model.hpp"
+#include "verifier/chain/AbsorbingChain.hpp"
+#include "verifier/solver/SolverOptions.hpp"
+
+#include <vector>
+
+namespace mrsc {
+
+struct ExplainOptions {
+  solver::SolverOptions solver;  // a double solver (rational is refused: use the default)
+  BuildOptions build;            // track_rules is set by explain()
+  int paths = 5;                 // --paths k
+  int max_prefixes = 20000;      // bound on the path search; what is left is reported as unexplored
+};
+
+// Failure caused by one Act rule's action applied in one task state.
+struct FailureShare {
+  StateId at = -1;   // the task state at the moment the action was applied (s_cur)
+  int rule = -1;     // index into controller.act
+  double p = 0.0;
+  // The rule's observation and the other task states where it also occurs (perceptual aliasing,
+  // Section 4.2.2.3): when this is non-empty, the failure came through a shared observation.
+  std::vector<StateId> shared_with;
+};
+
+struct StuckShare {
+  StateId state = -1;  // the task state of the closed classes where the trial is stuck
+  double p = 0.0;
+  int chain_states = 0;
+};
+
+// One way a trial fails: the moves it made (the rule that fired and the task state entered),
+// then the rule whose action failed in task state `at`.
+struct FailurePath {
+  std::vector<PathStep> steps;  // act = Act rule index
+  StateId at = -1;
+  int rule = -1;
+  double p = 0.0;
+};
+
+struct Explanation {
+  double p_failure = 0.0, p_stuck = 0.0;
+  std::vector<FailureShare> failures;         // sorted by p, largest first; sums to p_failure
+  std::vector<std::pair<StateId, double>> failure_by_state;  // sums to p_failure
+  std::vector<StuckShare> stuck;              // sums to p_stuck
+  std::vector<FailurePath> paths;             // the k most probable, largest first
+  bool paths_complete = true;                 // every path prefix was explored
+  double unexplored = 0.0;                    // probability mass of prefixes not explored
+  int states = 0;
+};
+
+// Throws as analyze() does.
+Explanation explain(const Model& model, const ExplainOptions& options);
+
+}  // namespace mrsc
