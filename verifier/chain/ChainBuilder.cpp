@@ -2,27 +2,16 @@
 // breadth-first exploration from the initial state, one RoundKernel call per reachable state.
 #include "model/Errors.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
+#include "verifier/chain/FlatKeyMap.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <map>
 #include <sstream>
-#include <unordered_map>
 
 namespace mrsc {
 namespace {
-
-struct KeyHash {
-  std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept {
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t x : v) {
-      h ^= x;
-      h *= 1099511628211ull;
-    }
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
 
 // The kernel's own check that a round's distribution is a distribution.
 void check_row_sum(const Model& model, int robots, double sum, const std::string& where) {
@@ -68,15 +57,15 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::size_t M = static_cast<std::size_t>(chain.istates);
 
   RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path);
-  std::unordered_map<std::vector<std::uint32_t>, int, KeyHash> index;
+  FlatKeyMap<int> index;  // (task state, counts) -> chain state + 1
+  std::vector<std::uint32_t> key(M + 1);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
   auto intern = [&](StateId s, const std::uint32_t* n) -> int {
-    std::vector<std::uint32_t> key(M + 1);
     key[0] = static_cast<std::uint32_t>(s);
     std::copy(n, n + M, key.begin() + 1);
-    auto [it, inserted] = index.try_emplace(std::move(key), chain.size());
-    if (inserted) {
+    int& slot = index[key];
+    if (slot == 0) {
       if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) {
         double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::ostringstream o;
@@ -88,11 +77,12 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
         o << ". Raise --max-states (memory is about 200 bytes per state plus transitions), lower --robots, or use mrsc simulate.";
         throw LimitError(o.str());
       }
+      slot = chain.size() + 1;
       chain.task_state.push_back(s);
       chain.counts.insert(chain.counts.end(), n, n + M);
       ++per_task_state[static_cast<std::size_t>(s)];
     }
-    return it->second;
+    return slot - 1;
   };
 
   std::vector<std::uint32_t> initial(M, 0u);

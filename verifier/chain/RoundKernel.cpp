@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <span>
 
 namespace mrsc {
 namespace {
@@ -48,16 +49,6 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 }  // namespace
 
 template <class Scalar>
-std::size_t RoundKernel<Scalar>::VecHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::uint32_t x : v) {
-    h ^= x;
-    h *= 1099511628211ull;
-  }
-  return static_cast<std::size_t>(h ^ (h >> 31));
-}
-
-template <class Scalar>
 RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path)
     : model_(model),
       track_rules_(track_rules),
@@ -85,19 +76,19 @@ template <class Scalar>
 void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p,
                                      RoundDistribution<Scalar>& out) {
   if (is_zero(p)) return;
-  std::vector<std::uint32_t> key;
-  key.reserve(counts.size() + 2);
-  key.push_back(static_cast<std::uint32_t>(s));
-  key.push_back(static_cast<std::uint32_t>(segment));
-  key.insert(key.end(), counts.begin(), counts.end());
-  auto [it, inserted] = target_index_.try_emplace(std::move(key), out.target_p.size());
-  if (inserted) {
+  key_buffer_.clear();
+  key_buffer_.push_back(static_cast<std::uint32_t>(s));
+  key_buffer_.push_back(static_cast<std::uint32_t>(segment));
+  key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
+  std::size_t& slot = target_index_[key_buffer_];
+  if (slot == 0) {
+    slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
     out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
     out.target_p.push_back(p);
   } else {
-    out.target_p[it->second] += p;
+    out.target_p[slot - 1] += p;
   }
 }
 
@@ -203,20 +194,22 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
   KeyMap layer, next_layer;
   std::vector<std::uint32_t> start{static_cast<std::uint32_t>(s), 0u, 0u};
   if (track_counts) start.resize(3 + next_values.size(), 0u);
-  layer.emplace(start, Scalar(1));
+  layer[start] = Scalar(1);
   using EK = typename Effect<Scalar>::Kind;
   std::vector<std::uint32_t> key2;
   for (std::uint32_t j = 0; j < robots; ++j) {
     const Scalar* completion = &R[(robots - j - 1) * width];
     next_layer.clear();
-    for (const auto& [key, mass] : layer) {
+    for (const auto& entry : layer.entries()) {
+      const auto key = layer.key(entry);
+      const Scalar& mass = entry.value;
       StateId s_cur = static_cast<StateId>(key[0]);
       std::uint32_t Q = key[1];
       for (std::size_t i = 0; i < types.size(); ++i) {
         const auto& t = types[i];
         std::uint32_t Q2 = Q | type_bit[i];
         Scalar w = mass * t.p;
-        key2 = key;
+        key2.assign(key.begin(), key.end());
         key2[1] = Q2;
         if (track_counts) ++key2[3 + next_slot[i]];
         const int seg = static_cast<int>(key[2]);
@@ -252,11 +245,13 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
         }
       }
     }
-    std::swap(layer, next_layer);
+    layer.swap(next_layer);
   }
 
   std::vector<std::uint32_t> counts(static_cast<std::size_t>(istates_));
-  for (const auto& [key, mass] : layer) {
+  for (const auto& entry : layer.entries()) {
+    const auto key = layer.key(entry);
+    const Scalar& mass = entry.value;
     if (key[1] != full) continue;  // the messages sent were not exactly S
     for (IStateId k = 0; k < istates_; ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
     if (robots > 0) {
@@ -280,9 +275,9 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
   const std::uint32_t full = (1u << q) - 1u;
   const std::size_t M = static_cast<std::size_t>(istates_);
   // Key layout: [Q, n'_0 .. n'_{M-1}, act_1, count_1, act_2, count_2, ...] with acts ascending.
-  auto merge = [&](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
-    std::vector<std::uint32_t> k;
-    k.reserve(a.size() + b.size());
+  std::vector<std::uint32_t> k;
+  auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
+    k.clear();
     k.push_back(a[0] | b[0]);
     for (std::size_t i = 0; i < M; ++i) k.push_back(a[1 + i] + b[1 + i]);
     std::size_t i = 1 + M, j = 1 + M;
@@ -308,7 +303,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
   KeyMap conv;
   {
     std::vector<std::uint32_t> zero(1 + M, 0u);
-    conv.emplace(zero, Scalar(1));
+    conv[zero] = Scalar(1);
   }
   for (IStateId m : active) {
     const auto& types = outcomes_.outcomes(s, m, S);
@@ -363,14 +358,16 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
     rec(0, robots, Scalar(1));
     stats_.compositions += enumerated;
     KeyMap next;
-    for (const auto& [a, pa] : conv)
-      for (const auto& [b, pb] : cls) next[merge(a, b)] += pa * pb;
-    conv = std::move(next);
+    for (const auto& ea : conv.entries())
+      for (const auto& eb : cls.entries()) next[merge(conv.key(ea), cls.key(eb))] += ea.value * eb.value;
+    conv.swap(next);
   }
 
   std::vector<std::uint32_t> counts(M);
   std::vector<std::pair<int, std::uint32_t>> K;
-  for (const auto& [key, P] : conv) {
+  for (const auto& entry : conv.entries()) {
+    const auto key = conv.key(entry);
+    const Scalar& P = entry.value;
     if (key[0] != full) continue;  // the messages sent were not exactly S
     for (std::size_t i = 0; i < M; ++i) counts[i] = key[1 + i];
     for (IStateId m = 0; m < istates_; ++m)

@@ -4,6 +4,7 @@
 
 #include "model/Model.hpp"
 #include "verifier/chain/ApplyStage.hpp"
+#include "verifier/chain/FlatKeyMap.hpp"
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
@@ -51,10 +52,7 @@ public:
   ActionId action_of(int act) const { return outcomes_.action_of(act); }
 
 private:
-  struct VecHash {
-    std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
-  };
-  using KeyMap = std::unordered_map<std::vector<std::uint32_t>, Scalar, VecHash>;
+  using KeyMap = FlatKeyMap<Scalar>;
 
   bool inert(StateId s, IStateId m, std::uint32_t relevant_mask);
   void iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out);
@@ -72,7 +70,8 @@ private:
   EffectTable<Scalar> effects_;
   SegmentTable segments_;
   ApplyStage<Scalar> apply_;
-  std::unordered_map<std::vector<std::uint32_t>, std::size_t, VecHash> target_index_;  // per round
+  FlatKeyMap<std::size_t> target_index_;  // per round: (state, segment, counts) -> target + 1
+  std::vector<std::uint32_t> key_buffer_;
   KernelStats stats_;
 };
 
