@@ -4,5 +4,6 @@ add_library(mrsc_analysis STATIC
   ChainSolution.cpp
   Analysis.cpp
   Export.cpp
-  Explain.cpp)
+  Explain.cpp
+  Gradient.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver)

@@ -63,6 +63,7 @@ struct BuildOptions {
   std::uint64_t max_states = 10'000'000;  // --max-states: a LimitError when exceeded
   bool track_rules = false;               // attribute failures to Act rules (--explain)
   bool iid_path = true;                   // the O(N) one-active-class walk (tests turn it off)
+  const RuleParameters* parameters = nullptr;  // for build_chain<Dual>: the gradient's parameters
 };
 
 // Builds the chain of the model's controller with model.robots robots, exploring only states

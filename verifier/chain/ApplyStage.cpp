@@ -2,6 +2,8 @@
 // actions: a uniformly random order is "draw the next action uniformly from those left".
 #include "verifier/chain/ApplyStage.hpp"
 
+#include "verifier/chain/Dual.hpp"
+
 #include <algorithm>
 
 namespace mrsc {
@@ -195,7 +197,9 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vecto
 
 template class EffectTable<double>;
 template class EffectTable<mpq_class>;
+template class EffectTable<Dual>;
 template class ApplyStage<double>;
 template class ApplyStage<mpq_class>;
+template class ApplyStage<Dual>;
 
 }  // namespace mrsc

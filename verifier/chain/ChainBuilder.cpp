@@ -2,6 +2,7 @@
 // breadth-first exploration from the initial state, one RoundKernel call per reachable state.
 #include "model/Errors.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
+#include "verifier/chain/Dual.hpp"
 #include "verifier/chain/FlatKeyMap.hpp"
 
 #include <chrono>
@@ -30,6 +31,13 @@ void check_row_sum(const Model& model, int, const mpq_class& sum, const std::str
                         " instead of 1 (model " + model.file + "); please report this");
 }
 
+void check_row_sum(const Model& model, int robots, const Dual& sum, const std::string& where) {
+  check_row_sum(model, robots, sum.v, where);
+  for (double g : sum.d)
+    if (!(std::fabs(g) <= 1e-9 * (robots + 1.0)))
+      throw AnalysisError("internal check failed: the derivatives of one round from " + where + " do not sum to 0; please report this");
+}
+
 }  // namespace
 
 template <class Scalar>
@@ -56,7 +64,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   chain.istates = model.controller->istates.size();
   const std::size_t M = static_cast<std::size_t>(chain.istates);
 
-  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path);
+  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters);
   FlatKeyMap<int> index;  // (task state, counts) -> chain state + 1
   std::vector<std::uint32_t> key(M + 1);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
@@ -154,6 +162,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
 
 template AbsorbingChain<double> build_chain<double>(const Model&, const BuildOptions&);
 template AbsorbingChain<mpq_class> build_chain<mpq_class>(const Model&, const BuildOptions&);
+template AbsorbingChain<Dual> build_chain<Dual>(const Model&, const BuildOptions&);
 template std::string describe_state<double>(const Model&, const AbsorbingChain<double>&, int);
 template std::string describe_state<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, int);
 

@@ -3,6 +3,7 @@
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include "model/Errors.hpp"
+#include "verifier/chain/Dual.hpp"
 
 #include <algorithm>
 
@@ -13,8 +14,8 @@ constexpr int kMaxRelevantMessages = 16;  // 2^16 message sets per task state; b
 }
 
 template <class Scalar>
-RobotOutcomes<Scalar>::RobotOutcomes(const Model& model, bool track_rules)
-    : model_(model), track_rules_(track_rules), rules_(static_cast<std::size_t>(model.state_count())) {}
+RobotOutcomes<Scalar>::RobotOutcomes(const Model& model, bool track_rules, const RuleParameters* parameters)
+    : model_(model), track_rules_(track_rules), parameters_(parameters), rules_(static_cast<std::size_t>(model.state_count())) {}
 
 template <class Scalar>
 int RobotOutcomes<Scalar>::act_type_count() const {
@@ -51,7 +52,7 @@ const TaskStateRules<Scalar>& RobotOutcomes<Scalar>::rules(StateId s) {
     for (int i : o.act)
       for (MessageId m : c.act[static_cast<std::size_t>(i)].needs) needed[static_cast<std::size_t>(m)] = 1;
     for (int i : o.comm)
-      if (!c.comm[static_cast<std::size_t>(i)].p.is_zero()) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
+      if (!c.comm[static_cast<std::size_t>(i)].p.is_zero() || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
   }
   t->local_of_message.assign(needed.size(), -1);
   for (MessageId m = 0; m < c.messages.size(); ++m)
@@ -96,7 +97,7 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
     for (int i : o.istate) {
       const IStateRule& r = c.istate[static_cast<std::size_t>(i)];
       if (r.in != kAnyIState && r.in != m) continue;
-      Scalar fire = go_on * prob<Scalar>(r.p);
+      Scalar fire = go_on * rule_p(r.p, &RuleParameters::istate, i);
       if (!is_zero(fire)) next.emplace_back(r.to, fire);
       go_on -= fire;
     }
@@ -108,7 +109,7 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
     Scalar silent(1);
     for (int i : o.comm) {
       const CommRule& r = c.comm[static_cast<std::size_t>(i)];
-      Scalar fire = silent * prob<Scalar>(r.p);
+      Scalar fire = silent * rule_p(r.p, &RuleParameters::comm, i);
       silent -= fire;
       if (is_zero(fire)) continue;
       int local = t.local_of_message[static_cast<std::size_t>(r.send)];
@@ -134,7 +135,7 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
           if (local < 0 || !(S & (1u << local))) have = false;
         }
         if (!have) continue;
-        Scalar fire = idle * prob<Scalar>(r.p);
+        Scalar fire = idle * rule_p(r.p, &RuleParameters::act, i);
         idle -= fire;
         if (!is_zero(fire)) acts.emplace_back(track_rules_ ? i : r.action, fire);
       }
@@ -151,5 +152,6 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
 
 template class RobotOutcomes<double>;
 template class RobotOutcomes<mpq_class>;
+template class RobotOutcomes<Dual>;
 
 }  // namespace mrsc

@@ -42,12 +42,18 @@ struct TaskStateRules {
   std::vector<int> local_of_message;  // global id -> local index or -1
 };
 
+// Which rule probabilities are parameters of a gradient (Dual.hpp): index -> parameter or -1.
+struct RuleParameters {
+  std::vector<int> istate, comm, act;
+  int count = 0;
+};
+
 // Per-robot outcome distributions, cached per (task state, internal state, message set S).
 template <class Scalar>
 class RobotOutcomes {
 public:
   // track_rules: act types are Act rule indices instead of action ids (for failure attribution).
-  RobotOutcomes(const Model& model, bool track_rules);
+  RobotOutcomes(const Model& model, bool track_rules, const RuleParameters* parameters = nullptr);
 
   const TaskStateRules<Scalar>& rules(StateId s);
 
@@ -61,8 +67,16 @@ public:
   int act_type_count() const;
 
 private:
+  Scalar rule_p(const Probability& p, const std::vector<int> RuleParameters::*list, int index) const {
+    if (!parameters_) return prob<Scalar>(p);
+    const auto& l = parameters_->*list;
+    int k = static_cast<std::size_t>(index) < l.size() ? l[static_cast<std::size_t>(index)] : -1;
+    return seeded<Scalar>(p, k, parameters_->count);
+  }
+
   const Model& model_;
   bool track_rules_;
+  const RuleParameters* parameters_;
   std::vector<std::unique_ptr<TaskStateRules<Scalar>>> rules_;
   std::unordered_map<std::uint64_t, std::vector<RobotOutcome<Scalar>>> cache_;
 };

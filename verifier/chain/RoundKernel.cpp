@@ -9,6 +9,7 @@
 #include "verifier/chain/RoundKernel.hpp"
 
 #include "model/Errors.hpp"
+#include "verifier/chain/Dual.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -49,12 +50,12 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 }  // namespace
 
 template <class Scalar>
-RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path)
+RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path, const RuleParameters* parameters)
     : model_(model),
       track_rules_(track_rules),
       iid_path_(iid_path),
       istates_(model.controller->istates.size()),
-      outcomes_(model, track_rules),
+      outcomes_(model, track_rules, parameters),
       effects_(model),
       segments_(track_rules),
       apply_(model, effects_, segments_, act_table(model, track_rules), track_rules) {}
@@ -389,5 +390,6 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
 
 template class RoundKernel<double>;
 template class RoundKernel<mpq_class>;
+template class RoundKernel<Dual>;
 
 }  // namespace mrsc

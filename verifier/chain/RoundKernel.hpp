@@ -41,7 +41,8 @@ class RoundKernel {
 public:
   // track_rules: act types are Act rule indices, and failures are attributed (for --explain).
   // iid_path: use the O(N) walk when one class is active (off only to test it against the other).
-  RoundKernel(const Model& model, bool track_rules, bool iid_path = true);
+  // parameters: rule probabilities whose derivatives a Dual chain carries (Dual.hpp).
+  RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr);
 
   // One round from task state s with count vector n (n[m] robots in internal state m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);

@@ -17,6 +17,13 @@ inline Scalar prob(const Probability& p) {
   return p.as<Scalar>();
 }
 
+// A rule probability that may be a parameter of a gradient (Dual.hpp seeds its derivative); for
+// plain numbers it is just the probability.
+template <class Scalar>
+inline Scalar seeded(const Probability& p, int /*parameter*/, int /*parameters*/) {
+  return prob<Scalar>(p);
+}
+
 inline double to_double(double x) { return x; }
 inline double to_double(const mpq_class& x) { return x.get_d(); }
 
