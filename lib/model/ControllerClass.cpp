@@ -14,25 +14,21 @@ std::string ControllerClass::str() const {
 }
 
 std::optional<ControllerClass> ControllerClass::parse(std::string_view text) {
+  // Exactly three parts separated by '-': DAct|PAct, IS|NoIS, Comm|NoComm.
+  std::string_view part[3];
+  for (int i = 0; i < 3; ++i) {
+    auto dash = text.find('-');
+    if (i < 2 && dash == std::string_view::npos) return std::nullopt;
+    part[i] = i < 2 ? text.substr(0, dash) : text;
+    if (i < 2) text.remove_prefix(dash + 1);
+  }
   ControllerClass c;
-  std::string t(text);
-  auto take = [&](std::string_view yes, std::string_view no, bool& flag) {
-    if (t.rfind(yes, 0) == 0 && (t.size() == yes.size() || t[yes.size()] == '-')) {
-      flag = true;
-      t.erase(0, yes.size());
-    } else if (t.rfind(no, 0) == 0 && (t.size() == no.size() || t[no.size()] == '-')) {
-      flag = false;
-      t.erase(0, no.size());
-    } else {
-      return false;
-    }
-    if (!t.empty() && t[0] == '-') t.erase(0, 1);
-    return true;
-  };
-  if (!take("PAct", "DAct", c.probabilistic)) return std::nullopt;
-  if (!take("IS", "NoIS", c.internal_state)) return std::nullopt;
-  if (!take("Comm", "NoComm", c.communication)) return std::nullopt;
-  if (!t.empty()) return std::nullopt;
+  if (part[0] == "PAct") c.probabilistic = true;
+  else if (part[0] != "DAct") return std::nullopt;
+  if (part[1] == "IS") c.internal_state = true;
+  else if (part[1] != "NoIS") return std::nullopt;
+  if (part[2] == "Comm") c.communication = true;
+  else if (part[2] != "NoComm") return std::nullopt;
   return c;
 }
 

@@ -50,12 +50,15 @@ void check_cycle(const Model& m) {
     if (color[static_cast<std::size_t>(s)] == 0) visit(s);
 }
 
-void check_paths_to_terminal(const Model& m) {
-  int n = m.state_count();
+void check_terminal_edges(const Model& m) {
   for (const auto& e : m.task.edges)
     if (m.task.is_terminal(e.from))
       throw InputError(e.loc, "task edge [" + m.state_name(e.from) + ", " + m.state_name(e.to) + "] leaves terminal state '" +
                                   m.state_name(e.from) + "': the trial ends there");
+}
+
+void check_paths_to_terminal(const Model& m) {
+  int n = m.state_count();
   // Backward search from the terminals over the edges.
   std::vector<char> ok(static_cast<std::size_t>(n), 0);
   std::vector<StateId> work(m.task.terminals.begin(), m.task.terminals.end());
@@ -182,6 +185,7 @@ void collect_warnings(const Model& m, std::vector<Diagnostic>& out) {
 }  // namespace
 
 void validate_model(const Model& m, std::vector<Diagnostic>& warnings) {
+  check_terminal_edges(m);
   check_cycle(m);
   check_paths_to_terminal(m);
   check_distributions(m);

@@ -85,7 +85,7 @@ TEST_CASE("the PRISM export's reachability probability is the analysed P(success
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("--dot refuses chains that are too large to draw", "[export]") {
+TEST_CASE("the Graphviz export refuses chains that are too large to draw", "[export]") {
   Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/aliasing/internal-state.yaml").model;
   m.robots = 40;
   auto chain = build_chain<double>(m, {});

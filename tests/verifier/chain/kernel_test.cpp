@@ -129,7 +129,7 @@ TEST_CASE("a stateless controller has one chain state per reachable task state, 
   }
 }
 
-TEST_CASE("--max-states stops the build with the number reached and the growth so far", "[chain]") {
+TEST_CASE("the --max-states guard stops the build with the number reached and the growth so far", "[chain]") {
   Model m = read_model_file(example("aliasing/internal-state.yaml")).model;
   m.robots = 30;
   BuildOptions o;

@@ -1,0 +1,10 @@
+# Tests of the construction front end (lib/construction, docs/construction.md): geometry, layout
+# reading and its errors, the generated O and P, the transcribed examples; and the command itself.
+mrsc_add_test(test_lib_construction
+  SOURCES sites_test.cpp layout_test.cpp model_builder_test.cpp examples_test.cpp
+  LIBS mrsc_construction mrsc_parse)
+# These run the mrsc binary (construction, check, analyze), so they are built after it; a separate
+# executable keeps the library tests buildable on their own.
+mrsc_add_test(test_construction_command SOURCES command_test.cpp exact_test.cpp
+  LIBS mrsc_construction nlohmann_json::nlohmann_json)
+add_dependencies(test_construction_command mrsc)
