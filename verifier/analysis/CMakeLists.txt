@@ -5,5 +5,6 @@ add_library(mrsc_analysis STATIC
   Analysis.cpp
   Export.cpp
   Explain.cpp
-  Gradient.cpp)
-target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver)
+  Gradient.cpp
+  Crosscheck.cpp)
+target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo)

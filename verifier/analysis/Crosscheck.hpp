@@ -1,0 +1,35 @@
+// `mrsc crosscheck`: the exact analysis and a Monte Carlo run on the same model, compared like with
+// like (trials cut at K rounds vs the exact P(... within K rounds)), with a verdict per quantity.
+#pragma once
+
+#include "montecarlo/Simulate.hpp"
+#include "verifier/analysis/Analysis.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mrsc {
+
+struct CrosscheckOptions {
+  AnalysisOptions analysis;       // the horizon is set to the Monte Carlo's max_rounds
+  mc::SimulationOptions simulation;
+};
+
+struct Comparison {
+  std::string quantity;          // "p_success_within_K", "p_failure_within_K"
+  double exact = 0.0;
+  mc::ProportionInterval estimate;
+  double z = 0.0;                // (estimate - exact) / sqrt(exact (1 - exact) / trials); 0 when both are 0 or 1
+  bool agree = false;            // the interval covers the exact value
+};
+
+struct CrosscheckResult {
+  AnalysisResult exact;
+  mc::SimulationResult simulation;
+  std::vector<Comparison> comparisons;
+  bool agree() const;
+};
+
+CrosscheckResult crosscheck(const Model& model, const CrosscheckOptions& options);
+
+}  // namespace mrsc
