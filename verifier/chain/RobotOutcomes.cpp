@@ -69,6 +69,37 @@ const TaskStateRules<Scalar>& RobotOutcomes<Scalar>::rules(StateId s) {
 }
 
 template <class Scalar>
+bool RobotOutcomes<Scalar>::no_effect(StateId s, ActionId a) {
+  std::uint64_t key = (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(a);
+  auto it = no_effect_.find(key);
+  if (it != no_effect_.end()) return it->second;
+  // A round from s can only move along task edges, so the states to check are s's descendants.
+  std::vector<char> seen(static_cast<std::size_t>(model_.state_count()), 0);
+  std::vector<StateId> work{s};
+  seen[static_cast<std::size_t>(s)] = 1;
+  bool inert = true;
+  while (!work.empty() && inert) {
+    StateId t = work.back();
+    work.pop_back();
+    if (model_.task.is_terminal(t)) continue;
+    const ActionEffect* e = model_.world.P.find(t, a);
+    if (!e) {
+      inert = model_.world.P.unlisted == UnlistedPolicy::Stay;
+    } else {
+      for (const Outcome& o : e->outcomes)
+        if (!o.p.is_zero() && !(o.kind == Outcome::Kind::Stay || (o.kind == Outcome::Kind::Task && o.target == t))) inert = false;
+    }
+    for (StateId c : model_.task.children[static_cast<std::size_t>(t)])
+      if (!seen[static_cast<std::size_t>(c)]) {
+        seen[static_cast<std::size_t>(c)] = 1;
+        work.push_back(c);
+      }
+  }
+  no_effect_.emplace(key, inert);
+  return inert;
+}
+
+template <class Scalar>
 const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId s, IStateId m, std::uint32_t S) {
   const TaskStateRules<Scalar>& t = rules(s);
   std::uint64_t key = (static_cast<std::uint64_t>(s) << 44) ^ (static_cast<std::uint64_t>(m) << 20) ^ S;
@@ -137,9 +168,20 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
         if (!have) continue;
         Scalar fire = idle * rule_p(r.p, &RuleParameters::act, i);
         idle -= fire;
-        if (!is_zero(fire)) acts.emplace_back(track_rules_ ? i : r.action, fire);
+        if (is_zero(fire)) continue;
+        // An action that cannot change the task from here on is as good as a competency action
+        // (it can neither move, succeed nor fail): folding it in shrinks the act multisets.
+        if (no_effect(s, r.action)) acts.emplace_back(kNoAct, fire);
+        else acts.emplace_back(track_rules_ ? i : r.action, fire);
       }
       if (!is_zero(idle)) acts.emplace_back(kNoAct, idle);
+      // Merge the competency entries (several folded rules plus the default).
+      for (std::size_t k = 1; k < acts.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j)
+          if (acts[j].first == acts[k].first && !is_zero(acts[k].second)) {
+            acts[j].second += acts[k].second;
+            acts[k].second = Scalar(0);
+          }
       for (const auto& [msg, p_msg] : sent)
         for (const auto& [act, p_act] : acts) {
           Scalar p = o.p * p_m2 * p_msg * p_act;

@@ -74,9 +74,14 @@ private:
     return seeded<Scalar>(p, k, parameters_->count);
   }
 
+  // True when action a leaves the task state unchanged with probability 1 in s and in every task
+  // state a round from s can move to (s's descendants): it is then a competency action here.
+  bool no_effect(StateId s, ActionId a);
+
   const Model& model_;
   bool track_rules_;
   const RuleParameters* parameters_;
+  std::unordered_map<std::uint64_t, bool> no_effect_;
   std::vector<std::unique_ptr<TaskStateRules<Scalar>>> rules_;
   std::unordered_map<std::uint64_t, std::vector<RobotOutcome<Scalar>>> cache_;
 };
