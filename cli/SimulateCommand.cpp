@@ -1,0 +1,356 @@
+// `mrsc simulate MODEL`: Monte Carlo estimates of P(success), P(failure), rounds and reach, with
+// confidence intervals (the dissertation's Fig. 4.2 over docs/semantics.md; lib/montecarlo).
+#include "Commands.hpp"
+#include "Output.hpp"
+
+#include "model/Errors.hpp"
+#include "montecarlo/Simulate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mrsc::cli {
+namespace {
+
+// Every numeric option is read as text so that a bad value gets a message naming the option.
+struct SimulateArgs {
+  std::string model;
+  std::optional<std::string> trials, precision, stop, confidence, interval, seed, threads, robots, max_rounds;
+  bool quiet = false;
+  bool json = false;
+};
+
+[[noreturn]] void bad(const std::string& option, const std::string& expected, const std::string& text) {
+  throw InputError(option + " must be " + expected + ", got '" + text + "'");
+}
+
+// A non-negative integer: digits, optionally with an exponent ("100000", "1e6").
+std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                            const std::string& expected) {
+  std::size_t i = 0;
+  std::uint64_t value = 0;
+  bool overflow = false;
+  while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
+    const std::uint64_t digit = static_cast<std::uint64_t>(text[i] - '0');
+    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) overflow = true;
+    value = value * 10 + digit;
+    ++i;
+  }
+  if (i == 0) bad(option, expected, text);
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::size_t j = i + 1;
+    int exponent = 0;
+    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
+    if (j == i + 1 || j != text.size()) bad(option, expected, text);
+    for (int e = 0; e < exponent; ++e) {
+      if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
+      value *= 10;
+    }
+    i = j;
+  }
+  if (i != text.size()) bad(option, expected, text);
+  if (overflow || value < min || value > max) bad(option, expected, text);
+  return value;
+}
+
+double parse_real(const std::string& option, const std::string& text, const std::string& expected) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad(option, expected, text);
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad(option, expected, text);
+  return v;
+}
+
+mc::SimulationOptions to_options(const SimulateArgs& a) {
+  mc::SimulationOptions o;
+  if (a.trials && a.precision)
+    throw InputError("--trials and --precision cannot be combined: give a number of trials, or a precision from which "
+                     "the number of trials is computed");
+  if (a.stop && !a.precision) throw InputError("--stop needs --precision (it chooses how --precision stops the run)");
+  if (a.trials) {
+    o.stop = mc::StopRule::Trials;
+    o.trials = parse_integer("--trials", *a.trials, 1, mc::kMaxTrials, "an integer between 1 and 10^12");
+  }
+  if (a.precision) {
+    o.precision = parse_real("--precision", *a.precision, "a number strictly between 0 and 1");
+    if (!(o.precision > 0.0 && o.precision < 1.0)) bad("--precision", "a number strictly between 0 and 1", *a.precision);
+    o.stop = mc::StopRule::Hoeffding;
+    if (a.stop) {
+      if (*a.stop == "paper")
+        o.stop = mc::StopRule::Paper;
+      else if (*a.stop != "hoeffding")
+        bad("--stop", "'hoeffding' or 'paper'", *a.stop);
+    }
+  }
+  if (a.confidence) {
+    o.confidence = parse_real("--confidence", *a.confidence, "a number strictly between 0 and 1");
+    if (!(o.confidence > 0.0 && o.confidence < 1.0)) bad("--confidence", "a number strictly between 0 and 1", *a.confidence);
+  }
+  if (a.interval) {
+    auto method = mc::parse_interval_method(*a.interval);
+    if (!method) bad("--interval", "'wilson' or 'clopper-pearson'", *a.interval);
+    o.interval = *method;
+  }
+  if (a.seed)
+    o.seed = parse_integer("--seed", *a.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                           "an integer between 0 and 2^64 - 1");
+  if (a.threads) o.threads = static_cast<int>(parse_integer("--threads", *a.threads, 1, 1024, "an integer between 1 and 1024"));
+  if (a.max_rounds)
+    o.max_rounds = static_cast<int>(parse_integer("--max-rounds", *a.max_rounds, 1, mc::kMaxMaxRounds,
+                                                  "an integer between 1 and " + std::to_string(mc::kMaxMaxRounds)));
+  mc::validate(o);  // the combinations (e.g. a precision that needs more than 10^12 trials)
+  return o;
+}
+
+// A probability for the tables: six decimals, or three significant digits when that would show 0.
+std::string probability_text(double p) {
+  if (p == 0.0 || p >= 1e-4) return fixed(p);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2e", p);
+  return buf;
+}
+
+std::string percent(double confidence) {
+  std::ostringstream s;
+  s << confidence * 100.0;
+  return s.str() + "%";
+}
+
+// One line on stderr, rewritten in place; cleared before the results are printed.
+class ProgressLine {
+public:
+  ProgressLine(bool enabled, const mc::SimulationOptions& o) : enabled_(enabled), options_(o) {}
+  void show(const mc::SimulationProgress& p) {
+    if (!enabled_ || p.seconds < 1.0 || p.trials_done == 0) return;
+    const auto ci = mc::proportion_interval(options_.interval, p.successes, p.trials_done, options_.confidence);
+    std::string done = std::to_string(p.trials_done);
+    if (p.trials_target) done += "/" + std::to_string(p.trials_target);
+    std::fprintf(stderr, "\r\033[Ksimulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
+                 static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
+                 fixed(ci.high, 4).c_str());
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void clear() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  }
+
+private:
+  bool enabled_;
+  mc::SimulationOptions options_;
+  bool shown_ = false;
+};
+
+std::string stop_description(const mc::SimulationResult& r) {
+  std::ostringstream s;
+  switch (r.stop) {
+    case mc::StopRule::Trials: return "the number of trials given by --trials";
+    case mc::StopRule::Hoeffding:
+      s << "n >= ln(2/delta)/(2 E^2) with E = " << r.precision << ", delta = " << 1.0 - r.confidence
+        << " (Hoeffding): P(|estimate - p| >= E) <= delta for each of P(success), P(failure)";
+      return s.str();
+    case mc::StopRule::Paper:
+      s << "the dissertation's rule: stopped when the estimate changed by less than " << r.precision << " between checks "
+        << mc::kPaperBatch << " trials apart; NO coverage guarantee";
+      return s.str();
+  }
+  return "";
+}
+
+nlohmann::ordered_json interval_json(const mc::ProportionInterval& ci) {
+  return {{"estimate", ci.estimate},
+          {"low", ci.low},
+          {"high", ci.high},
+          {"confidence", ci.confidence},
+          {"method", std::string(mc::method_name(ci.method))}};
+}
+
+void print_json(const std::string& path, const ReadResult& read, const mc::SimulationResult& r) {
+  const Model& m = read.model;
+  nlohmann::ordered_json j;
+  j["model"] = path;
+  j["name"] = m.name;
+  j["robots"] = r.robots;
+  j["trials"] = r.trials;
+  j["seed"] = r.seed;
+  j["threads"] = r.threads;
+  j["max_rounds"] = r.max_rounds;
+  nlohmann::ordered_json stop = {{"rule", std::string(mc::stop_rule_name(r.stop))}};
+  if (r.stop != mc::StopRule::Trials) stop["precision"] = r.precision;
+  stop["guarantee"] = r.stop != mc::StopRule::Paper;
+  stop["description"] = stop_description(r);
+  j["stop"] = stop;
+  j["successes"] = r.successes;
+  j["failures"] = r.failures;
+  j["timeouts"] = r.timeouts;
+  j["stuck"] = r.stuck;
+  j["p_success"] = interval_json(r.p_success);
+  j["p_failure"] = interval_json(r.p_failure);
+  j["p_timeout"] = interval_json(r.p_timeout);
+  j["ended"] = r.rounds.count;
+  j["mean_rounds"] = r.rounds.count ? nlohmann::ordered_json(r.rounds.mean) : nlohmann::ordered_json(nullptr);
+  if (r.rounds.has_interval)
+    j["mean_rounds_interval"] = {{"low", r.rounds.low},
+                                 {"high", r.rounds.high},
+                                 {"confidence", r.rounds.confidence},
+                                 {"method", std::string(mc::kMeanIntervalMethod)}};
+  else
+    j["mean_rounds_interval"] = nullptr;
+  nlohmann::ordered_json reach = nlohmann::ordered_json::object(), terminal = nlohmann::ordered_json::object();
+  for (StateId s = 0; s < m.state_count(); ++s) {
+    reach[m.state_name(s)] = r.reach_fraction(s);
+    if (m.task.is_terminal(s)) terminal[m.state_name(s)] = r.terminal_fraction(s);
+  }
+  j["reach"] = reach;
+  j["terminal"] = terminal;
+  j["rounds_simulated"] = r.rounds_simulated;
+  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();  // as `mrsc check --json` gives them
+  for (const auto& w : read.warnings) warnings.push_back({{"location", w.loc.str()}, {"message", w.message}});
+  j["warnings"] = warnings;
+  std::cout << j.dump(2) << "\n";
+}
+
+// Rows of cells; column c is right-aligned when right[c].
+void print_table(const std::vector<std::vector<std::string>>& rows, const std::vector<bool>& right) {
+  std::vector<std::size_t> width;
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (width.size() <= c) width.push_back(0);
+      width[c] = std::max(width[c], row[c].size());
+    }
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(width[c] - row[c].size(), ' ');
+      const bool r = c < right.size() && right[c];
+      line += (c ? "   " : "") + (r ? pad + row[c] : row[c] + (c + 1 < row.size() ? pad : ""));
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    std::cout << "  " << line << "\n";
+  }
+}
+
+void print_human(const std::string& path, const Model& m, const mc::SimulationResult& r) {
+  const std::string level = percent(r.confidence);
+  std::cout << path << (m.name.empty() ? "" : " \"" + m.name + "\"") << ": Monte Carlo simulation\n";
+  print_table({{"robots", std::to_string(r.robots)},
+               {"trials", std::to_string(r.trials)},
+               {"stopped by", stop_description(r)},
+               {"seed", std::to_string(r.seed)},
+               {"threads", std::to_string(r.threads)},
+               {"max rounds", std::to_string(r.max_rounds) + " (a trial not ended by then is a timeout)"}},
+              {false, false});
+  std::cout << "\n";
+  auto row = [&](const char* name, std::uint64_t count, const mc::ProportionInterval& ci) {
+    return std::vector<std::string>{name, std::to_string(count), probability_text(ci.estimate),
+                                    "[" + probability_text(ci.low) + ", " + probability_text(ci.high) + "]"};
+  };
+  print_table({{"outcome", "trials", "estimate", level + " interval (" + std::string(mc::method_name(r.p_success.method)) + ")"},
+               row("success", r.successes, r.p_success),
+               row("failure", r.failures, r.p_failure),
+               row("timeout", r.timeouts, r.p_timeout)},
+              {false, true, true, false});
+  if (r.stuck)
+    std::cout << "  (" << r.stuck << " of the timeouts reached a state where no action can change the task state: they never end)\n";
+  std::cout << "\n";
+  if (r.rounds.count == 0) {
+    std::cout << "  mean rounds to end: no trial ended\n";
+  } else {
+    std::cout << "  mean rounds to end   " << fixed(r.rounds.mean);
+    if (r.rounds.has_interval)
+      std::cout << "   " << level << " interval [" << fixed(r.rounds.low) << ", " << fixed(r.rounds.high) << "]";
+    std::cout << "\n  (over the " << r.rounds.count << " trials that ended; " << mc::kMeanIntervalMethod << ")\n";
+  }
+  std::cout << "\n";
+  std::vector<std::vector<std::string>> states{{"task state", "reached", "ended here"}};
+  for (StateId s = 0; s < m.state_count(); ++s)
+    states.push_back({m.state_name(s), probability_text(r.reach_fraction(s)),
+                      m.task.is_terminal(s) ? probability_text(r.terminal_fraction(s)) : ""});
+  print_table(states, {false, true, true});
+  std::cout << "  (fraction of all trials: 'reached' counts states passed through within a round, the start\n"
+               "   and the terminal state; 'ended here' is the terminal state of successful trials)\n";
+}
+
+int run_simulate(const SimulateArgs& args) {
+  mc::SimulationOptions options = to_options(args);  // before reading the model: bad options fail fast
+  // With --json the model's warnings go into the object, as with `mrsc check --json`.
+  ReadResult read = load_model(args.model, args.quiet || args.json);
+  Model& model = read.model;
+  std::optional<long long> robots;
+  if (args.robots)
+    robots = static_cast<long long>(parse_integer("--robots", *args.robots, 1, 1000000, "an integer between 1 and 1000000"));
+  apply_robots(model, robots);
+  require_controller(model);
+
+  ProgressLine progress(!args.quiet && isatty(fileno(stderr)), options);
+  options.progress = [&progress](const mc::SimulationProgress& p) { progress.show(p); };
+  mc::SimulationResult result;
+  try {
+    result = mc::simulate(model, options);
+  } catch (...) {
+    progress.clear();
+    throw;
+  }
+  progress.clear();
+  if (args.json)
+    print_json(args.model, read, result);
+  else
+    print_human(args.model, model, result);
+  return 0;
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Estimate P(success), P(failure), rounds and reach by Monte Carlo trials (Fig. 4.2), with intervals");
+  cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
+  // A text-valued option stored into one of the optional fields, parsed and checked in to_options().
+  auto text = [&](const char* name, std::optional<std::string> SimulateArgs::*field, const char* value,
+                  const std::string& help) {
+    cmd->add_option_function<std::string>(
+           name, [args, field](const std::string& v) { (*args).*field = v; }, help)
+        ->type_name(value);
+  };
+  text("--trials", &SimulateArgs::trials, "N",
+       "Number of trials, 1 .. 10^12 (default " + std::to_string(mc::kDefaultTrials) + "); not with --precision");
+  text("--precision", &SimulateArgs::precision, "E",
+       "Run n = ceil(ln(2/delta) / (2 E^2)) trials, delta = 1 - confidence, fixed in advance (Hoeffding): "
+       "P(|estimate - p| >= E) <= delta, and the interval half-width is at most E");
+  text("--stop", &SimulateArgs::stop, "RULE",
+       "With --precision: 'hoeffding' (default, guaranteed) or 'paper': the dissertation's rule, stop when the "
+       "estimate changes by less than E between checks " + std::to_string(mc::kPaperBatch) +
+           " trials apart -- NO coverage guarantee");
+  text("--confidence", &SimulateArgs::confidence, "C", "Confidence level of every interval, in (0, 1) (default 0.95)");
+  text("--interval", &SimulateArgs::interval, "METHOD", "Interval for the probabilities: wilson (default) or clopper-pearson");
+  text("--seed", &SimulateArgs::seed, "S",
+       "Random seed, 0 .. 2^64-1 (default " + std::to_string(mc::kDefaultSeed) +
+           "); the same seed gives the same results for any --threads");
+  text("--threads", &SimulateArgs::threads, "T", "Worker threads, 1 .. 1024 (default: all hardware threads)");
+  text("--robots", &SimulateArgs::robots, "N", "Number of robots (overrides the model file's `robots`)");
+  text("--max-rounds", &SimulateArgs::max_rounds, "K",
+       "Cut a trial after K rounds and count it as a timeout (default " + std::to_string(mc::kDefaultMaxRounds) + ")");
+  cmd->add_flag("--quiet", args->quiet, "No progress line and no model warnings on stderr");
+  cmd->add_flag("--json", args->json, "Print the results as one JSON object (model warnings included in it)");
+  cmd->callback([&run, args] { run = [args] { return run_simulate(*args); }; });
+}
+
+}  // namespace mrsc::cli

@@ -1,0 +1,9 @@
+# lib/montecarlo: the Monte Carlo engine (Fig. 4.2) over docs/semantics.md, and its intervals.
+# Boost.Math (headers) gives the normal and beta quantiles; Threads runs trials in parallel.
+add_library(mrsc_montecarlo STATIC
+  CompiledModel.cpp
+  Trial.cpp
+  Interval.cpp
+  Simulate.cpp)
+target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model PRIVATE Threads::Threads)
+target_include_directories(mrsc_montecarlo SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})

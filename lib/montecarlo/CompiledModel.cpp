@@ -1,0 +1,242 @@
+// Builds the CompiledModel of the Monte Carlo engine from a Model: alias tables for O(s, .),
+// rules grouped by observation in file order, outcome codes of step 5 of docs/semantics.md.
+#include "montecarlo/CompiledModel.hpp"
+
+#include "model/Errors.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace mrsc::mc {
+namespace {
+
+std::string where(const SourceLoc& loc, const std::string& file) {
+  return loc.known() ? loc.str() : (file.empty() ? std::string("<model>") : file);
+}
+
+void check_probability(const Probability& p, const SourceLoc& loc, const std::string& file, const char* what) {
+  const double v = p.value();
+  if (!(v >= 0.0 && v <= 1.0))
+    throw InputError(where(loc, file) + ": " + what + " has probability " + p.text() + ", outside [0, 1]");
+}
+
+void check_id(int id, int count, const SourceLoc& loc, const std::string& file, const char* what) {
+  if (id < 0 || id >= count)
+    throw InputError(where(loc, file) + ": " + what + " id " + std::to_string(id) + " is out of range (0.." +
+                     std::to_string(count - 1) + ")");
+}
+
+// Vose's alias method: O(1) draws from a fixed discrete distribution with K outcomes.
+void build_alias(const std::vector<double>& weights, const std::vector<std::int32_t>& values,
+                 std::vector<CompiledModel::AliasCell>& out) {
+  const std::size_t k = weights.size();
+  double total = 0.0;
+  for (double w : weights) total += w;
+  std::vector<double> scaled(k);
+  std::vector<std::size_t> small, large;
+  for (std::size_t i = 0; i < k; ++i) {
+    scaled[i] = weights[i] * static_cast<double>(k) / total;
+    (scaled[i] < 1.0 ? small : large).push_back(i);
+  }
+  const std::size_t base = out.size();
+  out.resize(base + k);
+  for (std::size_t i = 0; i < k; ++i) out[base + i] = {1.0, values[i], values[i]};
+  while (!small.empty() && !large.empty()) {
+    const std::size_t l = small.back();
+    small.pop_back();
+    const std::size_t g = large.back();
+    large.pop_back();
+    out[base + l] = {scaled[l], values[l], values[g]};
+    scaled[g] = (scaled[g] + scaled[l]) - 1.0;
+    (scaled[g] < 1.0 ? small : large).push_back(g);
+  }
+  // What is left is 1 up to rounding: those cells keep their own value.
+}
+
+std::int32_t outcome_code(const Model& model, StateId s, const Outcome& o) {
+  switch (o.kind) {
+    case Outcome::Kind::Stay: return kOutcomeStay;
+    case Outcome::Kind::Fail: return kOutcomeFail;
+    case Outcome::Kind::Task:
+      check_id(o.target, model.state_count(), o.loc, model.file, "outcome target state");
+      if (o.target == s) return kOutcomeStay;
+      if (model.task.is_edge(s, o.target)) return o.target;
+      return kOutcomeFail;  // incorrect task execution (Section 3.3); the target is not reached
+  }
+  return kOutcomeFail;
+}
+
+}  // namespace
+
+CompiledModel compile(const Model& model) {
+  if (!model.controller)
+    throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller (add a `controller:` section, or use `mrsc synth`)");
+  const Controller& ctl = *model.controller;
+  const int states = model.state_count();
+  const int observations = model.world.observations.size();
+  const int actions = model.world.actions.size();
+  const int istates = std::max(1, ctl.istates.size());
+  const int messages = ctl.messages.size();
+  const std::string& file = model.file;
+
+  if (model.robots < 1) throw InputError(where(model.robots_loc, file) + ": the number of robots must be at least 1");
+  if (states < 1) throw InputError(where({}, file) + ": the model has no task states");
+  check_id(model.task.start, states, {}, file, "start state");
+  if (static_cast<int>(model.task.terminal.size()) != states || static_cast<int>(model.task.children.size()) != states)
+    throw InputError(where({}, file) + ": the task DAG is not finalised (call TaskDag::finalize)");
+  if (static_cast<int>(model.world.O.by_state.size()) != states || static_cast<int>(model.world.P.by_state.size()) != states)
+    throw InputError(where({}, file) + ": the observation and transition functions need one entry per task state");
+  if (messages > kMaxMessages)
+    throw InputError(where(ctl.loc, file) + ": the controller has " + std::to_string(messages) + " messages; at most " +
+                     std::to_string(kMaxMessages) + " are supported");
+  check_id(ctl.initial, istates, ctl.loc, file, "initial internal state");
+
+  CompiledModel c;
+  c.robots = model.robots;
+  c.state_count = states;
+  c.observation_count = observations;
+  c.start = model.task.start;
+  c.initial_istate = ctl.initial;
+  c.unlisted_code = model.world.P.unlisted == UnlistedPolicy::Stay ? kOutcomeStay : kOutcomeFail;
+  c.terminal.assign(model.task.terminal.begin(), model.task.terminal.end());
+
+  // O(s, .) with ⊥ as one more outcome, zero weights left out.
+  c.alias_begin.push_back(0);
+  for (StateId s = 0; s < states; ++s) {
+    if (!c.terminal[static_cast<std::size_t>(s)]) {
+      std::vector<double> weights;
+      std::vector<std::int32_t> values;
+      for (const auto& w : model.world.O.of(s)) {
+        check_id(w.obs, observations, w.loc, file, "observation");
+        check_probability(w.p, w.loc, file, "an observation");
+        if (w.p.is_zero()) continue;
+        weights.push_back(w.p.value());
+        values.push_back(w.obs);
+      }
+      const Probability nothing = model.world.O.nothing(s);
+      if (!nothing.is_zero()) {
+        weights.push_back(nothing.value());
+        values.push_back(kNoObservation);
+      }
+      build_alias(weights, values, c.alias);
+    }
+    c.alias_begin.push_back(static_cast<std::uint32_t>(c.alias.size()));
+  }
+
+  // Rules by observation, each list in file order (the fall-through order).
+  auto group = [&](auto& out, auto& begin, const auto& rules, auto make) {
+    begin.assign(static_cast<std::size_t>(observations) + 1, 0);
+    for (ObsId x = 0; x < observations; ++x) {
+      begin[static_cast<std::size_t>(x)] = static_cast<std::uint32_t>(out.size());
+      for (const auto& r : rules)
+        if (r.on == x && !r.p.is_zero()) out.push_back(make(r));
+    }
+    begin[static_cast<std::size_t>(observations)] = static_cast<std::uint32_t>(out.size());
+  };
+  for (const auto& r : ctl.istate) {
+    check_id(r.on, observations, r.loc, file, "IState rule observation");
+    if (r.in != kAnyIState) check_id(r.in, istates, r.loc, file, "IState rule internal state");
+    check_id(r.to, istates, r.loc, file, "IState rule target internal state");
+    check_probability(r.p, r.loc, file, "an IState rule");
+  }
+  for (const auto& r : ctl.comm) {
+    check_id(r.on, observations, r.loc, file, "Comm rule observation");
+    check_id(r.send, std::max(messages, 0), r.loc, file, "Comm rule message");
+    check_probability(r.p, r.loc, file, "a Comm rule");
+  }
+  for (const auto& r : ctl.act) {
+    check_id(r.on, observations, r.loc, file, "Act rule observation");
+    if (r.in != kAnyIState) check_id(r.in, istates, r.loc, file, "Act rule internal state");
+    check_id(r.action, actions, r.loc, file, "Act rule action");
+    for (MessageId m : r.needs) check_id(m, messages, r.loc, file, "Act rule message");
+    check_probability(r.p, r.loc, file, "an Act rule");
+  }
+  group(c.istate, c.istate_begin, ctl.istate,
+        [](const IStateRule& r) { return CompiledModel::IStateStep{r.in, r.to, r.p.value()}; });
+  group(c.comm, c.comm_begin, ctl.comm,
+        [](const CommRule& r) { return CompiledModel::CommStep{std::uint64_t{1} << r.send, r.p.value()}; });
+  group(c.act, c.act_begin, ctl.act, [](const ActRule& r) {
+    std::uint64_t needs = 0;
+    for (MessageId m : r.needs) needs |= std::uint64_t{1} << m;
+    return CompiledModel::ActStep{r.in, r.action, needs, r.p.value()};
+  });
+  c.messages_matter = std::any_of(c.act.begin(), c.act.end(), [](const auto& a) { return a.needs != 0; });
+
+  // P(s, a, .) as cumulative steps; the last step catches every draw so rounding cannot fall off.
+  c.effects_begin.push_back(0);
+  for (StateId s = 0; s < states; ++s) {
+    std::vector<CompiledModel::Effect> listed;
+    for (const auto& e : model.world.P.by_state[static_cast<std::size_t>(s)]) {
+      check_id(e.action, actions, e.loc, file, "listed action");
+      CompiledModel::Effect eff{e.action, static_cast<std::uint32_t>(c.outcomes.size()), 0};
+      double total = 0.0;
+      for (const auto& o : e.outcomes) {
+        check_probability(o.p, o.loc, file, "an outcome");
+        total += o.p.value();
+      }
+      if (!(total > 0.0))
+        throw InputError(where(e.loc, file) + ": the outcomes of action " + model.action_name(e.action) + " in state " +
+                         model.state_name(s) + " have total probability 0");
+      double cumulative = 0.0;
+      for (const auto& o : e.outcomes) {
+        if (o.p.is_zero()) continue;
+        cumulative += o.p.value() / total;
+        c.outcomes.push_back({cumulative, outcome_code(model, s, o)});
+      }
+      c.outcomes.back().cumulative = std::numeric_limits<double>::infinity();
+      eff.end = static_cast<std::uint32_t>(c.outcomes.size());
+      listed.push_back(eff);
+    }
+    std::sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.action < b.action; });
+    for (std::size_t i = 1; i < listed.size(); ++i)
+      if (listed[i].action == listed[i - 1].action)
+        throw InputError(where({}, file) + ": state " + model.state_name(s) + " lists action " +
+                         model.action_name(listed[i].action) + " twice");
+    c.effects.insert(c.effects.end(), listed.begin(), listed.end());
+    c.effects_begin.push_back(static_cast<std::uint32_t>(c.effects.size()));
+  }
+
+  // Dead states: over-approximate what can fire (any internal state; any message some robot could
+  // send in this state, at most one per robot), and check that none of it changes the state.
+  c.dead.assign(static_cast<std::size_t>(states), 0);
+  for (StateId s = 0; s < states; ++s) {
+    if (c.terminal[static_cast<std::size_t>(s)]) continue;
+    std::vector<ObsId> seen;
+    for (const auto& w : model.world.O.of(s))
+      if (!w.p.is_zero()) seen.push_back(w.obs);
+    auto sendable_on = [&](ObsId x) {
+      std::uint64_t bits = 0;
+      for (std::uint32_t i = c.comm_begin[static_cast<std::size_t>(x)]; i < c.comm_begin[static_cast<std::size_t>(x) + 1]; ++i)
+        bits |= c.comm[i].bit;
+      return bits;
+    };
+    std::uint64_t sendable = 0;
+    for (ObsId x : seen) sendable |= sendable_on(x);
+    bool can_change = false;
+    for (ObsId x : seen) {
+      for (std::uint32_t i = c.act_begin[static_cast<std::size_t>(x)]; i < c.act_begin[static_cast<std::size_t>(x) + 1]; ++i) {
+        const auto& rule = c.act[i];
+        const int needed = std::popcount(rule.needs);
+        const bool feasible = model.robots == 1 ? ((rule.needs & ~sendable_on(x)) == 0 && needed <= 1)
+                                                : ((rule.needs & ~sendable) == 0 && needed <= model.robots);
+        if (!feasible) continue;
+        const auto* begin = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s)];
+        const auto* end = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s) + 1];
+        const auto* e = std::lower_bound(begin, end, rule.action, [](const auto& eff, int a) { return eff.action < a; });
+        if (e != end && e->action == rule.action) {
+          for (std::uint32_t k = e->begin; k < e->end; ++k)
+            if (c.outcomes[k].code != kOutcomeStay) can_change = true;
+        } else if (c.unlisted_code != kOutcomeStay) {
+          can_change = true;
+        }
+      }
+    }
+    c.dead[static_cast<std::size_t>(s)] = can_change ? 0 : 1;
+  }
+  return c;
+}
+
+}  // namespace mrsc::mc

@@ -1,0 +1,292 @@
+// Runs the trials of a simulation on worker threads, in blocks of consecutive trial indices, and
+// turns the integer counts into estimates and intervals. The calling thread reports progress.
+#include "montecarlo/Simulate.hpp"
+
+#include "model/Errors.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <condition_variable>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace mrsc::mc {
+namespace {
+
+__extension__ using u128 = unsigned __int128;
+
+// The integer counts of a set of trials; adding two is exact and order-free.
+struct Tally {
+  std::uint64_t trials = 0, successes = 0, failures = 0, timeouts = 0, stuck = 0;
+  std::uint64_t ended = 0;
+  u128 rounds_sum = 0, rounds_squares = 0;  // over ended trials
+  std::uint64_t rounds_simulated = 0;
+  std::vector<std::uint64_t> reached, ended_in;
+
+  explicit Tally(int states) : reached(static_cast<std::size_t>(states), 0), ended_in(static_cast<std::size_t>(states), 0) {}
+
+  void add(const TrialRunner::Summary& s, const std::vector<StateId>& reached_states) {
+    ++trials;
+    rounds_simulated += static_cast<std::uint64_t>(s.rounds_simulated);
+    switch (s.outcome) {
+      case TrialOutcome::Success:
+        ++successes;
+        ++ended_in[static_cast<std::size_t>(s.terminal)];
+        break;
+      case TrialOutcome::Failure: ++failures; break;
+      case TrialOutcome::Timeout:
+        ++timeouts;
+        if (s.stuck) ++stuck;
+        break;
+    }
+    if (s.outcome != TrialOutcome::Timeout) {
+      ++ended;
+      const auto r = static_cast<u128>(s.rounds);
+      rounds_sum += r;
+      rounds_squares += r * r;
+    }
+    for (StateId u : reached_states) ++reached[static_cast<std::size_t>(u)];
+  }
+
+  void add(const Tally& o) {
+    trials += o.trials;
+    successes += o.successes;
+    failures += o.failures;
+    timeouts += o.timeouts;
+    stuck += o.stuck;
+    ended += o.ended;
+    rounds_sum += o.rounds_sum;
+    rounds_squares += o.rounds_squares;
+    rounds_simulated += o.rounds_simulated;
+    for (std::size_t i = 0; i < reached.size(); ++i) {
+      reached[i] += o.reached[i];
+      ended_in[i] += o.ended_in[i];
+    }
+  }
+};
+
+long double to_long_double(u128 x) {
+  return static_cast<long double>(static_cast<std::uint64_t>(x >> 64)) * 18446744073709551616.0L +
+         static_cast<long double>(static_cast<std::uint64_t>(x));
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(std::min(hw, 256u));
+}
+
+std::string number(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::string_view stop_rule_name(StopRule rule) {
+  switch (rule) {
+    case StopRule::Trials: return "trials";
+    case StopRule::Hoeffding: return "hoeffding";
+    case StopRule::Paper: return "paper";
+  }
+  return "?";
+}
+
+void validate(const SimulationOptions& o) {
+  if (!(o.confidence > 0.0 && o.confidence < 1.0))
+    throw InputError("--confidence must be a number strictly between 0 and 1, got " + number(o.confidence));
+  if (o.max_rounds < 1 || o.max_rounds > kMaxMaxRounds)
+    throw InputError("--max-rounds must be an integer between 1 and " + std::to_string(kMaxMaxRounds) + ", got " +
+                     std::to_string(o.max_rounds));
+  if (o.threads < 0 || o.threads > 1024)
+    throw InputError("--threads must be an integer between 1 and 1024, got " + std::to_string(o.threads));
+  switch (o.stop) {
+    case StopRule::Trials:
+      if (o.trials < 1 || o.trials > kMaxTrials)
+        throw InputError("--trials must be an integer between 1 and 10^12, got " + std::to_string(o.trials));
+      break;
+    case StopRule::Hoeffding: {
+      if (!(o.precision > 0.0 && o.precision < 1.0))
+        throw InputError("--precision must be a number strictly between 0 and 1, got " + number(o.precision));
+      const std::uint64_t n = hoeffding_trials(o.precision, o.confidence);
+      if (n > kMaxTrials)
+        throw InputError("--precision " + number(o.precision) + " at confidence " + number(o.confidence) + " needs " +
+                         std::to_string(n) + " trials, more than the limit of 10^12");
+      break;
+    }
+    case StopRule::Paper:
+      if (!(o.precision >= kPaperMinPrecision && o.precision < 1.0))
+        throw InputError("--precision with --stop paper must be a number from 1e-6 up to (not including) 1, got " +
+                         number(o.precision));
+      break;
+  }
+  if (!(o.progress_interval > 0.0)) throw InputError("the progress interval must be positive");
+}
+
+double SimulationResult::reach_fraction(StateId s) const {
+  return trials == 0 ? 0.0 : static_cast<double>(reached.at(static_cast<std::size_t>(s))) / static_cast<double>(trials);
+}
+
+double SimulationResult::terminal_fraction(StateId s) const {
+  return trials == 0 ? 0.0 : static_cast<double>(ended_in.at(static_cast<std::size_t>(s))) / static_cast<double>(trials);
+}
+
+SimulationResult simulate(const Model& model, const SimulationOptions& options) {
+  validate(options);
+  const CompiledModel compiled = compile(model);
+  return simulate(compiled, options);
+}
+
+SimulationResult simulate(const CompiledModel& model, const SimulationOptions& options) {
+  validate(options);
+  const auto started = std::chrono::steady_clock::now();
+  const int threads = resolve_threads(options.threads);
+  const bool paper = options.stop == StopRule::Paper;
+  const std::uint64_t target = options.stop == StopRule::Trials      ? options.trials
+                               : options.stop == StopRule::Hoeffding ? hoeffding_trials(options.precision, options.confidence)
+                                                                     : kMaxTrials;
+  // Blocks of consecutive trial indices. Their size matters for the paper rule only (it checks
+  // at block ends); otherwise it just spreads the work.
+  const std::uint64_t block = paper ? kPaperBatch
+                                    : std::clamp<std::uint64_t>(target / (static_cast<std::uint64_t>(threads) * 16), 1, 4096);
+  const std::uint64_t block_count = (target + block - 1) / block;
+
+  std::atomic<std::uint64_t> next_block{0};
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> done{0}, done_successes{0};
+  std::mutex mutex;
+  std::condition_variable wake;
+  int running = 0;  // workers started and not yet finished
+  std::exception_ptr error;
+  Tally total(model.state_count);
+  std::map<std::uint64_t, Tally> pending;  // paper rule: finished blocks not yet taken in order
+
+  auto worker = [&] {
+    try {
+      TrialRunner runner(model);
+      Tally mine(model.state_count);
+      while (!stop.load(std::memory_order_relaxed)) {
+        const std::uint64_t b = next_block.fetch_add(1);
+        if (b >= block_count) break;
+        const std::uint64_t first = b * block, last = std::min(target, first + block);
+        Tally t(model.state_count);
+        for (std::uint64_t i = first; i < last; ++i) {
+          const TrialRunner::Summary s = runner.run(options.seed, i, options.max_rounds);
+          t.add(s, runner.reached());
+        }
+        done.fetch_add(t.trials, std::memory_order_relaxed);
+        done_successes.fetch_add(t.successes, std::memory_order_relaxed);
+        if (paper) {
+          std::lock_guard lock(mutex);
+          pending.emplace(b, std::move(t));
+          wake.notify_all();
+        } else {
+          mine.add(t);
+        }
+      }
+      std::lock_guard lock(mutex);
+      if (!paper) total.add(mine);
+      --running;
+      wake.notify_all();
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+      --running;
+      wake.notify_all();
+    }
+  };
+
+  std::vector<std::thread> pool;
+  // Whatever happens on this thread (a throwing progress callback, a thread that cannot start),
+  // the workers are stopped and joined before the frame is left.
+  struct Joiner {
+    std::vector<std::thread>& pool;
+    std::atomic<bool>& stop;
+    ~Joiner() {
+      stop = true;
+      for (auto& t : pool)
+        if (t.joinable()) t.join();
+    }
+  } joiner{pool, stop};
+  pool.reserve(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    {
+      std::lock_guard lock(mutex);
+      ++running;
+    }
+    pool.emplace_back(worker);
+  }
+
+  // The calling thread: takes the paper rule's blocks in index order and reports progress.
+  {
+    std::uint64_t next_in_order = 0;
+    double previous_estimate = 0.0;
+    auto last_report = started;
+    std::unique_lock lock(mutex);
+    while (true) {
+      const auto interval = std::chrono::duration<double>(options.progress_interval);
+      // Once stopped, later blocks are not waited for (nor taken): waking for them would spin
+      // while holding the mutex the workers need to finish.
+      wake.wait_for(lock, interval, [&] { return running == 0 || (paper && !stop && pending.count(next_in_order)); });
+      while (paper && !stop) {
+        auto it = pending.find(next_in_order);
+        if (it == pending.end()) break;
+        total.add(it->second);
+        pending.erase(it);
+        ++next_in_order;
+        const double estimate = static_cast<double>(total.successes) / static_cast<double>(total.trials);
+        if (next_in_order >= 2 && std::fabs(estimate - previous_estimate) < options.precision) stop = true;
+        previous_estimate = estimate;
+      }
+      if (running == 0) break;
+      const auto now = std::chrono::steady_clock::now();
+      if (options.progress && now - last_report >= interval) {
+        last_report = now;
+        SimulationProgress p;
+        p.trials_done = done.load();
+        p.trials_target = paper ? 0 : target;
+        p.successes = done_successes.load();
+        p.seconds = std::chrono::duration<double>(now - started).count();
+        lock.unlock();
+        options.progress(p);
+        lock.lock();
+      }
+    }
+  }
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  SimulationResult r;
+  r.robots = model.robots;
+  r.seed = options.seed;
+  r.threads = threads;
+  r.max_rounds = options.max_rounds;
+  r.stop = options.stop;
+  r.precision = options.stop == StopRule::Trials ? 0.0 : options.precision;
+  r.confidence = options.confidence;
+  r.trials = total.trials;
+  r.successes = total.successes;
+  r.failures = total.failures;
+  r.timeouts = total.timeouts;
+  r.stuck = total.stuck;
+  r.p_success = proportion_interval(options.interval, r.successes, r.trials, options.confidence);
+  r.p_failure = proportion_interval(options.interval, r.failures, r.trials, options.confidence);
+  r.p_timeout = proportion_interval(options.interval, r.timeouts, r.trials, options.confidence);
+  r.rounds = normal_mean_interval(total.ended, to_long_double(total.rounds_sum), to_long_double(total.rounds_squares),
+                                  options.confidence);
+  r.reached = std::move(total.reached);
+  r.ended_in = std::move(total.ended_in);
+  r.rounds_simulated = total.rounds_simulated;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+}  // namespace mrsc::mc

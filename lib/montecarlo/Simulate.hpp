@@ -1,0 +1,96 @@
+// The Monte Carlo engine (the dissertation's Fig. 4.2, "probabilistic microscopic model"): many
+// independent trials of docs/semantics.md on several threads, with the results' confidence intervals.
+#pragma once
+
+#include "model/Model.hpp"
+#include "montecarlo/CompiledModel.hpp"
+#include "montecarlo/Interval.hpp"
+#include "montecarlo/Trial.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+namespace mrsc::mc {
+
+// When a run stops.
+enum class StopRule {
+  Trials,     // exactly SimulationOptions::trials trials
+  Hoeffding,  // hoeffding_trials(precision, confidence) trials, fixed before the run: the guarantee holds
+  Paper,      // the dissertation's rule: stop once the estimate changed by less than `precision`
+              // between two checks kPaperBatch trials apart. NO coverage guarantee.
+};
+std::string_view stop_rule_name(StopRule rule);  // "trials", "hoeffding", "paper"
+
+inline constexpr std::uint64_t kMaxTrials = 1'000'000'000'000ULL;  // 10^12
+inline constexpr int kDefaultMaxRounds = 100000;
+inline constexpr int kMaxMaxRounds = 1'000'000'000;
+inline constexpr std::uint64_t kDefaultTrials = 10000;
+inline constexpr std::uint64_t kDefaultSeed = 1;
+inline constexpr std::uint64_t kPaperBatch = 1000;  // trials between two checks of StopRule::Paper
+inline constexpr double kPaperMinPrecision = 1e-6;  // so that the paper rule stops within 10^9 trials
+
+struct SimulationProgress {
+  std::uint64_t trials_done = 0;    // finished so far (not necessarily a prefix of the trial indices)
+  std::uint64_t trials_target = 0;  // 0 when not known in advance (StopRule::Paper)
+  std::uint64_t successes = 0;      // among trials_done
+  double seconds = 0.0;
+};
+
+struct SimulationOptions {
+  StopRule stop = StopRule::Trials;
+  std::uint64_t trials = kDefaultTrials;  // StopRule::Trials: 1 .. kMaxTrials
+  double precision = 0.01;                // Hoeffding: the half-width E; Paper: epsilon
+  double confidence = 0.95;               // of every interval, strictly between 0 and 1
+  IntervalMethod interval = IntervalMethod::Wilson;
+  std::uint64_t seed = kDefaultSeed;
+  int threads = 0;                        // 0: every hardware thread
+  int max_rounds = kDefaultMaxRounds;     // a trial not ended after this many rounds is a timeout
+  // Called on the calling thread about every progress_interval seconds while the run lasts.
+  std::function<void(const SimulationProgress&)> progress;
+  double progress_interval = 0.25;
+};
+
+// Throws InputError naming the option (by its command-line name) when a value is out of range.
+void validate(const SimulationOptions& options);
+
+struct SimulationResult {
+  // What was run.
+  int robots = 0;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  int max_rounds = 0;
+  StopRule stop = StopRule::Trials;
+  double precision = 0.0;  // Hoeffding / Paper
+  double confidence = 0.0;
+
+  // Counts: trials = successes + failures + timeouts. Every estimate has `trials` as denominator.
+  std::uint64_t trials = 0;
+  std::uint64_t successes = 0;
+  std::uint64_t failures = 0;
+  std::uint64_t timeouts = 0;
+  std::uint64_t stuck = 0;  // the timeouts that sat in a dead state (CompiledModel::dead): never ending
+
+  ProportionInterval p_success;
+  ProportionInterval p_failure;
+  ProportionInterval p_timeout;
+  MeanInterval rounds;  // rounds to end over the trials that ended (successes and failures)
+
+  std::vector<std::uint64_t> reached;   // by StateId: trials that reached the state
+  std::vector<std::uint64_t> ended_in;  // by StateId: successful trials whose terminal state it is
+
+  std::uint64_t rounds_simulated = 0;  // over all trials, timeouts included (robot-rounds = this * robots)
+  double seconds = 0.0;                // wall-clock time: the one field that is not reproducible
+
+  double reach_fraction(StateId s) const;
+  double terminal_fraction(StateId s) const;
+};
+
+// Same options and seed give bit-identical results (every field but `seconds`) for any thread
+// count: trial i draws from trial_stream(seed, i) only, counts are integers, and the paper rule
+// decides on prefixes of the trial indices.
+SimulationResult simulate(const Model& model, const SimulationOptions& options);
+SimulationResult simulate(const CompiledModel& model, const SimulationOptions& options);
+
+}  // namespace mrsc::mc

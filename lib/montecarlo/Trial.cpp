@@ -1,0 +1,173 @@
+// The inner loop of the Monte Carlo engine: one round is steps 1-6 of docs/semantics.md
+// (observe, update internal state, communicate, act, apply in a random order).
+#include "montecarlo/Trial.hpp"
+
+#include "montecarlo/Random.hpp"
+#include "model/Errors.hpp"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+namespace mrsc::mc {
+namespace {
+
+// Step 1: one robot's observation, ⊥ included, from the state's alias table.
+inline std::int32_t observe(Xoshiro256& rng, const CompiledModel::AliasCell* cells, std::uint32_t count) {
+  if (count == 1) return cells[0].own;  // a certain observation needs no draw
+  const double u = rng.uniform01() * static_cast<double>(count);
+  std::uint32_t i = static_cast<std::uint32_t>(u);
+  if (i >= count) i = count - 1;
+  const CompiledModel::AliasCell& cell = cells[i];
+  return u - static_cast<double>(i) < cell.threshold ? cell.own : cell.alias;
+}
+
+// Step 2: the first matching IState rule (on the pre-update m) that fires; m kept if none does.
+inline std::int32_t update(Xoshiro256& rng, const CompiledModel& c, std::int32_t x, std::int32_t m) {
+  const auto* rule = c.istate.data() + c.istate_begin[static_cast<std::size_t>(x)];
+  const auto* end = c.istate.data() + c.istate_begin[static_cast<std::size_t>(x) + 1];
+  for (; rule != end; ++rule)
+    if ((rule->in == kAnyIState || rule->in == m) && rng.bernoulli(rule->p)) return rule->to;
+  return m;
+}
+
+// Step 3: the message of the first Comm rule on x that fires, as a bit; 0 for none.
+inline std::uint64_t send(Xoshiro256& rng, const CompiledModel& c, std::int32_t x) {
+  const auto* rule = c.comm.data() + c.comm_begin[static_cast<std::size_t>(x)];
+  const auto* end = c.comm.data() + c.comm_begin[static_cast<std::size_t>(x) + 1];
+  for (; rule != end; ++rule)
+    if (rng.bernoulli(rule->p)) return rule->bit;
+  return 0;
+}
+
+// Step 4: the action of the first matching Act rule that fires; -1 for the competency action.
+inline std::int32_t choose(Xoshiro256& rng, const CompiledModel& c, std::int32_t x, std::int32_t m, std::uint64_t cr) {
+  const auto* rule = c.act.data() + c.act_begin[static_cast<std::size_t>(x)];
+  const auto* end = c.act.data() + c.act_begin[static_cast<std::size_t>(x) + 1];
+  for (; rule != end; ++rule)
+    if ((rule->in == kAnyIState || rule->in == m) && (rule->needs & ~cr) == 0 && rng.bernoulli(rule->p))
+      return rule->action;
+  return -1;
+}
+
+// Step 5, one action: an outcome code drawn from P(s_cur, a, .), or the unlisted policy.
+inline std::int32_t apply(Xoshiro256& rng, const CompiledModel& c, StateId s, std::int32_t a) {
+  const auto* begin = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s)];
+  const auto* end = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s) + 1];
+  const auto* e = std::lower_bound(begin, end, a, [](const CompiledModel::Effect& eff, std::int32_t v) { return eff.action < v; });
+  if (e == end || e->action != a) return c.unlisted_code;
+  const auto* step = c.outcomes.data() + e->begin;
+  if (e->end - e->begin == 1) return step->code;
+  const double u = rng.uniform01();
+  while (!(u < step->cumulative)) ++step;  // the last step's cumulative is +infinity
+  return step->code;
+}
+
+}  // namespace
+
+std::string_view outcome_name(TrialOutcome outcome) {
+  switch (outcome) {
+    case TrialOutcome::Success: return "success";
+    case TrialOutcome::Failure: return "failure";
+    case TrialOutcome::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+TrialRunner::TrialRunner(const CompiledModel& model)
+    : model_(&model),
+      istate_(static_cast<std::size_t>(model.robots)),
+      obs_(static_cast<std::size_t>(model.robots)),
+      acts_(static_cast<std::size_t>(model.robots)),
+      reached_flag_(static_cast<std::size_t>(model.state_count), 0) {
+  reached_.reserve(static_cast<std::size_t>(model.state_count));
+}
+
+void TrialRunner::reach(StateId s) {
+  char& flag = reached_flag_[static_cast<std::size_t>(s)];
+  if (!flag) {
+    flag = 1;
+    reached_.push_back(s);  // within the reserved capacity: each state is reached once per trial
+  }
+}
+
+TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds) {
+  const CompiledModel& c = *model_;
+  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
+  reached_.clear();
+
+  Xoshiro256 rng = trial_stream(seed, trial);
+  StateId s = c.start;
+  reach(s);
+  if (c.terminal[static_cast<std::size_t>(s)]) return {TrialOutcome::Success, 0, s, false, 0};
+  std::fill(istate_.begin(), istate_.end(), c.initial_istate);
+  const int n = c.robots;
+
+  for (int round = 1; round <= max_rounds; ++round) {
+    if (c.dead[static_cast<std::size_t>(s)]) return {TrialOutcome::Timeout, max_rounds, -1, true, round - 1};
+    const auto* cells = c.alias.data() + c.alias_begin[static_cast<std::size_t>(s)];
+    const std::uint32_t cell_count = c.alias_begin[static_cast<std::size_t>(s) + 1] - c.alias_begin[static_cast<std::size_t>(s)];
+    int acting = 0;
+    if (!c.messages_matter) {
+      // No Act rule reads Cr, so each robot's steps 1, 2 and 4 can run in one pass (step 3 has no effect).
+      for (int r = 0; r < n; ++r) {
+        const std::int32_t x = observe(rng, cells, cell_count);
+        if (x == kNoObservation) continue;
+        const std::int32_t m = update(rng, c, x, istate_[static_cast<std::size_t>(r)]);
+        istate_[static_cast<std::size_t>(r)] = m;
+        const std::int32_t a = choose(rng, c, x, m, 0);
+        if (a >= 0) acts_[static_cast<std::size_t>(acting++)] = a;
+      }
+    } else {
+      std::uint64_t cr = 0;  // Cr: every message sent this round, received by everyone
+      for (int r = 0; r < n; ++r) {
+        const std::int32_t x = observe(rng, cells, cell_count);
+        obs_[static_cast<std::size_t>(r)] = x;
+        if (x == kNoObservation) continue;
+        istate_[static_cast<std::size_t>(r)] = update(rng, c, x, istate_[static_cast<std::size_t>(r)]);
+        cr |= send(rng, c, x);
+      }
+      for (int r = 0; r < n; ++r) {
+        const std::int32_t x = obs_[static_cast<std::size_t>(r)];
+        if (x == kNoObservation) continue;
+        const std::int32_t a = choose(rng, c, x, istate_[static_cast<std::size_t>(r)], cr);
+        if (a >= 0) acts_[static_cast<std::size_t>(acting++)] = a;
+      }
+    }
+    // Step 5: a uniformly random order, drawn one position at a time (Fisher-Yates), so that the
+    // draws stop as soon as the trial ends.
+    for (int i = 0; i < acting; ++i) {
+      if (acting - i > 1) {
+        const int j = i + static_cast<int>(rng.below(static_cast<std::uint32_t>(acting - i)));
+        std::swap(acts_[static_cast<std::size_t>(i)], acts_[static_cast<std::size_t>(j)]);
+      }
+      const std::int32_t code = apply(rng, c, s, acts_[static_cast<std::size_t>(i)]);
+      if (code == kOutcomeStay) continue;
+      if (code == kOutcomeFail) return {TrialOutcome::Failure, round, -1, false, round};
+      s = code;
+      reach(s);
+      if (c.terminal[static_cast<std::size_t>(s)]) return {TrialOutcome::Success, round, s, false, round};
+    }
+  }
+  return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+}
+
+TrialRecord run_trial(const CompiledModel& model, std::uint64_t seed, std::uint64_t trial, int max_rounds) {
+  if (max_rounds < 1) throw InputError("the round limit must be at least 1, got " + std::to_string(max_rounds));
+  TrialRunner runner(model);
+  const TrialRunner::Summary s = runner.run(seed, trial, max_rounds);
+  TrialRecord r;
+  r.outcome = s.outcome;
+  r.rounds = s.rounds;
+  if (s.outcome == TrialOutcome::Success) r.terminal = s.terminal;
+  r.reached = runner.reached();
+  r.stuck = s.stuck;
+  return r;
+}
+
+TrialRecord run_trial(const Model& model, std::uint64_t seed, std::uint64_t trial, int max_rounds) {
+  const CompiledModel compiled = compile(model);
+  return run_trial(compiled, seed, trial, max_rounds);
+}
+
+}  // namespace mrsc::mc
