@@ -1,9 +1,12 @@
-// `mrsc check MODEL`: validates a model file and prints a short summary of it (Section 3 terms).
-// Invalid input exits 2 with file:line:column; warnings go to stderr and keep exit 0.
+// `mrsc check MODEL`: validates a model file, summarises it (Section 3 terms) and runs the design
+// checks of docs/checks.md. Exit 0, or 1 with an error-level finding; invalid input exits 2.
 #include "Commands.hpp"
 #include "Output.hpp"
 
 #include "model/ControllerClass.hpp"
+#include "model/Errors.hpp"
+#include "verifier/checks/ControllerChecks.hpp"
+#include "verifier/checks/Observability.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,11 +18,71 @@ namespace {
 struct CheckOptions {
   std::string model;
   bool json = false;
+  std::optional<long long> robots;
+  long long max_states = 10'000'000;
+  bool no_chain = false;
 };
+
+std::size_t z(int i) { return static_cast<std::size_t>(i); }
+
+nlohmann::json names_of(const Model& m, const std::vector<ObsId>& xs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (ObsId x : xs) a.push_back(m.obs_name(x));
+  return a;
+}
+
+std::string set_text(const Model& m, const std::vector<ObsId>& xs) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
+  return out + "}";
+}
+
+nlohmann::json finding_json(const Model& m, const Finding& f) {
+  nlohmann::json j;
+  j["severity"] = std::string(severity_name(f.severity));
+  j["code"] = f.code;
+  j["message"] = f.message;
+  j["location"] = f.loc.known() ? nlohmann::json(f.loc.str()) : nlohmann::json(nullptr);
+  nlohmann::json states = nlohmann::json::array(), actions = nlohmann::json::array(), istates = nlohmann::json::array(),
+                 messages = nlohmann::json::array(), witness = nlohmann::json::array();
+  nlohmann::json related = nlohmann::json::array();
+  for (StateId s : f.states) states.push_back(m.state_name(s));
+  for (StateId s : f.related_states) related.push_back(m.state_name(s));
+  for (ActionId a : f.actions) actions.push_back(m.action_name(a));
+  if (m.controller) {
+    for (IStateId s : f.istates) istates.push_back(s == kAnyIState ? std::string("*") : m.controller->istates.name(s));
+    for (MessageId c : f.messages) messages.push_back(m.controller->messages.name(c));
+  }
+  for (const WitnessStep& w : f.witness) witness.push_back({{"state", w.state}, {"probability", w.probability}});
+  j["states"] = states;
+  j["related_states"] = related;
+  j["observations"] = names_of(m, f.observations);
+  j["actions"] = actions;
+  j["istates"] = istates;
+  j["messages"] = messages;
+  j["rules"] = f.rules;
+  if (!f.witness.empty()) j["witness"] = witness;
+  return j;
+}
+
+void print_finding(const Finding& f) {
+  std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
+  if (f.loc.known()) std::cout << "      at " << f.loc.str() << "\n";
+  if (!f.witness.empty()) {
+    std::cout << "      witness, one round per step (probability of that round's move):\n";
+    for (std::size_t i = 0; i < f.witness.size(); ++i) {
+      std::cout << "        round " << i << "  " << f.witness[i].state;
+      if (i > 0) std::cout << "   p = " << fixed(f.witness[i].probability, 6);
+      std::cout << "\n";
+    }
+  }
+}
 
 int run_check(const CheckOptions& opt) {
   ReadResult r = load_model(opt.model, opt.json);
-  const Model& m = r.model;
+  Model& m = r.model;
+  apply_robots(m, opt.robots);
+  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
   int nonterminal = 0;
   for (StateId s = 0; s < m.state_count(); ++s) nonterminal += m.task.is_terminal(s) ? 0 : 1;
   std::size_t rules = 0;
@@ -28,6 +91,22 @@ int run_check(const CheckOptions& opt) {
     rules = m.controller->istate.size() + m.controller->comm.size() + m.controller->act.size();
     cls = classify(*m.controller).str();
   }
+
+  // The design checks (docs/checks.md): observability always, the controller checks when there is one.
+  ObservabilityReport obs = observability(m);
+  std::vector<Finding> findings = check_observability(m, obs);
+  std::optional<ControllerReport> ctl;
+  if (m.controller) {
+    ControllerCheckOptions co;
+    co.use_chain = !opt.no_chain;
+    co.max_states = static_cast<std::uint64_t>(opt.max_states);
+    ctl = check_controller(m, co);
+    findings.insert(findings.end(), ctl->findings.begin(), ctl->findings.end());
+  }
+  sort_by_severity(findings);
+  const int errors = count_severity(findings, Severity::Error);
+  const int exit_code = errors > 0 ? 1 : 0;
+
   if (opt.json) {
     nlohmann::json j;
     j["model"] = opt.model;
@@ -44,9 +123,47 @@ int run_check(const CheckOptions& opt) {
     nlohmann::json warnings = nlohmann::json::array();
     for (const auto& w : r.warnings) warnings.push_back({{"location", w.loc.str()}, {"message", w.message}});
     j["warnings"] = warnings;
+
+    nlohmann::json states = nlohmann::json::array();
+    for (StateId s : obs.states)
+      states.push_back({{"state", m.state_name(s)},
+                        {"observations", names_of(m, obs.observation_set[z(s)])},
+                        {"unique", names_of(m, obs.unique[z(s)])}});
+    nlohmann::json o;
+    o["states"] = states;
+    if (obs.closest)
+      o["closest"] = {{"states", {m.state_name(obs.closest->a), m.state_name(obs.closest->b)}},
+                      {"distance", obs.closest->value},
+                      {"distance_exact", exact_text(obs.closest->exact)}};
+    else
+      o["closest"] = nullptr;
+    j["observability"] = o;
+    if (ctl) {
+      nlohmann::json c;
+      c["class"] = ctl->derived.str();
+      c["declared_class"] = ctl->declared ? nlohmann::json(ctl->declared->str()) : nlohmann::json(nullptr);
+      c["harmless_aliasing"] = ctl->aliasing.harmless;
+      c["chain"] = {{"built", ctl->chain.built},
+                    {"skipped", ctl->chain.built ? nlohmann::json(nullptr) : nlohmann::json(ctl->chain.skipped)},
+                    {"states", ctl->chain.states},
+                    {"transitions", ctl->chain.transitions},
+                    {"closed_classes", ctl->chain.closed_classes},
+                    {"exact", ctl->chain.exact},
+                    {"success_reachable", ctl->chain.built ? nlohmann::json(ctl->chain.success_reachable) : nlohmann::json(nullptr)}};
+      j["controller_checks"] = c;
+    } else {
+      j["controller_checks"] = nullptr;
+    }
+    nlohmann::json fs = nlohmann::json::array();
+    for (const Finding& f : findings) fs.push_back(finding_json(m, f));
+    j["findings"] = fs;
+    j["finding_counts"] = {{"error", errors},
+                           {"warning", count_severity(findings, Severity::Warning)},
+                           {"note", count_severity(findings, Severity::Note)}};
     std::cout << j.dump(2) << "\n";
-    return 0;
+    return exit_code;
   }
+
   std::cout << opt.model << ": valid mrsc/1 model" << (m.name.empty() ? "" : " \"" + m.name + "\"") << "\n";
   std::cout << "  robots        " << m.robots << "\n";
   std::cout << "  task states   " << m.state_count() << " (" << nonterminal << " non-terminal, " << m.task.terminals.size() << " terminal)\n";
@@ -62,16 +179,57 @@ int run_check(const CheckOptions& opt) {
     std::cout << "  controller    none\n";
   }
   if (!r.warnings.empty()) std::cout << "  warnings      " << r.warnings.size() << " (on stderr)\n";
-  return 0;
+
+  std::cout << "\nObservability (Section 4.2.4.2)\n";
+  std::size_t width = 5;
+  for (StateId s : obs.states) width = std::max(width, m.state_name(s).size());
+  for (StateId s : obs.states) {
+    std::string name = m.state_name(s);
+    std::cout << "  " << name << std::string(width - name.size() + 2, ' ') << "observes " << set_text(m, obs.observation_set[z(s)])
+              << "\n" << std::string(width + 4, ' ') << "unique   " << set_text(m, obs.unique[z(s)]) << "  (X_c)\n";
+  }
+  if (obs.closest)
+    std::cout << "  least observable pair: " << m.state_name(obs.closest->a) << " and " << m.state_name(obs.closest->b)
+              << ", total-variation distance " << exact_text(obs.closest->exact) << "\n";
+
+  if (ctl) {
+    std::cout << "\nController checks (Sections 3.5, 4.2.2.3, 4.2.3.3)\n";
+    std::cout << "  class         " << ctl->derived.str();
+    if (ctl->declared) std::cout << (*ctl->declared == ctl->derived ? " (as declared)" : " (declared " + ctl->declared->str() + ")");
+    std::cout << "\n";
+    if (ctl->chain.built)
+      std::cout << "  exact chain   " << ctl->chain.states << " states, " << ctl->chain.transitions << " transitions, "
+                << ctl->chain.closed_classes << (ctl->chain.closed_classes == 1 ? " closed class (" : " closed classes (") << m.robots << (m.robots == 1 ? " robot" : " robots") << ")\n";
+    else
+      std::cout << "  exact chain   not built: " << ctl->chain.skipped << "\n";
+    std::cout << "  harmless perceptual aliasing: " << ctl->aliasing.harmless
+              << " (an observation seen in two task states with no wrong action)\n";
+  }
+
+  std::cout << "\nFindings: " << errors << " error" << (errors == 1 ? "" : "s") << ", " << count_severity(findings, Severity::Warning)
+            << " warning" << (count_severity(findings, Severity::Warning) == 1 ? "" : "s") << ", "
+            << count_severity(findings, Severity::Note) << " note" << (count_severity(findings, Severity::Note) == 1 ? "" : "s") << "\n";
+  Severity last = Severity::Note;
+  bool first = true;
+  for (const Finding& f : findings) {
+    if (first || f.severity != last) std::cout << "\n";
+    first = false;
+    last = f.severity;
+    print_finding(f);
+  }
+  return exit_code;
 }
 
 }  // namespace
 
 void register_check(CLI::App& app, Runner& run) {
   auto opt = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app.add_subcommand("check", "Validate a model file and summarise it");
+  CLI::App* cmd = app.add_subcommand("check", "Validate a model file, summarise it and run the design checks (docs/checks.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
-  cmd->add_flag("--json", opt->json, "Print the summary as one JSON object");
+  cmd->add_flag("--json", opt->json, "Print the summary and the findings as one JSON object");
+  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  cmd->add_option("--max-states", opt->max_states, "Skip the chain-based checks beyond this many chain states")->capture_default_str();
+  cmd->add_flag("--no-chain", opt->no_chain, "Do not build the exact chain (static checks only)");
   cmd->callback([&run, opt] { run = [opt] { return run_check(*opt); }; });
 }
 

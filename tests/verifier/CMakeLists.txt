@@ -2,3 +2,4 @@
 add_subdirectory(chain)
 add_subdirectory(solver)
 add_subdirectory(analysis)
+add_subdirectory(checks)

@@ -1,0 +1,39 @@
+// The small text helpers of verifier/checks/Text.hpp.
+// Kept apart so every check words its sets and lists the same way.
+#include "verifier/checks/Text.hpp"
+
+namespace mrsc::checks_text {
+
+std::string join(const std::vector<std::string>& items, const std::string& last_sep) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += (i + 1 == items.size()) ? last_sep : ", ";
+    out += items[i];
+  }
+  return out;
+}
+
+std::string obs_set(const Model& model, const std::vector<ObsId>& xs) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + model.obs_name(xs[i]);
+  return out + "}";
+}
+
+static std::vector<std::string> state_names(const Model& model, const std::vector<StateId>& ss) {
+  std::vector<std::string> names;
+  for (StateId s : ss) names.push_back(model.state_name(s));
+  return names;
+}
+
+std::string states_and(const Model& model, const std::vector<StateId>& ss) { return join(state_names(model, ss), " and "); }
+std::string states_or(const Model& model, const std::vector<StateId>& ss) { return join(state_names(model, ss), " or "); }
+
+std::string message_set(const Controller& c, const std::vector<MessageId>& ms) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < ms.size(); ++i) out += (i ? ", " : "") + c.messages.name(ms[i]);
+  return out + "}";
+}
+
+std::string istate_name(const Controller& c, IStateId m) { return m == kAnyIState ? std::string("*") : c.istates.name(m); }
+
+}  // namespace mrsc::checks_text

@@ -1,0 +1,19 @@
+// Names in the dissertation's notation for the checks' messages: "{<x>, <y>}", "S0, S1 and S2".
+// Internal to verifier/checks; the CLI prints the finished messages.
+#pragma once
+
+#include "model/Model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mrsc::checks_text {
+
+std::string obs_set(const Model& model, const std::vector<ObsId>& xs);        // "{<x>, <z>}"
+std::string states_and(const Model& model, const std::vector<StateId>& ss);   // "S0, S1 and S2"
+std::string states_or(const Model& model, const std::vector<StateId>& ss);    // "S0, S1 or S2"
+std::string message_set(const Controller& c, const std::vector<MessageId>& ms);  // "{c0, c1}"
+std::string istate_name(const Controller& c, IStateId m);                     // "m1", "*"
+std::string join(const std::vector<std::string>& items, const std::string& last_sep);  // "a, b and c"
+
+}  // namespace mrsc::checks_text
