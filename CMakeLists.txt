@@ -18,6 +18,11 @@ option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports a false -Wrestrict in libstdc++'s string concatenation ("literal" + std::string&&,
+# GCC bug 105651, fixed in GCC 13); nothing in mrsc triggers it otherwise.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(MRSC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -136,7 +136,11 @@ int run_analyze(const AnalyzeOptions& opt) {
     j["expected_rounds"] = res.expected_rounds ? nlohmann::json(res.expected_rounds->value) : nlohmann::json(nullptr);
     j["expected_rounds_success"] = res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->value) : nlohmann::json(nullptr);
     if (res.horizon)
-      j["horizon"] = {{"rounds", res.horizon->rounds}, {"p_success", res.horizon->p_success.value}, {"p_failure", res.horizon->p_failure.value}};
+      j["horizon"] = {{"rounds", res.horizon->rounds},
+                      {"p_success", res.horizon->p_success.value},
+                      {"p_failure", res.horizon->p_failure.value},
+                      {"iterated_rounds", res.horizon->iterated},
+                      {"error_bound", res.horizon->bound}};
     j["states"] = res.states;
     j["transitions"] = res.transitions;
     j["stuck_states"] = res.stuck_states;
@@ -186,6 +190,8 @@ int run_analyze(const AnalyzeOptions& opt) {
   if (res.horizon) {
     line("P(success within " + std::to_string(res.horizon->rounds) + ")", res.horizon->p_success);
     line("P(failure within " + std::to_string(res.horizon->rounds) + ")", res.horizon->p_failure);
+    if (res.horizon->iterated < res.horizon->rounds)
+      std::printf("  %-22s iterated %ld rounds; later rounds add at most %.3g\n", "", res.horizon->iterated, res.horizon->bound);
   }
   std::printf("\n  %-22s %s\n", "terminal state", "P(ending there)");
   for (const auto& [t, p] : res.terminal) std::printf("  %-22s %s\n", m.state_name(t).c_str(), g(p.value).c_str());

@@ -9,7 +9,8 @@ add_executable(mrsc
   ColorCommand.cpp
   SynthCommand.cpp
   ConstructionCommand.cpp
-  Output.cpp)
+  Output.cpp
+  SimulationArgs.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json)

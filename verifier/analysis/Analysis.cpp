@@ -48,9 +48,11 @@ AnalysisResult::Horizon horizon(const AbsorbingChain<Scalar>& chain, long K) {
     ts[static_cast<std::size_t>(i)] = to_double(chain.to_success[static_cast<std::size_t>(i)]);
     tf[static_cast<std::size_t>(i)] = to_double(chain.to_failure[static_cast<std::size_t>(i)]);
   }
-  for (long round = 0; round < K; ++round) {
+  long round = 0;
+  double running = 1.0;
+  for (; round < K; ++round) {
+    if (running <= 1e-16) break;  // later rounds add at most `running` (reported as the bound)
     std::fill(next.begin(), next.end(), 0.0);
-    double mass = 0.0;
     for (int i = 0; i < n; ++i) {
       double p = pi[static_cast<std::size_t>(i)];
       if (p == 0.0) continue;
@@ -58,13 +60,15 @@ AnalysisResult::Horizon horizon(const AbsorbingChain<Scalar>& chain, long K) {
       fail += p * tf[static_cast<std::size_t>(i)];
       for (std::int64_t e = chain.transitions.begin[static_cast<std::size_t>(i)]; e < chain.transitions.begin[static_cast<std::size_t>(i) + 1]; ++e)
         next[static_cast<std::size_t>(chain.transitions.index[static_cast<std::size_t>(e)])] += p * q[static_cast<std::size_t>(e)];
-      mass += p;
     }
     std::swap(pi, next);
-    if (mass == 0.0) break;  // everything absorbed: later rounds add nothing
+    running = 0.0;
+    for (double p : pi) running += p;
   }
   AnalysisResult::Horizon h;
   h.rounds = K;
+  h.iterated = round;
+  h.bound = round < K ? running : 0.0;
   h.p_success = number(succ);
   h.p_failure = number(fail);
   return h;

@@ -36,6 +36,10 @@ struct AnalysisResult {
   struct Horizon {
     long rounds = 0;
     Number p_success, p_failure;  // within that many rounds
+    // The iteration stops early once the probability of still running is below 1e-16: later rounds
+    // can add at most `bound` to either value (and `bound` is reported, never hidden).
+    long iterated = 0;
+    double bound = 0.0;
   };
   std::optional<Horizon> horizon;
 

@@ -1,0 +1,105 @@
+// `mrsc crosscheck MODEL`: the exact analysis and a Monte Carlo run side by side, like with like;
+// exit 0 when every Monte Carlo interval covers the exact value, 1 when one does not.
+#include "Commands.hpp"
+#include "Output.hpp"
+#include "SimulationArgs.hpp"
+
+#include "model/Errors.hpp"
+#include "verifier/analysis/Crosscheck.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace mrsc::cli {
+namespace {
+
+struct CrosscheckArgs {
+  std::string model;
+  std::shared_ptr<SimulationArgs> simulation = std::make_shared<SimulationArgs>();
+  std::string solver = "topological";
+  long long max_states = 10'000'000;
+  bool quiet = false;
+  bool json = false;
+};
+
+std::string num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+int run_crosscheck(const CrosscheckArgs& args) {
+  CrosscheckOptions o;
+  o.simulation = to_simulation_options(*args.simulation);
+  o.analysis.solver.kind = solver::parse_solver_kind(args.solver);
+  if (args.max_states < 1) throw InputError("--max-states must be at least 1");
+  o.analysis.build.max_states = static_cast<std::uint64_t>(args.max_states);
+  ReadResult read = load_model(args.model, args.quiet || args.json);
+  Model& m = read.model;
+  apply_robots(m, robots_option(*args.simulation));
+  require_controller(m);
+  CrosscheckResult r = crosscheck(m, o);
+  const bool agree = r.agree();
+
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["model"] = args.model;
+    j["robots"] = m.robots;
+    j["max_rounds"] = r.simulation.max_rounds;
+    j["trials"] = r.simulation.trials;
+    j["seed"] = r.simulation.seed;
+    j["confidence"] = r.simulation.confidence;
+    j["solver"] = r.exact.solver;
+    nlohmann::ordered_json cmp = nlohmann::ordered_json::array();
+    for (const auto& c : r.comparisons)
+      cmp.push_back({{"quantity", c.quantity},
+                     {"exact", c.exact},
+                     {"estimate", c.estimate.estimate},
+                     {"low", c.estimate.low},
+                     {"high", c.estimate.high},
+                     {"method", std::string(mc::method_name(c.estimate.method))},
+                     {"z", std::isfinite(c.z) ? nlohmann::ordered_json(c.z) : nlohmann::ordered_json(c.z > 0 ? "inf" : "-inf")},
+                     {"agree", c.agree}});
+    j["comparisons"] = cmp;
+    j["p_success"] = r.exact.p_success.value;
+    j["p_stuck"] = r.exact.p_stuck.value;
+    j["timeouts"] = r.simulation.timeouts;
+    j["agree"] = agree;
+    std::cout << j.dump(2) << "\n";
+    return agree ? 0 : 1;
+  }
+  std::printf("%s: exact analysis vs %llu Monte Carlo trials (%d robots, trials cut at %d rounds, seed %llu)\n",
+              args.model.c_str(), static_cast<unsigned long long>(r.simulation.trials), m.robots, r.simulation.max_rounds,
+              static_cast<unsigned long long>(r.simulation.seed));
+  std::printf("  %-34s %-12s %-12s %-27s %-8s %s\n", "quantity", "exact", "estimate", "interval", "z", "verdict");
+  for (const auto& c : r.comparisons) {
+    char ci[64];
+    std::snprintf(ci, sizeof ci, "[%s, %s]", num(c.estimate.low).c_str(), num(c.estimate.high).c_str());
+    std::printf("  %-34s %-12s %-12s %-27s %-8s %s\n", c.quantity.c_str(), num(c.exact).c_str(), num(c.estimate.estimate).c_str(), ci,
+                num(c.z).c_str(), c.agree ? "agree" : "DISAGREE");
+  }
+  std::printf("  (%g%% %s intervals; exact: %s solver; over all rounds P(success) = %s, P(stuck) = %s)\n",
+              100 * r.simulation.confidence, std::string(mc::method_name(r.simulation.p_success.method)).c_str(), r.exact.solver.c_str(),
+              num(r.exact.p_success.value).c_str(), num(r.exact.p_stuck.value).c_str());
+  std::printf("%s\n", agree ? "agree" : "DISAGREE: an interval misses the exact value (expected in about 1 - confidence of runs; rerun with another --seed or more --trials)");
+  return agree ? 0 : 1;
+}
+
+}  // namespace
+
+void register_crosscheck(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<CrosscheckArgs>();
+  CLI::App* cmd = app.add_subcommand("crosscheck", "Compare the exact analysis with a Monte Carlo run of the same model");
+  cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
+  add_simulation_options(cmd, args->simulation);
+  cmd->add_option("--solver", args->solver, "Linear solver of the exact side: " + solver::solver_kind_names())->capture_default_str();
+  cmd->add_option("--max-states", args->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No model warnings on stderr");
+  cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->callback([&run, args] { run = [args] { return run_crosscheck(*args); }; });
+}
+
+}  // namespace mrsc::cli

@@ -1,0 +1,134 @@
+// Parsing and checking of the Monte Carlo options (cli/SimulationArgs.hpp), one place for
+// simulate and crosscheck; every bad value is an InputError naming the option (exit 2).
+#include "SimulationArgs.hpp"
+
+#include "model/Errors.hpp"
+
+#include <cerrno>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace mrsc::cli {
+namespace {
+
+[[noreturn]] void bad(const std::string& option, const std::string& expected, const std::string& text) {
+  throw InputError(option + " must be " + expected + ", got '" + text + "'");
+}
+
+}  // namespace
+
+std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                            const std::string& expected) {
+  std::size_t i = 0;
+  std::uint64_t value = 0;
+  bool overflow = false;
+  while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
+    const std::uint64_t digit = static_cast<std::uint64_t>(text[i] - '0');
+    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) overflow = true;
+    value = value * 10 + digit;
+    ++i;
+  }
+  if (i == 0) bad(option, expected, text);
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::size_t j = i + 1;
+    int exponent = 0;
+    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
+    if (j == i + 1 || j != text.size()) bad(option, expected, text);
+    for (int e = 0; e < exponent; ++e) {
+      if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
+      value *= 10;
+    }
+    i = j;
+  }
+  if (i != text.size()) bad(option, expected, text);
+  if (overflow || value < min || value > max) bad(option, expected, text);
+  return value;
+}
+
+double parse_real(const std::string& option, const std::string& text, const std::string& expected) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad(option, expected, text);
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad(option, expected, text);
+  return v;
+}
+
+mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
+  mc::SimulationOptions o;
+  if (a.trials && a.precision)
+    throw InputError("--trials and --precision cannot be combined: give a number of trials, or a precision from which "
+                     "the number of trials is computed");
+  if (a.stop && !a.precision) throw InputError("--stop needs --precision (it chooses how --precision stops the run)");
+  if (a.trials) {
+    o.stop = mc::StopRule::Trials;
+    o.trials = parse_integer("--trials", *a.trials, 1, mc::kMaxTrials, "an integer between 1 and 10^12");
+  }
+  if (a.precision) {
+    o.precision = parse_real("--precision", *a.precision, "a number strictly between 0 and 1");
+    if (!(o.precision > 0.0 && o.precision < 1.0)) bad("--precision", "a number strictly between 0 and 1", *a.precision);
+    o.stop = mc::StopRule::Hoeffding;
+    if (a.stop) {
+      if (*a.stop == "paper")
+        o.stop = mc::StopRule::Paper;
+      else if (*a.stop != "hoeffding")
+        bad("--stop", "'hoeffding' or 'paper'", *a.stop);
+    }
+  }
+  if (a.confidence) {
+    o.confidence = parse_real("--confidence", *a.confidence, "a number strictly between 0 and 1");
+    if (!(o.confidence > 0.0 && o.confidence < 1.0)) bad("--confidence", "a number strictly between 0 and 1", *a.confidence);
+  }
+  if (a.interval) {
+    auto method = mc::parse_interval_method(*a.interval);
+    if (!method) bad("--interval", "'wilson' or 'clopper-pearson'", *a.interval);
+    o.interval = *method;
+  }
+  if (a.seed)
+    o.seed = parse_integer("--seed", *a.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                           "an integer between 0 and 2^64 - 1");
+  if (a.threads) o.threads = static_cast<int>(parse_integer("--threads", *a.threads, 1, 1024, "an integer between 1 and 1024"));
+  if (a.max_rounds)
+    o.max_rounds = static_cast<int>(parse_integer("--max-rounds", *a.max_rounds, 1, mc::kMaxMaxRounds,
+                                                  "an integer between 1 and " + std::to_string(mc::kMaxMaxRounds)));
+  mc::validate(o);  // the combinations (e.g. a precision that needs more than 10^12 trials)
+  return o;
+}
+
+
+std::optional<long long> robots_option(const SimulationArgs& a) {
+  if (!a.robots) return std::nullopt;
+  return static_cast<long long>(parse_integer("--robots", *a.robots, 1, 1000000, "an integer between 1 and 1000000"));
+}
+
+void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>& args) {
+  // A text-valued option stored into one of the optional fields, parsed and checked in to_simulation_options().
+  auto text = [&](const char* name, std::optional<std::string> SimulationArgs::*field, const char* value,
+                  const std::string& help) {
+    cmd->add_option_function<std::string>(
+           name, [args, field](const std::string& v) { (*args).*field = v; }, help)
+        ->type_name(value);
+  };
+  text("--trials", &SimulationArgs::trials, "N",
+       "Number of trials, 1 .. 10^12 (default " + std::to_string(mc::kDefaultTrials) + "); not with --precision");
+  text("--precision", &SimulationArgs::precision, "E",
+       "Run n = ceil(ln(2/delta) / (2 E^2)) trials, delta = 1 - confidence, fixed in advance (Hoeffding): "
+       "P(|estimate - p| >= E) <= delta, and the interval half-width is at most E");
+  text("--stop", &SimulationArgs::stop, "RULE",
+       "With --precision: 'hoeffding' (default, guaranteed) or 'paper': the dissertation's rule, stop when the "
+       "estimate changes by less than E between checks " + std::to_string(mc::kPaperBatch) +
+           " trials apart -- NO coverage guarantee");
+  text("--confidence", &SimulationArgs::confidence, "C", "Confidence level of every interval, in (0, 1) (default 0.95)");
+  text("--interval", &SimulationArgs::interval, "METHOD", "Interval for the probabilities: wilson (default) or clopper-pearson");
+  text("--seed", &SimulationArgs::seed, "S",
+       "Random seed, 0 .. 2^64-1 (default " + std::to_string(mc::kDefaultSeed) +
+           "); the same seed gives the same results for any --threads");
+  text("--threads", &SimulationArgs::threads, "T", "Worker threads, 1 .. 1024 (default: all hardware threads)");
+  text("--robots", &SimulationArgs::robots, "N", "Number of robots (overrides the model file's `robots`)");
+  text("--max-rounds", &SimulationArgs::max_rounds, "K",
+       "Cut a trial after K rounds and count it as a timeout (default " + std::to_string(mc::kDefaultMaxRounds) + ")");
+}
+
+}  // namespace mrsc::cli

@@ -1,0 +1,35 @@
+// The Monte Carlo options shared by `mrsc simulate` and `mrsc crosscheck`: registered on a
+// subcommand as text, then parsed and checked in one place, so both accept and refuse the same.
+#pragma once
+
+#include "montecarlo/Simulate.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace mrsc::cli {
+
+// Every numeric option is read as text so that a bad value gets a message naming the option.
+struct SimulationArgs {
+  std::optional<std::string> trials, precision, stop, confidence, interval, seed, threads, robots, max_rounds;
+};
+
+// Adds --trials, --precision, --stop, --confidence, --interval, --seed, --threads, --robots, --max-rounds.
+void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>& args);
+
+// The options as the engine takes them; throws InputError naming the option for a bad value.
+mc::SimulationOptions to_simulation_options(const SimulationArgs& args);
+
+// --robots, checked, or nullopt.
+std::optional<long long> robots_option(const SimulationArgs& args);
+
+// A non-negative integer: digits, optionally with an exponent ("100000", "1e6").
+std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                            const std::string& expected);
+double parse_real(const std::string& option, const std::string& text, const std::string& expected);
+
+}  // namespace mrsc::cli
