@@ -39,8 +39,11 @@ demo: build
 	./$(BUILD)/bin/mrsc check examples/aliasing/internal-state.yaml
 	./$(BUILD)/bin/mrsc simulate examples/aliasing/internal-state.yaml --robots 3 --trials 100000 --seed 1 --quiet
 
+# The benchmarks of docs/performance.md (minutes; not part of make test).
 bench: build
-	./$(BUILD)/bin/mrsc-bench
+	./$(BUILD)/bin/mrsc-bench-mc
+	./$(BUILD)/bin/mrsc-bench-chain
+	./$(BUILD)/bin/mrsc-bench-solver
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

@@ -1,6 +1,11 @@
-# bench/: Google Benchmark programs (docs/performance.md quotes them).
-
-# Monte Carlo throughput in robot-rounds per second (docs/performance.md, "Monte Carlo").
+# bench/: Google Benchmark programs; docs/performance.md quotes their output with the commands.
 add_executable(mrsc-bench-mc bench_montecarlo.cpp)
 target_link_libraries(mrsc-bench-mc PRIVATE mrsc_montecarlo mrsc_parse benchmark::benchmark)
 target_compile_definitions(mrsc-bench-mc PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mrsc-bench-solver bench_solver.cpp)
+target_link_libraries(mrsc-bench-solver PRIVATE mrsc_solver benchmark::benchmark)
+
+add_executable(mrsc-bench-chain bench_chain.cpp)
+target_link_libraries(mrsc-bench-chain PRIVATE mrsc_analysis mrsc_parse benchmark::benchmark)
+target_compile_definitions(mrsc-bench-chain PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

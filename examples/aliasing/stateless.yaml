@@ -14,6 +14,9 @@ world:
       observe: {"<x>": 0.5, "<z>": 0.5}
       act:
         "<b>": {S2: 1}
+  actions:                 # each action is done on the observation it is relative to
+    "<a>": {trigger: "<y>"}
+    "<b>": {trigger: "<x>"}
 task:
   start: S0
   terminal: [S2]

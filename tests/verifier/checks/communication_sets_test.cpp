@@ -46,6 +46,9 @@ TEST_CASE("the aliasing example needs one message: X_m(S1) = {<z>} guards <x>", 
 TEST_CASE("the Fig. 4.4 baseline maps every observation of u to every action leading along (u, v), honouring triggers", "[checks][comm-sets]") {
   Model m = test::example_model("aliasing/stateless.yaml");
   m.controller.reset();
+  // Start without triggers (the example file has them): every action then pairs with everything.
+  const auto file_specs = m.world.action_specs;
+  for (auto& spec : m.world.action_specs) spec.trigger.reset();
   auto text = [&](const std::vector<ActRule>& rules) {
     std::vector<std::string> out;
     for (const auto& r : rules) {
@@ -67,6 +70,10 @@ TEST_CASE("the Fig. 4.4 baseline maps every observation of u to every action lea
   CommunicationPlan plan = communication_sets(m, baseline_act_rules(m));
   CHECK(plan.of(state(m, "S0")).action == ids(m, {"<y>", "<x>"}));
   CHECK(plan.of(state(m, "S0")).message == ids(m, {"<y>"}));
+
+  // With both triggers of the file, each edge's action pairs with its own observation only.
+  m.world.action_specs = file_specs;
+  CHECK(text(baseline_act_rules(m)) == std::vector<std::string>{"<y> <a>", "<x> <b>"});
 }
 
 TEST_CASE("the pick takes the most probable observation of X_m, ties broken by name", "[checks][comm-sets]") {

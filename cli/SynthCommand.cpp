@@ -1,0 +1,344 @@
+// `mrsc synth MODEL --method M`: runs a synthesis method of synth/ (docs/synthesis.md), writes the model
+// with the controller (-o), prints it in the table notation of Tables 5.1-5.4, the decisions, the
+// analysis and the design-check findings. Exit 1 when the controller has an error-level finding.
+#include "Commands.hpp"
+#include "Output.hpp"
+
+#include "model/Errors.hpp"
+#include "montecarlo/Simulate.hpp"
+#include "parse/ModelWriter.hpp"
+#include "synth/Synthesize.hpp"
+#include "verifier/analysis/Analysis.hpp"
+#include "verifier/checks/ControllerChecks.hpp"
+#include "verifier/checks/Observability.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace mrsc::cli {
+namespace {
+
+struct SynthArgs {
+  std::string model, method, out;
+  std::optional<long long> robots;
+  std::string evaluator = "exact";
+  bool json = false;
+  std::optional<double> alpha;
+  double noise_floor = 0.0;
+  std::string message_set = "relative", coloring = "greedy";
+  double coloring_time_limit = 10.0;
+  int max_candidates = 8, max_istates = 64, max_passes = 4;
+  long long max_paths = 1000;
+  std::string optimizer = "ga", algorithm = "lbfgs";
+  int population = 20, generations = 30, starts = 5, max_evaluations = 500, digits = 4;
+  double elite = 20, mutation = 40, crossover = 40;
+  std::optional<double> lower;
+  bool no_seed_baseline = false, always_resolve = false, refine = false;
+  unsigned long long seed = 1;
+  std::string objective = "success";
+  std::optional<long long> horizon;
+  std::optional<double> max_expected_rounds;
+  long long trials = 10000, max_states = 10'000'000;
+  int threads = 0;
+};
+
+std::string g(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+std::string short_num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+template <class T>
+T pick(const std::string& option, const std::string& value, std::initializer_list<std::pair<const char*, T>> choices) {
+  std::string names;
+  for (const auto& [name, v] : choices) {
+    if (value == name) return v;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  throw InputError(option + " must be one of " + names + ", got '" + value + "'");
+}
+
+synth::SynthOptions options_of(const SynthArgs& a) {
+  using namespace synth;
+  SynthOptions o;
+  const auto m = parse_method(a.method);
+  if (!m) throw InputError("--method must be one of dact-nois-nocomm, dact-is-nocomm, dact-nois-comm, pact-nois-nocomm, got '" + a.method + "'");
+  o.method = *m;
+  o.evaluator.kind = pick<EvaluatorKind>("--evaluator", a.evaluator, {{"exact", EvaluatorKind::Exact}, {"mc", EvaluatorKind::MonteCarlo}});
+  if (a.trials < 1) throw InputError("--trials must be at least 1");
+  if (a.max_states < 1) throw InputError("--max-states must be at least 1");
+  if (a.threads < 0) throw InputError("--threads must be 0 (all) or more");
+  if (a.max_paths < 1) throw InputError("--max-paths must be at least 1");
+  o.evaluator.trials = static_cast<std::uint64_t>(a.trials);
+  o.evaluator.max_states = static_cast<std::uint64_t>(a.max_states);
+  o.evaluator.seed = a.seed;
+  o.evaluator.threads = a.threads;
+  o.noise_floor = a.noise_floor;
+  o.baseline.alpha = a.alpha;
+  o.internal_state.max_candidates = a.max_candidates;
+  o.internal_state.max_istates = a.max_istates;
+  o.internal_state.max_paths = static_cast<std::size_t>(a.max_paths);
+  o.internal_state.max_passes = a.max_passes;
+  o.internal_state.always_resolve = a.always_resolve;
+  o.internal_state.refine = a.refine;
+  o.communication.max_candidates = a.max_candidates;
+  o.communication.message_set = pick<MessageSet>("--message-set", a.message_set, {{"relative", MessageSet::Relative}, {"unique", MessageSet::Unique}});
+  o.communication.coloring = pick<ColoringKind>("--coloring", a.coloring, {{"greedy", ColoringKind::Greedy}, {"exact", ColoringKind::Exact}});
+  o.communication.coloring_time_limit = a.coloring_time_limit;
+  o.optimizer = pick<Optimizer>("--optimizer", a.optimizer, {{"ga", Optimizer::Genetic}, {"gradient", Optimizer::Gradient}});
+  o.genetic.population = a.population;
+  o.genetic.generations = a.generations;
+  o.genetic.elite = a.elite;
+  o.genetic.mutation = a.mutation;
+  o.genetic.crossover = a.crossover;
+  o.genetic.seed_baseline = !a.no_seed_baseline;
+  o.gradient.algorithm = pick<GradientAlgorithm>("--algorithm", a.algorithm, {{"lbfgs", GradientAlgorithm::Lbfgs}, {"mma", GradientAlgorithm::Mma}});
+  o.gradient.starts = a.starts;
+  o.gradient.max_evaluations = a.max_evaluations;
+  o.gradient.lower = a.lower;
+  o.seed = a.seed;
+  o.digits = a.digits;
+  o.objective.kind = pick<Objective::Kind>("--objective", a.objective, {{"success", Objective::Kind::Success}, {"within", Objective::Kind::Within}});
+  if (o.objective.kind == Objective::Kind::Within) {
+    if (!a.horizon) throw InputError("--objective within needs --horizon K");
+    o.objective.horizon = static_cast<long>(*a.horizon);
+  } else if (a.horizon) {
+    throw InputError("--horizon applies to --objective within only");
+  }
+  o.objective.max_expected_rounds = a.max_expected_rounds;
+  return o;
+}
+
+// The controller in the notation of Tables 5.1-5.4: Act rules first, then IState, then Comm.
+std::vector<std::string> table(const Model& m) {
+  std::vector<std::string> lines;
+  const Controller& c = *m.controller;
+  for (const auto& r : c.act) lines.push_back(rule_text(m, r));
+  for (const auto& r : c.istate) lines.push_back(rule_text(m, r));
+  for (const auto& r : c.comm) lines.push_back(rule_text(m, r));
+  return lines;
+}
+
+// The -o file: a comment header with what was decided, then the model.
+std::string file_text(const SynthArgs& a, const synth::SynthesisResult& r, const Model& written) {
+  std::string t = "# Synthesized by `mrsc synth " + a.model + " --method " + a.method + "` (docs/synthesis.md), " +
+                  std::to_string(r.model.robots) + " robots, evaluator: " + r.evaluator + ".\n";
+  // No times here: the same run writes the same file.
+  t += "# " + std::to_string(r.evaluations) + " evaluations. Decisions:\n";
+  for (const auto& d : r.decisions) {
+    if (d.kind == "generation") continue;
+    std::string line = "#  [" + d.kind + "] " + d.text;
+    for (char& ch : line)
+      if (ch == '\n') ch = ' ';
+    t += line + "\n";
+    for (const auto& c : d.candidates) t += "#      " + std::string(c.chosen ? "* " : "  ") + c.label + "  " + short_num(c.score) + "\n";
+    if (d.kind != "baseline")
+      for (const auto& rule : d.rules) t += "#      " + rule + "\n";
+  }
+  return t + write_model_yaml(written);
+}
+
+nlohmann::json finding_json(const Model& m, const Finding& f) {
+  nlohmann::json j;
+  j["severity"] = std::string(severity_name(f.severity));
+  j["code"] = f.code;
+  j["message"] = f.message;
+  j["location"] = f.loc.known() ? nlohmann::json(f.loc.str()) : nlohmann::json(nullptr);
+  nlohmann::json states = nlohmann::json::array(), related = nlohmann::json::array();
+  for (StateId s : f.states) states.push_back(m.state_name(s));
+  for (StateId s : f.related_states) related.push_back(m.state_name(s));
+  j["states"] = states;
+  j["related_states"] = related;
+  j["rules"] = f.rules;
+  return j;
+}
+
+void print_finding(const Finding& f) {
+  std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
+}
+
+int run_synth(const SynthArgs& a) {
+  const synth::SynthOptions opts = options_of(a);
+  ReadResult input = load_model(a.model, a.json);
+  const int file_robots = input.model.robots;
+  apply_robots(input.model, a.robots);
+  synth::SynthesisResult r = synth::synthesize(input.model, opts);
+
+  // The file keeps the input's `robots`; read it back so that the output is what the reader accepts.
+  Model written = r.model;
+  written.robots = file_robots;
+  const std::string text = file_text(a, r, written);
+  if (!a.out.empty()) {
+    std::ofstream f(a.out);
+    if (!f || !(f << text)) throw InputError("cannot write " + a.out);
+  }
+  Model checked = read_model_string(text, a.out.empty() ? "<synthesized>" : a.out).model;
+  checked.robots = r.model.robots;
+
+  // The analysis of the result: exact, or Monte Carlo with the evaluator's trials and seed.
+  nlohmann::json analysis;
+  std::vector<std::pair<std::string, std::string>> rows;
+  if (opts.evaluator.kind == synth::EvaluatorKind::Exact) {
+    AnalysisOptions ao;
+    ao.build.max_states = opts.evaluator.max_states;
+    if (opts.objective.kind == synth::Objective::Kind::Within) ao.horizon = opts.objective.horizon;
+    const AnalysisResult res = analyze(checked, ao);
+    analysis = {{"engine", "exact"}, {"p_success", res.p_success.value}, {"p_failure", res.p_failure.value},
+                {"p_stuck", res.p_stuck.value}, {"states", res.states},
+                {"expected_rounds", res.expected_rounds ? nlohmann::json(res.expected_rounds->value) : nlohmann::json(nullptr)}};
+    rows = {{"P(success)", g(res.p_success.value)}, {"P(failure)", g(res.p_failure.value)}, {"P(stuck)", g(res.p_stuck.value)},
+            {"E[rounds]", res.expected_rounds ? g(res.expected_rounds->value) : "infinite (P(stuck) > 0)"}};
+    if (res.horizon) {
+      analysis["p_success_within"] = res.horizon->p_success.value;
+      analysis["horizon"] = res.horizon->rounds;
+      rows.push_back({"P(success within " + std::to_string(res.horizon->rounds) + ")", g(res.horizon->p_success.value)});
+    }
+  } else {
+    mc::SimulationOptions so;
+    so.trials = opts.evaluator.trials;
+    so.seed = opts.evaluator.seed;
+    so.threads = opts.evaluator.threads;
+    const mc::SimulationResult res = mc::simulate(checked, so);
+    analysis = {{"engine", "mc"}, {"trials", res.trials}, {"p_success", res.p_success.estimate}, {"p_failure", res.p_failure.estimate},
+                {"p_timeout", res.p_timeout.estimate},
+                {"mean_rounds", res.rounds.count ? nlohmann::json(res.rounds.mean) : nlohmann::json(nullptr)}};
+    auto ci = [](const mc::ProportionInterval& p) { return g(p.estimate) + "  [" + short_num(p.low) + ", " + short_num(p.high) + "]"; };
+    rows = {{"P(success)", ci(res.p_success)}, {"P(failure)", ci(res.p_failure)},
+            {"P(timeout)", ci(res.p_timeout) + " (not ended after " + std::to_string(res.max_rounds) + " rounds)"},
+            {"mean rounds", res.rounds.count ? g(res.rounds.mean) + " (over the trials that ended)" : "-"}};
+  }
+
+  // The design checks, as `mrsc check` runs them.
+  std::vector<Finding> findings = check_observability(checked);
+  ControllerCheckOptions co;
+  co.max_states = opts.evaluator.max_states;
+  const ControllerReport report = check_controller(checked, co);
+  findings.insert(findings.end(), report.findings.begin(), report.findings.end());
+  sort_by_severity(findings);
+  const int errors = count_severity(findings, Severity::Error);
+  const std::string cls = classify(*checked.controller).str();
+
+  if (a.json) {
+    nlohmann::json j;
+    j["model"] = a.model;
+    j["method"] = a.method;
+    j["robots"] = r.model.robots;
+    j["evaluator"] = r.evaluator;
+    j["class"] = cls;
+    nlohmann::json ctl;
+    auto list = [&](const auto& rules) {
+      nlohmann::json l = nlohmann::json::array();
+      for (const auto& rule : rules) l.push_back(rule_text(checked, rule));
+      return l;
+    };
+    ctl["initial"] = checked.controller->istates.name(checked.controller->initial);
+    ctl["istate"] = list(checked.controller->istate);
+    ctl["comm"] = list(checked.controller->comm);
+    ctl["act"] = list(checked.controller->act);
+    j["controller"] = ctl;
+    j["table"] = table(checked);
+    nlohmann::json ds = nlohmann::json::array();
+    for (const auto& d : r.decisions) {
+      nlohmann::json cs = nlohmann::json::array();
+      for (const auto& c : d.candidates)
+        cs.push_back({{"label", c.label}, {"score", c.score}, {"tiebreak", c.tiebreak ? nlohmann::json(*c.tiebreak) : nlohmann::json(nullptr)},
+                      {"chosen", c.chosen}});
+      ds.push_back({{"kind", d.kind}, {"text", d.text}, {"rules", d.rules}, {"score", d.score}, {"candidates", cs}});
+    }
+    j["decisions"] = ds;
+    j["evaluations"] = r.evaluations;
+    j["evaluation_seconds"] = r.evaluation_seconds;
+    j["seconds"] = r.seconds;
+    j["analysis"] = analysis;
+    nlohmann::json fs = nlohmann::json::array();
+    for (const Finding& f : findings) fs.push_back(finding_json(checked, f));
+    j["findings"] = fs;
+    j["finding_counts"] = {{"error", errors}, {"warning", count_severity(findings, Severity::Warning)}, {"note", count_severity(findings, Severity::Note)}};
+    j["output"] = a.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.out);
+    std::cout << j.dump(2) << "\n";
+    return errors > 0 ? 1 : 0;
+  }
+
+  std::cout << "mrsc synth --method " << a.method << ": " << a.model << ", " << r.model.robots << (r.model.robots == 1 ? " robot" : " robots")
+            << ", evaluator: " << r.evaluator << "\n\n";
+  std::cout << cls << " controller\n";
+  for (const auto& line : table(checked)) std::cout << "  " << line << "\n";
+  std::cout << "\nDecisions\n";
+  for (const auto& d : r.decisions) {
+    std::cout << "  [" << d.kind << "] " << d.text << "\n";
+    if (!d.candidates.empty()) {
+      std::cout << "      candidates" << (d.score.empty() ? "" : " (score: " + d.score + ")") << ":\n";
+      for (const auto& c : d.candidates)
+        std::cout << "      " << (c.chosen ? "* " : "  ") << c.label << "   " << short_num(c.score)
+                  << (c.tiebreak ? "   " + short_num(*c.tiebreak) : "") << "\n";
+    }
+    for (const auto& rule : d.rules) std::cout << "      " << rule << "\n";
+  }
+  std::cout << "\nAnalysis (" << r.model.robots << (r.model.robots == 1 ? " robot, " : " robots, ") << analysis["engine"].get<std::string>() << ")\n";
+  for (const auto& [k, v] : rows) std::printf("  %-22s %s\n", k.c_str(), v.c_str());
+  std::fflush(stdout);
+  std::cout << "\nSynthesis: " << r.evaluations << " evaluation" << (r.evaluations == 1 ? "" : "s") << " (" << r.evaluator << ") in "
+            << short_num(r.evaluation_seconds) << " s; " << short_num(r.seconds) << " s in all\n";
+  std::cout << "\nFindings: " << errors << " error" << (errors == 1 ? "" : "s") << ", " << count_severity(findings, Severity::Warning)
+            << " warning" << (count_severity(findings, Severity::Warning) == 1 ? "" : "s") << ", " << count_severity(findings, Severity::Note)
+            << " note" << (count_severity(findings, Severity::Note) == 1 ? "" : "s") << "\n";
+  for (const Finding& f : findings) print_finding(f);
+  if (!a.out.empty()) std::cout << "\nWrote " << a.out << "\n";
+  return errors > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app, Runner& run) {
+  auto a = std::make_shared<SynthArgs>();
+  CLI::App* cmd = app.add_subcommand("synth", "Synthesize a controller for the model's world and task (docs/synthesis.md)");
+  cmd->add_option("model", a->model, "Model file (mrsc/1 YAML); its controller, if any, is ignored")->required();
+  cmd->add_option("--method", a->method, "dact-nois-nocomm (Fig. 4.4), dact-is-nocomm (4.5), dact-nois-comm (4.6), pact-nois-nocomm (4.7)")->required();
+  cmd->add_option("-o,--output", a->out, "Write the model with the synthesized controller to this file");
+  cmd->add_option("--robots", a->robots, "Number of robots N for the evaluator and the analysis (the file keeps its own)");
+  cmd->add_option("--evaluator", a->evaluator, "exact (the chain) or mc (Monte Carlo)")->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print everything as one JSON object");
+  cmd->add_option("--alpha", a->alpha, "Keep only (x, a) pairs whose probability of being correct exceeds A (Section 4.2.2.3)");
+  cmd->add_option("--noise-floor", a->noise_floor, "Methods 2, 3: treat O(s, x) <= F as x not occurring in s")->capture_default_str();
+  cmd->add_option("--message-set", a->message_set, "Method 3: relative or unique (Fig. 4.6's X_c as written)")->capture_default_str();
+  cmd->add_option("--coloring", a->coloring, "Method 3: greedy or exact message colouring")->capture_default_str();
+  cmd->add_option("--coloring-time-limit", a->coloring_time_limit, "Method 3: seconds for the exact colouring")->capture_default_str();
+  cmd->add_option("--max-candidates", a->max_candidates, "Methods 2, 3: candidate observations scored per decision")->capture_default_str();
+  cmd->add_option("--max-istates", a->max_istates, "Method 2: internal state values at most")->capture_default_str();
+  cmd->add_option("--max-paths", a->max_paths, "Method 2: task paths at most")->capture_default_str();
+  cmd->add_option("--max-passes", a->max_passes, "Method 2: passes over the paths at most")->capture_default_str();
+  cmd->add_flag("--always-resolve", a->always_resolve, "Methods 2, 3: resolve every troublesome aliasing / give every state that needs one a message, as Figs. 4.5 and 4.6 do, even when the evaluator prefers not to");
+  cmd->add_flag("--refine", a->refine, "Method 2: afterwards re-choose each transition's observation by P(success) of the whole controller");
+  cmd->add_option("--optimizer", a->optimizer, "Method 4: ga (Fig. 4.7) or gradient")->capture_default_str();
+  cmd->add_option("--population", a->population, "GA: population size")->capture_default_str();
+  cmd->add_option("--generations", a->generations, "GA: number of generations")->capture_default_str();
+  cmd->add_option("--elite", a->elite, "GA: elite percentage")->capture_default_str();
+  cmd->add_option("--mutation", a->mutation, "GA: mutation percentage")->capture_default_str();
+  cmd->add_option("--crossover", a->crossover, "GA: crossover percentage")->capture_default_str();
+  cmd->add_flag("--no-seed-baseline", a->no_seed_baseline, "GA: do not put the deterministic baseline in the initial population");
+  cmd->add_option("--seed", a->seed, "Random seed of the GA, the random starts and Monte Carlo")->capture_default_str();
+  cmd->add_option("--digits", a->digits, "Method 4: decimals of the written probabilities")->capture_default_str();
+  cmd->add_option("--algorithm", a->algorithm, "Gradient: lbfgs or mma (MMA whenever --max-expected-rounds is given)")->capture_default_str();
+  cmd->add_option("--starts", a->starts, "Gradient: starts (the baseline and random points)")->capture_default_str();
+  cmd->add_option("--max-evaluations", a->max_evaluations, "Gradient: value-and-gradient evaluations per start")->capture_default_str();
+  cmd->add_option("--lower", a->lower, "Gradient: lower bound of every probability (default 10^-digits)");
+  cmd->add_option("--objective", a->objective, "Method 4: success or within (with --horizon)")->capture_default_str();
+  cmd->add_option("--horizon", a->horizon, "Method 4: K for --objective within");
+  cmd->add_option("--max-expected-rounds", a->max_expected_rounds, "Method 4: the constraint E[rounds] <= T");
+  cmd->add_option("--trials", a->trials, "mc: trials per evaluation")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "mc: threads (0 = all)")->capture_default_str();
+  cmd->add_option("--max-states", a->max_states, "exact: chain states at most")->capture_default_str();
+  cmd->callback([&run, a] { run = [a] { return run_synth(*a); }; });
+}
+
+}  // namespace mrsc::cli

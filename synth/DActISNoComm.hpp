@@ -1,0 +1,12 @@
+// Method 2, Fig. 4.5 (Section 4.2.3): the DAct-IS-NoComm controller. Internal-state transitions on
+// observations that first occur between aliased occurrences, and right after every task branch.
+#pragma once
+
+#include "synth/Evaluator.hpp"
+#include "synth/Synthesize.hpp"
+
+namespace mrsc::synth {
+
+SynthesisResult synthesize_dact_is_nocomm(const Model& model, const SynthOptions& options, Evaluator& evaluator);
+
+}  // namespace mrsc::synth

@@ -1,0 +1,62 @@
+// Scores a candidate controller: analyze() on the exact chain, or simulate() with a fixed seed (the
+// same for every candidate, so that Monte Carlo comparisons use common random numbers).
+#include "synth/Evaluator.hpp"
+
+#include "montecarlo/Simulate.hpp"
+#include "verifier/analysis/Analysis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace mrsc::synth {
+
+Evaluator::Evaluator(EvaluatorOptions options) : options_(options) {}
+
+std::string Evaluator::name() const { return options_.kind == EvaluatorKind::Exact ? "exact" : "mc"; }
+
+std::string Evaluator::describe() const {
+  if (options_.kind == EvaluatorKind::Exact) return "exact chain";
+  return "Monte Carlo, " + std::to_string(options_.trials) + " trials, seed " + std::to_string(options_.seed);
+}
+
+Evaluation Evaluator::evaluate(const Model& model) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation e;
+  if (options_.kind == EvaluatorKind::Exact) {
+    AnalysisOptions a;
+    a.build.max_states = options_.max_states;
+    a.horizon = options_.horizon;
+    AnalysisResult r = analyze(model, a);
+    e.p_success = r.p_success.value;
+    e.p_failure = r.p_failure.value;
+    e.p_stuck = r.p_stuck.value;
+    for (const Number& n : r.reach) e.reach.push_back(n.value);
+    if (r.expected_rounds) e.expected_rounds = r.expected_rounds->value;
+    if (r.horizon) e.p_within = r.horizon->p_success.value;
+    e.states = r.states;
+  } else {
+    mc::SimulationOptions s;
+    s.stop = mc::StopRule::Trials;
+    s.trials = options_.trials;
+    s.seed = options_.seed;
+    s.threads = options_.threads;
+    if (options_.horizon) s.max_rounds = static_cast<int>(std::clamp<long>(*options_.horizon, 1, mc::kMaxMaxRounds));
+    mc::validate(s);
+    mc::SimulationResult r = mc::simulate(model, s);
+    const double n = static_cast<double>(r.trials);
+    e.p_success = static_cast<double>(r.successes) / n;
+    e.p_failure = static_cast<double>(r.failures) / n;
+    e.p_stuck = static_cast<double>(r.timeouts) / n;
+    for (StateId st = 0; st < model.state_count(); ++st) e.reach.push_back(r.reach_fraction(st));
+    if (r.timeouts == 0 && r.rounds.count > 0) e.expected_rounds = r.rounds.mean;
+    if (options_.horizon) e.p_within = e.p_success;  // trials are cut after K rounds
+  }
+  ++evaluations_;
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+bool same_score(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max({1e-300, std::fabs(a), std::fabs(b)}); }
+
+}  // namespace mrsc::synth

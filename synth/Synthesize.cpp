@@ -1,0 +1,87 @@
+// The one place that chooses a synthesis method: checks the options, builds the evaluator for the
+// objective, and calls the method's file (one per method, docs/synthesis.md).
+#include "synth/Synthesize.hpp"
+
+#include "model/Errors.hpp"
+#include "synth/DActISNoComm.hpp"
+#include "synth/DActNoISComm.hpp"
+#include "synth/DActNoISNoComm.hpp"
+#include "synth/PActGenetic.hpp"
+#include "synth/PActGradient.hpp"
+
+#include <cmath>
+
+namespace mrsc::synth {
+
+std::string_view method_name(Method m) {
+  switch (m) {
+    case Method::DActNoISNoComm: return "dact-nois-nocomm";
+    case Method::DActISNoComm: return "dact-is-nocomm";
+    case Method::DActNoISComm: return "dact-nois-comm";
+    case Method::PActNoISNoComm: return "pact-nois-nocomm";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(std::string_view name) {
+  for (Method m : {Method::DActNoISNoComm, Method::DActISNoComm, Method::DActNoISComm, Method::PActNoISNoComm})
+    if (method_name(m) == name) return m;
+  return std::nullopt;
+}
+
+namespace {
+void require(bool ok, const std::string& message) {
+  if (!ok) throw InputError(message);
+}
+bool probability(double x) { return std::isfinite(x) && x >= 0.0 && x <= 1.0; }
+bool percent(double x) { return std::isfinite(x) && x >= 0.0 && x <= 100.0; }
+}  // namespace
+
+void validate(const SynthOptions& o) {
+  const bool pact = o.method == Method::PActNoISNoComm;
+  if (o.baseline.alpha) require(probability(*o.baseline.alpha), "--alpha must be a probability in [0, 1]");
+  require(probability(o.noise_floor) && o.noise_floor < 1.0, "--noise-floor must be in [0, 1)");
+  require(o.internal_state.max_candidates >= 1 && o.communication.max_candidates >= 1, "--max-candidates must be at least 1");
+  require(o.internal_state.max_istates >= 1 && o.internal_state.max_istates <= 100000, "--max-istates must be between 1 and 100000");
+  require(o.internal_state.max_paths >= 1, "--max-paths must be at least 1");
+  require(o.internal_state.max_passes >= 1 && o.internal_state.max_passes <= 100, "--max-passes must be between 1 and 100");
+  require(std::isfinite(o.communication.coloring_time_limit) && o.communication.coloring_time_limit >= 0,
+          "--coloring-time-limit must be a number of seconds >= 0");
+  require(o.evaluator.trials >= 1 && o.evaluator.trials <= 1'000'000'000, "--trials must be between 1 and 1000000000");
+  require(o.evaluator.max_states >= 1, "--max-states must be at least 1");
+  require(o.digits >= 1 && o.digits <= 6, "--digits must be between 1 and 6");
+  const GeneticOptions& g = o.genetic;
+  require(g.population >= 1 && g.population <= 100000, "--population must be between 1 and 100000");
+  require(g.generations >= 0 && g.generations <= 100000, "--generations must be between 0 and 100000");
+  require(percent(g.elite) && percent(g.mutation) && percent(g.crossover), "--elite, --mutation and --crossover are percentages in [0, 100]");
+  if (pact && o.optimizer == Optimizer::Genetic) (void)generation_plan(g);  // throws when the percentages do not fit
+  const GradientOptimizerOptions& d = o.gradient;
+  require(d.starts >= 1 && d.starts <= 10000, "--starts must be between 1 and 10000");
+  require(d.max_evaluations >= 1 && d.max_evaluations <= 1'000'000, "--max-evaluations must be between 1 and 1000000");
+  if (d.lower) require(probability(*d.lower) && *d.lower < 1.0, "--lower must be in [0, 1)");
+  const Objective& obj = o.objective;
+  const bool default_objective = obj.kind == Objective::Kind::Success && !obj.max_expected_rounds;
+  require(pact || default_objective, "--objective, --horizon and --max-expected-rounds apply to --method pact-nois-nocomm only");
+  if (obj.kind == Objective::Kind::Within) require(obj.horizon >= 1 && obj.horizon <= 100'000'000, "--objective within needs --horizon K, 1 <= K <= 100000000");
+  if (obj.max_expected_rounds) require(std::isfinite(*obj.max_expected_rounds) && *obj.max_expected_rounds > 0, "--max-expected-rounds must be a positive number");
+  if (pact && o.optimizer == Optimizer::Gradient)
+    require(o.evaluator.kind == EvaluatorKind::Exact, "--optimizer gradient needs --evaluator exact (the gradient comes from the exact chain)");
+}
+
+SynthesisResult synthesize(const Model& model, const SynthOptions& options) {
+  validate(options);
+  EvaluatorOptions eo = options.evaluator;
+  options.objective.configure(eo);
+  Evaluator evaluator(eo);
+  switch (options.method) {
+    case Method::DActNoISNoComm: return synthesize_dact_nois_nocomm(model, options);
+    case Method::DActISNoComm: return synthesize_dact_is_nocomm(model, options, evaluator);
+    case Method::DActNoISComm: return synthesize_dact_nois_comm(model, options, evaluator);
+    case Method::PActNoISNoComm:
+      return options.optimizer == Optimizer::Gradient ? synthesize_pact_gradient(model, options, evaluator)
+                                                       : synthesize_pact_genetic(model, options, evaluator);
+  }
+  throw InputError("unknown synthesis method");
+}
+
+}  // namespace mrsc::synth

@@ -1,0 +1,59 @@
+// `mrsc synth` as a user runs it: every method and the gradient optimizer on an example, the written
+// model read back and checked by `mrsc check`, --json, and invalid options (exit 2).
+#include "synth/CliRun.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+using namespace mrsc::test;
+
+TEST_CASE("mrsc synth runs every method on an aliasing example and writes a model mrsc check reads", "[cli][synth]") {
+  // The sweep over every example file is in cli_slow_test.cpp (label slow).
+  every_method(example("aliasing/stateless.yaml"), "");
+}
+
+TEST_CASE("mrsc synth --json prints the controller, the decisions, the analysis and the findings", "[cli][synth]") {
+  const Run r = run_mrsc("synth --json " + example("construction/task1-world.yaml") + " --method dact-nois-nocomm");
+  CHECK(r.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* k : {"model", "method", "robots", "evaluator", "class", "controller", "table", "decisions", "evaluations",
+                        "evaluation_seconds", "seconds", "analysis", "findings", "finding_counts", "output"})
+    CHECK(j.contains(k));
+  CHECK(j["class"] == "DAct-NoIS-NoComm");
+  CHECK(j["table"].size() == 10);
+  CHECK(j["table"][0] == "Act(<FLUSH R B>, *, {}, <G RIGHT FLUSH R B>) = 1");
+  CHECK(j["decisions"][0]["kind"] == "baseline");
+  CHECK(j["analysis"]["p_success"].get<double>() > 0);
+  CHECK(j["output"].is_null());
+}
+
+TEST_CASE("mrsc synth writes the input's world, task and robots with the controller", "[cli][synth]") {
+  const std::string out = temp_file("is.yaml");
+  const Run r = run_mrsc("synth " + example("construction/task1-world.yaml") + " --method dact-is-nocomm --robots 1 --noise-floor 0.06 -o " + out);
+  CHECK(r.code == 0);
+  const Run a = run_mrsc("analyze --json " + out + " --robots 1");
+  REQUIRE(a.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(a.out);
+  CHECK(j["p_success"].get<double>() > 0.1);
+  const Run check = run_mrsc("check --json " + out);
+  const nlohmann::json c = nlohmann::json::parse(check.out);
+  CHECK(c["robots"] == 8);  // the file keeps its own number of robots
+  CHECK(c["class"] == "DAct-IS-NoComm");
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("mrsc synth rejects invalid options with exit 2", "[cli][synth]") {
+  const std::string f = example("aliasing/stateless.yaml");
+  for (const char* bad : {"--method nonsense", "--method pact-nois-nocomm --elite 80 --mutation 40", "--method dact-nois-nocomm --alpha 2",
+                          "--method pact-nois-nocomm --optimizer gradient --evaluator mc", "--method pact-nois-nocomm --objective within",
+                          "--method dact-is-nocomm --objective within --horizon 5", "--method dact-nois-comm --coloring purple",
+                          "--method dact-nois-nocomm --robots 0", "--method pact-nois-nocomm --digits 9"}) {
+    INFO(bad);
+    CHECK(run_mrsc(std::string("synth ") + f + " " + bad).code == 2);
+  }
+  CHECK(run_mrsc("synth " + example("nonexistent.yaml") + " --method dact-nois-nocomm").code == 2);
+}
