@@ -10,6 +10,8 @@ function(mrsc_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRSC_BINARY="$<TARGET_FILE:mrsc>")
+  # Some tests run the built binary (MRSC_BINARY): build it first.
+  add_dependencies(${name} mrsc)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 

@@ -1,0 +1,86 @@
+// The mrsc command as a whole: usage errors, --help and --version, and the exit-code contract of
+// the README (0 ok, 1 a finding, 2 invalid input, 3 could not finish), never a crash.
+#include "support/RunMrsc.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+using mrsc::test::example;
+using mrsc::test::quote;
+using mrsc::test::run_mrsc;
+
+TEST_CASE("without a subcommand mrsc prints its usage and exits 2", "[cli]") {
+  auto r = run_mrsc("");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err + r.out, Catch::Contains("subcommand"));
+}
+
+TEST_CASE("--help lists every subcommand and --version names the program", "[cli]") {
+  auto h = run_mrsc("--help");
+  CHECK(h.code == 0);
+  for (const char* c : {"check", "simulate", "analyze", "crosscheck", "export", "color", "synth", "construction"})
+    CHECK_THAT(h.out, Catch::Contains(c));
+  auto v = run_mrsc("--version");
+  CHECK(v.code == 0);
+  CHECK_THAT(v.out, Catch::Contains("mrsc"));
+}
+
+TEST_CASE("an unknown subcommand or option is a usage error, exit 2", "[cli]") {
+  CHECK(run_mrsc("frobnicate").code == 2);
+  CHECK(run_mrsc("analyze " + example("aliasing/stateless.yaml") + " --no-such-option").code == 2);
+  auto r = run_mrsc("analyze " + example("aliasing/stateless.yaml") + " --solver magic");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("topological, lu, iterative, rational"));
+}
+
+TEST_CASE("invalid input names file:line:column and exits 2, with nothing on stdout", "[cli]") {
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-cli-test";
+  std::filesystem::create_directories(dir);
+  auto bad = dir / "bad.yaml";
+  {
+    std::FILE* f = std::fopen(bad.c_str(), "w");
+    std::fputs("format: mrsc/1\nrobots: 2\nworld:\n  states:\n    S0:\n      observe: {\"<x>\": 1.5}\ntask:\n  start: S0\n  terminal: [T]\n  edges: [[S0, T]]\n", f);
+    std::fclose(f);
+  }
+  for (const char* cmd : {"check", "analyze", "simulate", "crosscheck", "export"}) {
+    INFO(cmd);
+    auto r = run_mrsc(std::string(cmd) + " " + quote(bad.string()) + (std::string(cmd) == "export" ? " --prism /tmp/x" : ""));
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("bad.yaml:6:24: error: O(S0, <x>) must be a probability in [0, 1], got 1.5"));
+    CHECK(r.out.empty());
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a chain beyond --max-states stops analyze with exit 3 and the numbers", "[cli]") {
+  auto r = run_mrsc("analyze " + example("aliasing/internal-state.yaml") + " --robots 20 --max-states 5");
+  CHECK(r.code == 3);
+  CHECK_THAT(r.err, Catch::Contains("more than --max-states 5 states"));
+  CHECK(r.out.empty());
+}
+
+TEST_CASE("analyze --json is one object with the documented fields, exact fractions with --solver rational", "[cli]") {
+  auto r = run_mrsc("analyze " + example("aliasing/internal-state.yaml") + " --robots 3 --solver rational --horizon 10 --json");
+  REQUIRE(r.code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"robots", "p_success", "p_failure", "p_stuck", "terminal", "reach", "expected_rounds", "expected_rounds_success",
+                        "states", "transitions", "solver", "residual", "build_seconds", "solve_seconds", "horizon"})
+    CHECK(j.contains(k));
+  CHECK(j["p_success_exact"] == "3/7");
+  CHECK(j["p_failure_exact"] == "4/7");
+  CHECK(j["p_stuck_exact"] == "0");
+  CHECK(j["robots"] == 3);
+  auto stuck = nlohmann::json::parse(run_mrsc("analyze " + example("aliasing/communication.yaml") + " --robots 1 --json").out);
+  CHECK(stuck["expected_rounds"].is_null());
+  CHECK(stuck["p_stuck"] == 1.0);
+}
+
+TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval misses", "[cli]") {
+  CHECK(run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --quiet").code == 0);
+  // A 1% interval of a million trials is far narrower than the estimate's error: it misses.
+  auto r = run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 1000000 --confidence 0.01 --quiet --json");
+  CHECK(r.code == 1);
+  CHECK(nlohmann::json::parse(r.out)["agree"] == false);
+}
