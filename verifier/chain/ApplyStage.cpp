@@ -101,15 +101,6 @@ ApplyStage<Scalar>::ApplyStage(const Model& model, EffectTable<Scalar>& effects,
 
 namespace {
 
-template <class Scalar, class Key>
-void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& k, const Scalar& p) {
-  for (auto& [key, value] : into)
-    if (key == k) {
-      value += p;
-      return;
-    }
-  into.emplace_back(k, p);
-}
 
 template <class Scalar>
 void accumulate_end(std::vector<RoundEnd<Scalar>>& into, StateId s, int segment, const Scalar& p) {

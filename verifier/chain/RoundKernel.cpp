@@ -30,15 +30,6 @@ std::vector<ActionId> act_table(const Model& model, bool track_rules) {
   return t;
 }
 
-template <class Scalar, class Key>
-void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& k, const Scalar& p) {
-  for (auto& [key, value] : into)
-    if (key == k) {
-      value += p;
-      return;
-    }
-  into.emplace_back(k, p);
-}
 
 // Position of local message bit `local` among the set bits of S, i.e. its bit in the compressed mask.
 std::uint32_t compressed_bit(std::uint32_t S, int local) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrsc {
@@ -57,6 +58,18 @@ inline mpq_class binomial<mpq_class>(unsigned n, unsigned k) {
   mpz_class r;
   mpz_bin_uiui(r.get_mpz_t(), n, k);
   return mpq_class(r);
+}
+
+// Adds p to the entry of `key` in a short list of (key, value) pairs, appending it when new. The
+// kernel's per-round lists (task states entered, terminals reached) have a handful of entries.
+template <class Scalar, class Key>
+void accumulate(std::vector<std::pair<Key, Scalar>>& into, const Key& key, const Scalar& p) {
+  for (auto& [k, value] : into)
+    if (k == key) {
+      value += p;
+      return;
+    }
+  into.emplace_back(key, p);
 }
 
 }  // namespace mrsc
