@@ -34,10 +34,14 @@ test: build build-asan
 test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The headline job: simulate an example model and analyse it exactly.
+# The headline job on an example: check it, simulate it (Fig. 4.2), analyse it exactly, and
+# cross-validate the two methods.
+DEMO_MODEL ?= examples/aliasing/internal-state.yaml
 demo: build
-	./$(BUILD)/bin/mrsc check examples/aliasing/internal-state.yaml
-	./$(BUILD)/bin/mrsc simulate examples/aliasing/internal-state.yaml --robots 3 --trials 100000 --seed 1 --quiet
+	./$(BUILD)/bin/mrsc check $(DEMO_MODEL) --robots 3
+	./$(BUILD)/bin/mrsc simulate $(DEMO_MODEL) --robots 3 --trials 100000 --seed 1 --quiet
+	./$(BUILD)/bin/mrsc analyze $(DEMO_MODEL) --robots 3 --solver rational
+	./$(BUILD)/bin/mrsc crosscheck $(DEMO_MODEL) --robots 3 --trials 100000 --seed 1 --quiet
 
 # The benchmarks of docs/performance.md (minutes; not part of make test).
 bench: build

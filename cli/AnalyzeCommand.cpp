@@ -53,7 +53,8 @@ nlohmann::json explain_json(const Model& m, const Explanation& e) {
     nlohmann::json shared = nlohmann::json::array();
     for (StateId s : x.shared_with) shared.push_back(m.state_name(s));
     f.push_back({{"state", m.state_name(x.at)}, {"rule", x.rule + 1}, {"rule_text", rule_text(m, r)}, {"action", m.action_name(r.action)},
-                 {"observation", m.obs_name(r.on)}, {"observation_shared_with", shared}, {"p", x.p}});
+                 {"observation", m.obs_name(r.on)}, {"p", x.p}, {"p_shared_observation", x.p_shared},
+                 {"observation_shared_with", shared}, {"p_after_move", x.p_after_move}});
   }
   j["failures"] = f;
   nlohmann::json bs = nlohmann::json::object();
@@ -82,7 +83,12 @@ void print_explanation(const Model& m, const Explanation& e) {
     std::string shared;
     for (StateId s : x.shared_with) shared += (shared.empty() ? "" : ", ") + m.state_name(s);
     std::printf("  %-12s %-14s rule %d  %s\n", m.state_name(x.at).c_str(), g(x.p).c_str(), x.rule + 1, rule_text(m, r).c_str());
-    if (!shared.empty()) std::printf("  %-12s %-14s   through %s, which also occurs in %s (perceptual aliasing)\n", "", "", m.obs_name(r.on).c_str(), shared.c_str());
+    if (x.p_shared > 0)
+      std::printf("  %-12s %-14s   %s of it through %s, which also occurs in %s (perceptual aliasing)\n", "", "", g(x.p_shared).c_str(),
+                  m.obs_name(r.on).c_str(), shared.c_str());
+    if (x.p_after_move > 0)
+      std::printf("  %-12s %-14s   %s of it applied after another action of the same round had moved the task\n", "", "",
+                  g(x.p_after_move).c_str());
   }
   std::printf("\n  by task state\n");
   for (const auto& [s, p] : e.failure_by_state) std::printf("  %-12s %s\n", m.state_name(s).c_str(), g(p).c_str());

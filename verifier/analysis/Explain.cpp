@@ -78,27 +78,40 @@ Explanation explain(const Model& model, const ExplainOptions& options) {
     out.p_stuck = 1.0;
   }
 
-  // Failure by (task state, rule) and by task state.
-  std::map<std::pair<StateId, int>, double> by_rule;
+  // Failure by (task state, rule) and by task state. The robot observed in the round's task state
+  // (the chain state's); the action may have been applied later in the round, elsewhere.
+  auto shared_states = [&](ObsId x, StateId observed_in) {
+    std::vector<StateId> out_states;
+    for (StateId s = 0; s < model.state_count(); ++s)
+      if (s != observed_in && !model.task.is_terminal(s) && model.world.O.probability(s, x) > 0) out_states.push_back(s);
+    return out_states;
+  };
+  std::map<std::pair<StateId, int>, FailureShare> by_rule;
   std::map<StateId, double> by_state;
   for (int b = 0; b < sys.size(); ++b) {
     int i = sys.chain_of[static_cast<std::size_t>(b)];
     double v = sol.visits[static_cast<std::size_t>(b)];
+    StateId observed_in = chain.task_state[static_cast<std::size_t>(i)];
     for (auto k = chain.failure_begin[static_cast<std::size_t>(i)]; k < chain.failure_begin[static_cast<std::size_t>(i) + 1]; ++k) {
       const auto& f = chain.failure_sources[static_cast<std::size_t>(k)];
-      by_rule[{f.at, f.act}] += v * f.p;
-      by_state[f.at] += v * f.p;
+      FailureShare& share = by_rule[{f.at, f.act}];
+      share.at = f.at;
+      share.rule = f.act;
+      double p = v * f.p;
+      share.p += p;
+      by_state[f.at] += p;
+      if (f.segment != 0) share.p_after_move += p;
+      auto others = shared_states(model.controller->act[static_cast<std::size_t>(f.act)].on, observed_in);
+      if (!others.empty()) {
+        share.p_shared += p;
+        for (StateId s : others)
+          if (std::find(share.shared_with.begin(), share.shared_with.end(), s) == share.shared_with.end()) share.shared_with.push_back(s);
+      }
     }
   }
-  for (const auto& [key, p] : by_rule) {
-    FailureShare f;
-    f.at = key.first;
-    f.rule = key.second;
-    f.p = p;
-    ObsId x = model.controller->act[static_cast<std::size_t>(f.rule)].on;
-    for (StateId s = 0; s < model.state_count(); ++s)
-      if (s != f.at && !model.task.is_terminal(s) && model.world.O.probability(s, x) > 0) f.shared_with.push_back(s);
-    out.failures.push_back(f);
+  for (auto& [key, share] : by_rule) {
+    std::sort(share.shared_with.begin(), share.shared_with.end());
+    out.failures.push_back(share);
   }
   std::stable_sort(out.failures.begin(), out.failures.end(), [](const auto& a, const auto& b) { return a.p > b.p; });
   for (const auto& [s, p] : by_state) out.failure_by_state.emplace_back(s, p);

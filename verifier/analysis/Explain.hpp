@@ -22,9 +22,13 @@ struct FailureShare {
   StateId at = -1;   // the task state at the moment the action was applied (s_cur)
   int rule = -1;     // index into controller.act
   double p = 0.0;
-  // The rule's observation and the other task states where it also occurs (perceptual aliasing,
-  // Section 4.2.2.3): when this is non-empty, the failure came through a shared observation.
+  // Of p: the part where the rule's observation, in the task state where the robot made it, also
+  // occurs in another task state (perceptual aliasing, Section 4.2.2.3), and those other states.
+  double p_shared = 0.0;
   std::vector<StateId> shared_with;
+  // Of p: the part where an earlier action of the same round had already moved the task, so the
+  // action was applied in another state than the one its robot observed (docs/semantics.md step 5).
+  double p_after_move = 0.0;
 };
 
 struct StuckShare {

@@ -21,7 +21,11 @@ TEST_CASE("explain splits P(failure) and P(stuck) exactly into analyze's totals 
     CHECK(e.p_failure == Approx(r.p_failure.value).margin(1e-12));
     CHECK(e.p_stuck == Approx(r.p_stuck.value).margin(1e-12));
     double f = 0, by_state = 0, stuck = 0, paths = 0;
-    for (const auto& x : e.failures) f += x.p;
+    for (const auto& x : e.failures) {
+      f += x.p;
+      CHECK(x.p_shared <= x.p + 1e-15);
+      CHECK(x.p_after_move <= x.p + 1e-15);
+    }
     for (const auto& [s, p] : e.failure_by_state) by_state += p;
     for (const auto& s : e.stuck) stuck += s.p;
     for (const auto& p : e.paths) paths += p.p;
@@ -62,6 +66,19 @@ TEST_CASE("with two robots the failures after a mid-round move are attributed to
       found = true;
     }
   CHECK(found);
+  // The same failure in the split: all of it after a move, none of it through aliasing (<y> occurs
+  // only in S0, where the robot saw it); the S0 failure is all aliasing, none after a move.
+  for (const auto& x : e.failures) {
+    if (m.state_name(x.at) == "S1" && x.rule == 0) {
+      CHECK(x.p == Approx(0.25));
+      CHECK(x.p_after_move == Approx(0.25));
+      CHECK(x.p_shared == 0.0);
+    }
+    if (m.state_name(x.at) == "S0" && x.rule == 1) {
+      CHECK(x.p_shared == Approx(0.5));
+      CHECK(x.p_after_move == 0.0);
+    }
+  }
 }
 
 TEST_CASE("a stuck controller's P(stuck) is attributed to the task state where it is stuck", "[explain]") {
