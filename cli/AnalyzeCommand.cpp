@@ -174,7 +174,11 @@ int run_analyze(const AnalyzeOptions& opt) {
 
   auto line = [](const std::string& label, const Number& n) {
     std::printf("  %-22s %s", label.c_str(), g(n.value).c_str());
-    if (n.exact) std::printf("   (exactly %s)", n.exact->get_str().c_str());
+    if (n.exact) {
+      std::string q = n.exact->get_str();
+      if (q.size() <= 60) std::printf("   (exactly %s)", q.c_str());
+      else std::printf("   (exactly a fraction of %zu digits: see --json)", q.size() - 1);
+    }
     std::printf("\n");
   };
   std::printf("%s%s\n", opt.model.c_str(), m.name.empty() ? "" : (" \"" + m.name + "\"").c_str());
