@@ -43,6 +43,11 @@ demo: build
 	./$(BUILD)/bin/mrsc analyze $(DEMO_MODEL) --robots 3 --solver rational
 	./$(BUILD)/bin/mrsc crosscheck $(DEMO_MODEL) --robots 3 --trials 100000 --seed 1 --quiet
 
+# The second demo: Construction Task 1 of the dissertation (Section 5.1.3.1), its four controllers exact
+# and by Monte Carlo, against the claims of the text (docs/reproduction.md). A few seconds after the build.
+demo-construction: build
+	./examples/construction/demo-task1.sh ./$(BUILD)/bin/mrsc
+
 # The benchmarks of docs/performance.md (minutes; not part of make test).
 bench: build
 	./$(BUILD)/bin/mrsc-bench-mc
