@@ -44,6 +44,7 @@ struct SynthArgs {
   std::optional<double> max_expected_rounds;
   long long trials = 10000, max_states = 10'000'000;
   int threads = 0;
+  std::string given;  // the options given on the command line, for the -o header
 };
 
 std::string g(double x) {
@@ -131,7 +132,7 @@ std::vector<std::string> table(const Model& m) {
 
 // The -o file: a comment header with what was decided, then the model.
 std::string file_text(const SynthArgs& a, const synth::SynthesisResult& r, const Model& written) {
-  std::string t = "# Synthesized by `mrsc synth " + a.model + " --method " + a.method + "` (docs/synthesis.md), " +
+  std::string t = "# Synthesized by `mrsc synth " + a.model + a.given + "` (docs/synthesis.md), " +
                   std::to_string(r.model.robots) + " robots, evaluator: " + r.evaluator + ".\n";
   // No times here: the same run writes the same file.
   t += "# " + std::to_string(r.evaluations) + " evaluations. Decisions:\n";
@@ -338,7 +339,17 @@ void register_synth(CLI::App& app, Runner& run) {
   cmd->add_option("--trials", a->trials, "mc: trials per evaluation")->capture_default_str();
   cmd->add_option("--threads", a->threads, "mc: threads (0 = all)")->capture_default_str();
   cmd->add_option("--max-states", a->max_states, "exact: chain states at most")->capture_default_str();
-  cmd->callback([&run, a] { run = [a] { return run_synth(*a); }; });
+  cmd->callback([&run, a, cmd] {
+    // Every option that was given (but not where the result goes), so the header says how to rerun it.
+    a->given.clear();
+    for (const CLI::Option* o : cmd->get_options()) {
+      if (o->get_positional() || o->count() == 0 || o->check_name("--output") || o->check_name("--json") || o->check_name("--help")) continue;
+      a->given += " " + o->get_name();
+      for (const auto& v : o->results())
+        if (v != "true") a->given += " " + v;  // a flag's result is "true": its name says it
+    }
+    run = [a] { return run_synth(*a); };
+  });
 }
 
 }  // namespace mrsc::cli

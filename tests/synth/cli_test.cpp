@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace mrsc::test;
@@ -35,6 +36,14 @@ TEST_CASE("mrsc synth writes the input's world, task and robots with the control
   const std::string out = temp_file("is.yaml");
   const Run r = run_mrsc("synth " + example("construction/task1-world.yaml") + " --method dact-is-nocomm --robots 1 --noise-floor 0.06 -o " + out);
   CHECK(r.code == 0);
+  {
+    // The header says how to rerun it: every option given, but not where the output went.
+    std::ifstream f(out);
+    std::string first;
+    std::getline(f, first);
+    CHECK(first.find("task1-world.yaml --method dact-is-nocomm --robots 1 --noise-floor 0.06`") != std::string::npos);
+    CHECK(first.find(" -o") == std::string::npos);
+  }
   const Run a = run_mrsc("analyze --json " + out + " --robots 1");
   REQUIRE(a.code == 0);
   const nlohmann::json j = nlohmann::json::parse(a.out);
