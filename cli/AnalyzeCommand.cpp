@@ -26,6 +26,7 @@ struct AnalyzeOptions {
   bool explain = false;
   long long paths = 5;
   bool json = false;
+  bool no_lumping = false;
 };
 
 std::string g(double x) {
@@ -111,6 +112,7 @@ int run_analyze(const AnalyzeOptions& opt) {
   a.solver.kind = solver::parse_solver_kind(opt.solver);
   if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
   a.build.max_states = static_cast<std::uint64_t>(opt.max_states);
+  a.build.lump = !opt.no_lumping;
   if (opt.horizon) {
     if (*opt.horizon < 0 || *opt.horizon > 100'000'000) throw InputError("--horizon must be a number of rounds between 0 and 100000000");
     a.horizon = static_cast<long>(*opt.horizon);
@@ -150,6 +152,8 @@ int run_analyze(const AnalyzeOptions& opt) {
     j["states"] = res.states;
     j["transitions"] = res.transitions;
     j["stuck_states"] = res.stuck_states;
+    j["lumped"] = res.lumped;
+    j["underflow"] = res.underflow;
     j["solver"] = res.solver;
     j["residual"] = res.residual;
     j["build_seconds"] = res.build_seconds;
@@ -183,8 +187,9 @@ int run_analyze(const AnalyzeOptions& opt) {
   };
   std::printf("%s%s\n", opt.model.c_str(), m.name.empty() ? "" : (" \"" + m.name + "\"").c_str());
   std::printf("  robots                 %d\n", res.robots);
-  std::printf("  chain                  %d states, %lld transitions, built in %.3f s\n", res.states,
-              static_cast<long long>(res.transitions), res.build_seconds);
+  std::printf("  chain                  %d states, %lld transitions, built in %.3f s%s\n", res.states,
+              static_cast<long long>(res.transitions), res.build_seconds,
+              res.lumped ? " (internal states that act alike are counted together; --no-lumping)" : "");
   std::printf("  solver                 %s, residual %.3g%s, solved in %.3f s\n", res.solver.c_str(), res.residual,
               res.exact ? " (verified exactly)" : "", res.solve_seconds);
   std::printf("\n");
@@ -193,6 +198,9 @@ int run_analyze(const AnalyzeOptions& opt) {
   line("P(stuck)", res.p_stuck);
   if (res.stuck_states > 0)
     std::printf("  %-22s %d chain states cannot end (see mrsc check)\n", "", res.stuck_states);
+  if (res.underflow)
+    std::printf("  %-22s some probabilities fell below 2e-308 (floating-point underflow): a value printed as 0,\n"
+                "  %-22s or below about 1e-290, may be inexact or not 0 at all; --solver rational is exact\n", "warning:", "");
   if (res.expected_rounds) line("E[rounds]", *res.expected_rounds);
   else std::printf("  %-22s infinite (P(stuck) > 0)\n", "E[rounds]");
   if (res.expected_rounds_success) line("E[rounds | success]", *res.expected_rounds_success);
@@ -225,6 +233,7 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
   cmd->add_option("--paths", opt->paths, "With --explain: how many failure paths to list")->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print one JSON object");
+  cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }
 

@@ -23,6 +23,7 @@ struct CrosscheckArgs {
   long long max_states = 10'000'000;
   bool quiet = false;
   bool json = false;
+  bool no_lumping = false;
 };
 
 std::string num(double x) {
@@ -37,6 +38,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   o.analysis.solver.kind = solver::parse_solver_kind(args.solver);
   if (args.max_states < 1) throw InputError("--max-states must be at least 1");
   o.analysis.build.max_states = static_cast<std::uint64_t>(args.max_states);
+  o.analysis.build.lump = !args.no_lumping;
   ReadResult read = load_model(args.model, args.quiet || args.json);
   Model& m = read.model;
   apply_robots(m, robots_option(*args.simulation));
@@ -97,6 +99,7 @@ void register_crosscheck(CLI::App& app, Runner& run) {
   add_simulation_options(cmd, args->simulation);
   cmd->add_option("--solver", args->solver, "Linear solver of the exact side: " + solver::solver_kind_names())->capture_default_str();
   cmd->add_option("--max-states", args->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  cmd->add_flag("--no-lumping", args->no_lumping, "Exact side: count robots per internal state even where several act alike");
   cmd->add_flag("--quiet", args->quiet, "No model warnings on stderr");
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_crosscheck(*args); }; });

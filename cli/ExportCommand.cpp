@@ -16,6 +16,7 @@ struct ExportOptions {
   std::optional<long long> robots;
   std::string prism, dot;
   long long max_states = 10'000'000;
+  bool no_lumping = false;
 };
 
 int run_export(const ExportOptions& opt) {
@@ -27,6 +28,7 @@ int run_export(const ExportOptions& opt) {
   if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
   BuildOptions b;
   b.max_states = static_cast<std::uint64_t>(opt.max_states);
+  b.lump = !opt.no_lumping;
   AbsorbingChain<double> chain = build_chain<double>(m, b);
   if (!opt.dot.empty()) {
     write_dot(m, chain, opt.dot);
@@ -51,6 +53,7 @@ void register_export(CLI::App& app, Runner& run) {
   cmd->add_option("--prism", opt->prism, "Write PREFIX.tra, PREFIX.lab, PREFIX.sta");
   cmd->add_option("--dot", opt->dot, "Write a Graphviz picture of a small chain");
   cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
   cmd->callback([&run, opt] { run = [opt] { return run_export(*opt); }; });
 }
 

@@ -77,6 +77,21 @@ TEST_CASE("analyze --json is one object with the documented fields, exact fracti
   CHECK(stuck["p_stuck"] == 1.0);
 }
 
+TEST_CASE("analyze lumps internal states that act alike, and --no-lumping gives the same exact numbers on a bigger chain", "[cli]") {
+  const std::string f = example("tracker/tracker8.yaml") + " --robots 6 --solver rational --json";
+  auto lumped = run_mrsc("analyze " + f), plain = run_mrsc("analyze " + f + " --no-lumping");
+  REQUIRE(lumped.code == 0);
+  REQUIRE(plain.code == 0);
+  auto a = nlohmann::json::parse(lumped.out), b = nlohmann::json::parse(plain.out);
+  CHECK(a["lumped"] == true);
+  CHECK(b["lumped"] == false);
+  CHECK(a["states"].get<int>() < b["states"].get<int>());
+  for (const char* k : {"p_success_exact", "p_failure_exact", "expected_rounds_exact", "reach_exact"}) CHECK(a[k] == b[k]);
+  CHECK(a["p_success_exact"] == "43046721/100000000");  // 0.9^8: each stage decided by its first act
+  auto text = run_mrsc("analyze " + example("tracker/tracker8.yaml") + " --robots 6");
+  CHECK_THAT(text.out, Catch::Contains("counted together; --no-lumping"));
+}
+
 TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval misses", "[cli]") {
   CHECK(run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --quiet").code == 0);
   // A 1% interval of a million trials is far narrower than the estimate's error: it misses.

@@ -5,9 +5,11 @@
 #include "model/Errors.hpp"
 #include "verifier/analysis/ChainSolution.hpp"
 
+#include <cfenv>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace mrsc {
 namespace {
@@ -79,12 +81,16 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
   AnalysisResult out;
   out.robots = model.robots;
 
-  // 1. Compile task + controller + N robots (verifier/chain).
+  // 1. Compile task + controller + N robots (verifier/chain). In doubles, a probability below the
+  //    smallest normal double (about 2e-308) loses digits or becomes 0: the floating-point underflow
+  //    flag says whether that happened anywhere in the build or the solve, and the result says so.
+  if constexpr (std::is_same_v<Scalar, double>) std::feclearexcept(FE_UNDERFLOW);
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(model, options.build);
   out.states = chain.size();
   out.transitions = chain.transition_count();
   out.build_seconds = chain.build_seconds;
   out.kernel = chain.kernel;
+  out.lumped = !chain.representative.empty();
   auto t0 = std::chrono::steady_clock::now();
 
   // 2-3. Closed classes by graph search, the rest is the transient block; solve it forward for the
@@ -167,6 +173,7 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
     Scalar e = g / ps;
     out.expected_rounds_success = number(e);
   }
+  if constexpr (std::is_same_v<Scalar, double>) out.underflow = std::fetestexcept(FE_UNDERFLOW) != 0;
   if (options.horizon) out.horizon = horizon(chain, *options.horizon);
   out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

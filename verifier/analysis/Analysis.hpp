@@ -46,6 +46,10 @@ struct AnalysisResult {
   int states = 0;                 // transient chain states
   std::int64_t transitions = 0;   // transient-to-transient transitions
   int stuck_states = 0;           // chain states from which neither success nor failure is reachable
+  // Doubles only: some probability fell below the smallest normal double (about 2e-308) while the
+  // chain was built or solved, so values that small are 0 or imprecise (--solver rational is exact).
+  bool underflow = false;
+  bool lumped = false;            // some internal states were counted together (IStateLumping.hpp)
   std::string solver;
   double residual = 0.0;          // largest ‖A x − b‖∞ over the solves (0 and exact for rational)
   bool exact = false;

@@ -4,6 +4,7 @@
 
 #include "model/Model.hpp"
 #include "verifier/chain/ApplyStage.hpp"
+#include "verifier/chain/MemoryBudget.hpp"
 #include "verifier/chain/RoundKernel.hpp"
 
 #include <cstdint>
@@ -26,7 +27,10 @@ struct AbsorbingChain {
 
   // Per transient chain state.
   std::vector<StateId> task_state;
-  std::vector<std::uint32_t> counts;  // flat: istates per state
+  std::vector<std::uint32_t> counts;  // flat: istates per state (per class representative when lumped)
+  // IStateLumping: representative[s][m] is the internal state m's robots are counted under in task
+  // state s; empty when nothing is lumped (then every count is that internal state's own).
+  std::vector<std::vector<IStateId>> representative;
   std::vector<Scalar> to_success;     // one-round probability of success
   std::vector<Scalar> to_failure;     // one-round probability of failure
 
@@ -63,6 +67,10 @@ struct BuildOptions {
   std::uint64_t max_states = 10'000'000;  // --max-states: a LimitError when exceeded
   bool track_rules = false;               // attribute failures to Act rules (--explain)
   bool iid_path = true;                   // the O(N) one-active-class walk (tests turn it off)
+  // Memory the chain may take (MemoryBudget.hpp): a LimitError beyond it; 0 = none. The default is
+  // 60% of the machine's memory, so a chain too big for it stops with a message, not the OOM killer.
+  std::uint64_t max_memory = default_chain_memory_budget();
+  bool lump = true;                       // count robots per internal-state class (--no-lumping turns it off)
   const RuleParameters* parameters = nullptr;  // for build_chain<Dual>: the gradient's parameters
 };
 

@@ -3,6 +3,8 @@ add_library(mrsc_chain STATIC
   RobotOutcomes.cpp
   ApplyStage.cpp
   RoundKernel.cpp
+  IStateLumping.cpp
+  MemoryBudget.cpp
   ChainBuilder.cpp)
 target_include_directories(mrsc_chain PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrsc_chain PUBLIC mrsc_model)

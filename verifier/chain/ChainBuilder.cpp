@@ -38,6 +38,12 @@ void check_row_sum(const Model& model, int robots, const Dual& sum, const std::s
       throw AnalysisError("internal check failed: the derivatives of one round from " + where + " do not sum to 0; please report this");
 }
 
+// Bytes of one probability in the chain, heap included (MemoryBudget.hpp): rationals of a real chain
+// carry a few limbs in numerator and denominator; a Dual its derivative vector.
+std::uint64_t scalar_bytes(const double*, std::size_t) { return sizeof(double); }
+std::uint64_t scalar_bytes(const mpq_class*, std::size_t) { return sizeof(mpq_class) + 4 * sizeof(mp_limb_t); }
+std::uint64_t scalar_bytes(const Dual*, std::size_t parameters) { return sizeof(Dual) + 8 * parameters; }
+
 }  // namespace
 
 template <class Scalar>
@@ -45,11 +51,19 @@ std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& cha
   std::string out = "(" + model.state_name(chain.task_state[static_cast<std::size_t>(i)]);
   const std::uint32_t* n = chain.counts_of(i);
   const Controller& c = *model.controller;
+  const StateId s = chain.task_state[static_cast<std::size_t>(i)];
   bool first = true;
   for (int m = 0; m < chain.istates; ++m) {
     if (n[m] == 0) continue;
     out += first ? ", " : " ";
-    out += c.istates.name(m) + ":" + std::to_string(n[m]);
+    // A lumped class is named by all its members: "m1|m3:4" is 4 robots in m1 or m3.
+    std::string name = c.istates.name(m);
+    if (!chain.representative.empty()) {
+      const auto& rep = chain.representative[static_cast<std::size_t>(s)];
+      for (int k = m + 1; k < chain.istates; ++k)
+        if (rep[static_cast<std::size_t>(k)] == m) name += "|" + c.istates.name(k);
+    }
+    out += name + ":" + std::to_string(n[m]);
     first = false;
   }
   return out + ")";
@@ -65,13 +79,16 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::size_t M = static_cast<std::size_t>(chain.istates);
 
   RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters);
+  IStateLumping lumping;
+  if (options.lump) lumping = kernel.lumping();
+  chain.representative = lumping.representative;
   FlatKeyMap<int> index;  // (task state, counts) -> chain state + 1
   std::vector<std::uint32_t> key(M + 1);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
   auto intern = [&](StateId s, const std::uint32_t* n) -> int {
     key[0] = static_cast<std::uint32_t>(s);
-    std::copy(n, n + M, key.begin() + 1);
+    lumping.canonicalize(s, n, key.data() + 1, M);
     int& slot = index[key];
     if (slot == 0) {
       if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) {
@@ -87,7 +104,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       }
       slot = chain.size() + 1;
       chain.task_state.push_back(s);
-      chain.counts.insert(chain.counts.end(), n, n + M);
+      chain.counts.insert(chain.counts.end(), key.begin() + 1, key.end());
       ++per_task_state[static_cast<std::size_t>(s)];
     }
     return slot - 1;
@@ -99,7 +116,23 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
 
   RoundDistribution<Scalar> round;
   std::vector<std::uint32_t> n(M);
+  const std::uint64_t bytes_per_p =
+      scalar_bytes(static_cast<const Scalar*>(nullptr), options.parameters ? static_cast<std::size_t>(options.parameters->count) : 0);
   for (int i = 0; i < chain.size(); ++i) {  // states are appended while exploring: breadth first
+    if (options.max_memory > 0 && i % 64 == 0) {
+      const std::uint64_t need = chain_memory_estimate(static_cast<std::uint64_t>(chain.size()),
+                                                       static_cast<std::uint64_t>(chain.transitions.value.size()), M + 1, bytes_per_p);
+      if (need > options.max_memory) {
+        double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::ostringstream o;
+        o.precision(3);
+        o << "the chain does not fit in memory: after " << chain.size() << " states (" << i << " explored) and "
+          << chain.transitions.value.size() << " transitions in " << secs << " s it holds about " << need / 1e9
+          << " GB, more than the " << options.max_memory / 1e9 << " GB it may use (60% of this machine's memory). "
+          << "Lower --robots, or use mrsc simulate.";
+        throw LimitError(o.str());
+      }
+    }
     StateId s = chain.task_state[static_cast<std::size_t>(i)];
     std::copy(chain.counts_of(i), chain.counts_of(i) + M, n.begin());
     kernel.round(s, n.data(), round);

@@ -5,6 +5,7 @@
 #include "model/Model.hpp"
 #include "verifier/chain/ApplyStage.hpp"
 #include "verifier/chain/FlatKeyMap.hpp"
+#include "verifier/chain/IStateLumping.hpp"
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
@@ -46,6 +47,9 @@ public:
 
   // One round from task state s with count vector n (n[m] robots in internal state m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
+
+  // The internal-state classes of IStateLumping.hpp, from this kernel's own outcome distributions.
+  IStateLumping lumping() { return lump_istates(model_, outcomes_, effects_); }
 
   const KernelStats& stats() const { return stats_; }
   int istates() const { return istates_; }

@@ -17,9 +17,21 @@ std::vector<std::vector<char>> chain_round_start_istates(const Model& model, con
   std::vector<std::vector<char>> held(z(model.state_count()), std::vector<char>(z(M), 0));
   for (int i = 0; i < chain.size(); ++i) {
     const std::uint32_t* n = chain.counts_of(i);
-    auto& h = held[z(chain.task_state[z(i)])];
-    for (int m = 0; m < chain.istates; ++m)
-      if (n[m] > 0) h[z(m)] = 1;
+    const StateId s = chain.task_state[z(i)];
+    auto& h = held[z(s)];
+    for (int m = 0; m < chain.istates; ++m) {
+      if (n[m] == 0) continue;
+      if (chain.representative.empty()) {
+        h[z(m)] = 1;
+        continue;
+      }
+      // A lumped class (IStateLumping.hpp): its robots are in one of its members, which one is lost.
+      const auto& rep = chain.representative[z(s)];
+      int members = 0;
+      for (int k = 0; k < chain.istates; ++k) members += rep[z(k)] == m;
+      for (int k = 0; k < chain.istates; ++k)
+        if (rep[z(k)] == m) h[z(k)] = members == 1 ? 1 : std::max<char>(h[z(k)], 2);
+    }
   }
   return held;
 }
@@ -91,8 +103,14 @@ AliasingReport find_aliasing(const Model& model, const ControllerReach& reach, c
         if (!reach.held[z(si)][z(r.in)]) {
           a.istate_holds = true;
         } else if (chain_start) {
-          a.istate_exact = true;
-          a.istate_holds = !istates_after_update(c, (*chain_start)[z(si)], r.on)[z(r.in)];
+          // A "maybe" the static analysis rules out is a "no".
+          std::vector<char> start = (*chain_start)[z(si)];
+          for (std::size_t k = 0; k < start.size(); ++k)
+            if (start[k] == 2 && !reach.held[z(si)][k]) start[k] = 0;
+          a.istate_holds = !istates_after_update(c, start, r.on)[z(r.in)];
+          // "Maybe held" (a lumped class) can prove the guard, never disprove it.
+          a.istate_lumped = !a.istate_holds && std::find(start.begin(), start.end(), 2) != start.end();
+          a.istate_exact = !a.istate_lumped;
         }
       }
       for (MessageId m : r.needs)

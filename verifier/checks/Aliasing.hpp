@@ -26,6 +26,7 @@ struct AliasingCase {
   bool istate_guard = false;
   bool istate_holds = false;
   bool istate_exact = false;               // decided on the exact chain (else by the static analysis)
+  bool istate_lumped = false;              // undecided: the chain counts that state with others that act alike
   std::vector<MessageId> unsendable;       // needed messages no Comm rule can send in s_i
   bool messages_hold = false;
 
@@ -40,7 +41,8 @@ struct AliasingReport {
 };
 
 // The internal states held at the start of a round in each task state, read off the exact chain's
-// reachable count vectors ([s][m]).
+// reachable count vectors ([s][m]): 1 held, 2 maybe held (a member of a lumped class that is held,
+// IStateLumping.hpp), 0 never.
 std::vector<std::vector<char>> chain_round_start_istates(const Model& model, const AbsorbingChain<double>& chain);
 
 // The internal states a robot that starts the round in one of `round_start` and observes x can be in

@@ -160,13 +160,15 @@ void aliasing_findings(const Model& m, const AliasingReport& ar, std::vector<Fin
     } else {
       std::vector<std::string> guards, leaks;
       if (a.istate_guard) {
-        const std::string how = a.istate_exact ? "on the exact chain" : "by the static analysis";
+        const std::string how = a.istate_exact    ? "on the exact chain"
+                                : a.istate_lumped ? "on the exact chain, which counts it together with internal states that act alike from there on"
+                                                  : "by the static analysis";
         if (a.istate_holds)
           guards.push_back("internal state " + c.istates.name(r.in) + " (no robot observing " + m.obs_name(a.obs) +
                            " there can be in it, " + how + ")");
         else
           leaks.push_back("it names internal state " + c.istates.name(r.in) + ", but a robot observing " + m.obs_name(a.obs) +
-                          " there can be in it (" + how + (a.istate_exact ? "" : "; the exact chain was not built") + ")");
+                          " there can be in it (" + how + (a.istate_exact || a.istate_lumped ? "" : "; the exact chain was not built") + ")");
       }
       if (!r.needs.empty()) {
         if (a.messages_hold) {

@@ -97,3 +97,18 @@ TEST_CASE("the rational solver refuses distributions that are not exact", "[anal
   o.solver.kind = solver::SolverKind::Rational;
   CHECK_THROWS_WITH(analyze(m, o), Catch::Contains("the rational solver needs exact probabilities: the outcomes of <a> in state 'S0' sum to 0.999999999"));
 }
+
+TEST_CASE("a double analysis whose probabilities underflow says so, and one that does not, does not", "[analysis][underflow]") {
+  // Task 1's stateless controller (Table 5.1): with 1000 robots the chance that no robot misplaces a
+  // brick is far below 1e-308, so P(success) is 0 in doubles while it is positive (the rational
+  // solver's fraction has about 30 000 digits).
+  Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/construction/task1-dact-nois-nocomm.yaml").model;
+  m.robots = 1000;
+  AnalysisResult many = analyze(m, {});
+  CHECK(many.p_success.value == 0.0);
+  CHECK(many.underflow);
+  m.robots = 8;
+  AnalysisResult few = analyze(m, {});
+  CHECK(few.p_success.value > 0.0);
+  CHECK_FALSE(few.underflow);
+}

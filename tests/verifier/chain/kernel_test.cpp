@@ -144,3 +144,30 @@ TEST_CASE("the --max-states guard stops the build with the number reached and th
     CHECK_THAT(what, Catch::Contains("Raise --max-states"));
   }
 }
+
+TEST_CASE("a chain that would not fit in memory stops with a LimitError that says how big it got", "[chain]") {
+  Model m = read_model_file(example("aliasing/internal-state.yaml")).model;
+  m.robots = 200;
+  BuildOptions o;
+  o.max_memory = 200'000;  // bytes: a few hundred states of this chain
+  try {
+    build_chain<double>(m, o);
+    FAIL("no LimitError");
+  } catch (const LimitError& e) {
+    std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains("the chain does not fit in memory"));
+    CHECK_THAT(what, Catch::Contains("transitions"));
+    CHECK_THAT(what, Catch::Contains("use mrsc simulate"));
+  }
+  o.max_memory = 0;  // no budget: the same chain builds
+  CHECK(build_chain<double>(m, o).size() > 200);
+}
+
+TEST_CASE("the memory estimate grows with states, transitions and the width of a probability", "[chain]") {
+  CHECK(chain_memory_estimate(1000, 0, 3, 8) < chain_memory_estimate(2000, 0, 3, 8));
+  CHECK(chain_memory_estimate(1000, 1000, 3, 8) < chain_memory_estimate(1000, 2000, 3, 8));
+  CHECK(chain_memory_estimate(1000, 1000, 3, 8) < chain_memory_estimate(1000, 1000, 3, 64));
+  // 1e6 transitions of doubles take at least their 12 MB.
+  CHECK(chain_memory_estimate(0, 1'000'000, 3, 8) >= 12'000'000);
+  CHECK(default_chain_memory_budget() > 0);  // this machine's memory is known
+}

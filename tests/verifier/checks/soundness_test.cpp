@@ -62,7 +62,9 @@ TEST_CASE("internal states held on the exact chain are among those the static an
     Model m = test::random_model(seed);
     INFO("seed " << seed);
     ControllerReach reach = controller_reach(m);
-    AbsorbingChain<double> chain = build_chain<double>(m, BuildOptions{});
+    BuildOptions every_istate;
+    every_istate.lump = false;  // the internal states really held (lumped: the next test case)
+    AbsorbingChain<double> chain = build_chain<double>(m, every_istate);
     auto start = chain_round_start_istates(m, chain);
     const Controller& c = *m.controller;
     for (StateId s = 0; s < m.state_count(); ++s) {
@@ -77,6 +79,27 @@ TEST_CASE("internal states held on the exact chain are among those the static an
       }
     }
   }
+}
+
+TEST_CASE("on a lumped chain, 'held' is held and every internal state held is 'held' or 'maybe'", "[checks][soundness]") {
+  int maybes = 0;
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    Model m = test::random_model(seed);
+    INFO("seed " << seed);
+    BuildOptions every_istate;
+    every_istate.lump = false;
+    auto exact = chain_round_start_istates(m, build_chain<double>(m, every_istate));
+    auto lumped = chain_round_start_istates(m, build_chain<double>(m, BuildOptions{}));
+    for (StateId s = 0; s < m.state_count(); ++s)
+      for (int k = 0; k < m.controller->istates.size(); ++k) {
+        const char e = exact[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)];
+        const char l = lumped[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)];
+        if (l == 1) CHECK(e == 1);
+        if (e == 1) CHECK(l != 0);
+        maybes += l == 2;
+      }
+  }
+  CHECK(maybes > 0);  // the random models do lump
 }
 
 TEST_CASE("a static 'never succeeds' agrees with the exact analysis, and every witness is a path of the chain", "[checks][soundness]") {
