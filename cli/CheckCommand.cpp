@@ -15,6 +15,8 @@
 namespace mrsc::cli {
 namespace {
 
+std::uint64_t co_unlumped_max_states() { return ControllerCheckOptions{}.unlumped_max_states; }
+
 struct CheckOptions {
   std::string model;
   bool json = false;
@@ -149,6 +151,7 @@ int run_check(const CheckOptions& opt) {
                     {"transitions", ctl->chain.transitions},
                     {"closed_classes", ctl->chain.closed_classes},
                     {"exact", ctl->chain.exact},
+                    {"lumped", ctl->chain.lumped},
                     {"success_reachable", ctl->chain.built ? nlohmann::json(ctl->chain.success_reachable) : nlohmann::json(nullptr)}};
       j["controller_checks"] = c;
     } else {
@@ -199,7 +202,8 @@ int run_check(const CheckOptions& opt) {
     std::cout << "\n";
     if (ctl->chain.built)
       std::cout << "  exact chain   " << ctl->chain.states << " states, " << ctl->chain.transitions << " transitions, "
-                << ctl->chain.closed_classes << (ctl->chain.closed_classes == 1 ? " closed class (" : " closed classes (") << m.robots << (m.robots == 1 ? " robot" : " robots") << ")\n";
+                << ctl->chain.closed_classes << (ctl->chain.closed_classes == 1 ? " closed class (" : " closed classes (") << m.robots << (m.robots == 1 ? " robot" : " robots")
+                << (ctl->chain.lumped ? "; lumped: counted per internal state it has more than " + std::to_string(co_unlumped_max_states()) + " states" : "") << ")\n";
     else
       std::cout << "  exact chain   not built: " << ctl->chain.skipped << "\n";
     std::cout << "  harmless perceptual aliasing: " << ctl->aliasing.harmless

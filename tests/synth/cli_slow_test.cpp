@@ -1,5 +1,5 @@
 // `mrsc synth` with every method and the gradient optimizer on every example model file: the aliasing and
-// design-check examples, and every model of examples/construction (3 robots). Label slow.
+// design-check examples, the tracker, and every model of examples/construction (3 robots). Label slow.
 #include "synth/CliRun.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,6 +14,7 @@ TEST_CASE("mrsc synth runs every method on the aliasing and design-check example
   for (const char* f : {"aliasing/stateless.yaml", "aliasing/internal-state.yaml", "aliasing/communication.yaml", "checks/interference.yaml",
                         "checks/leaky-guard.yaml", "checks/missing-rule.yaml", "checks/never-fires.yaml", "checks/unobservable.yaml"})
     every_method(example(f), "");
+  every_method(example("tracker/tracker8.yaml"), "--robots 4");  // 32 robots in the file: the benchmark's size
 }
 
 TEST_CASE("mrsc synth runs every method on the construction worlds", "[cli][synth][construction]") {

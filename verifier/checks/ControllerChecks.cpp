@@ -342,10 +342,20 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
   if (options.use_chain) {
     try {
       BuildOptions bo;
-      bo.max_states = options.max_states;
-      chain = build_chain<double>(model, bo);
+      bo.lump = false;
+      bo.max_states = std::min(options.max_states, options.unlumped_max_states);
+      try {
+        chain = build_chain<double>(model, bo);
+      } catch (const LimitError&) {
+        bo.lump = true;
+        bo.max_states = options.max_states;
+        chain = build_chain<double>(model, bo);
+        rep.chain.lumped = true;
+      }
     } catch (const LimitError& e) {
-      rep.chain.skipped = std::string("the chain has more than ") + std::to_string(options.max_states) + " states (--max-states)";
+      // --max-states, or the memory guard; without the "error: " of the exception's own text.
+      std::string why = e.what();
+      rep.chain.skipped = why.rfind("error: ", 0) == 0 ? why.substr(7) : why;
     } catch (const std::bad_alloc&) {
       rep.chain.skipped = "building the chain ran out of memory";
     }
@@ -379,6 +389,7 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
       try {
         BuildOptions bo;
         bo.max_states = options.max_states;
+        bo.lump = rep.chain.lumped;  // the same chain, in rationals
         AbsorbingChain<mpq_class> q = build_chain<mpq_class>(model, bo);
         sr = stuck_classes(model, q, options.max_stuck_classes);
         rep.chain.exact = true;

@@ -17,6 +17,10 @@ namespace mrsc {
 struct ControllerCheckOptions {
   bool use_chain = true;                  // build the exact chain for the chain-based checks
   std::uint64_t max_states = 10'000'000;  // its --max-states guard; beyond it those checks are skipped
+  // The chain is first built per internal state (the guards then know exactly which internal states
+  // robots hold); past this many states it is built lumped (IStateLumping.hpp) instead, which is
+  // far smaller but can leave an internal-state guard undecided.
+  std::uint64_t unlumped_max_states = 100'000;
   int max_stuck_classes = 10;             // closed classes reported with a witness (the rest are counted)
   // When the double chain shows a closed class or no success, it is rebuilt in exact rationals to
   // confirm (a tiny probability can underflow to 0 in doubles) if it is at most this big.
@@ -32,6 +36,7 @@ struct ChainSummary {
   int closed_classes = 0;
   bool success_reachable = false;
   bool exact = false;  // closed classes and success were decided on the chain in exact rationals
+  bool lumped = false; // built with internal states that act alike counted together
 };
 
 // Why a class axis is what it is: the first rule that makes it so, or "" for the default (DAct, NoIS,

@@ -1,4 +1,4 @@
-# Synthesized by `mrsc synth task1-world.yaml --method pact-nois-nocomm` (docs/synthesis.md), 8 robots, evaluator: exact chain with exact gradients.
+# Synthesized by `mrsc synth task1-world.yaml --method pact-nois-nocomm --optimizer gradient` (docs/synthesis.md), 8 robots, evaluator: exact chain with exact gradients.
 # 887 evaluations. Decisions:
 #  [baseline] Fig. 4.4 pairs <FLUSH R B> with <G RIGHT FLUSH R B> for task edge (S1, S2): O = 0.4425, P = 0.985; probability of being correct 0.985
 #  [baseline] Fig. 4.4 pairs <CORNER G B> with <Y CORNER G B> for task edge (S2, S3): O = 0.33, P = 0.78; probability of being correct 0.78

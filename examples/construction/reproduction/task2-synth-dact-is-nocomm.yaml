@@ -1,4 +1,4 @@
-# Synthesized by `mrsc synth task2-world.yaml --method dact-is-nocomm` (docs/synthesis.md), 8 robots, evaluator: exact chain.
+# Synthesized by `mrsc synth task2-world.yaml --method dact-is-nocomm --noise-floor 0.06` (docs/synthesis.md), 8 robots, evaluator: exact chain.
 # 40 evaluations. Decisions:
 #  [baseline] Fig. 4.4 pairs <CORNER R G> with <B CORNER R G> for task edge (S1, S2): O = 0.33, P = 0.78; probability of being correct 0.577007
 #  [baseline] Fig. 4.4 pairs <FLUSH R B> with <G RIGHT FLUSH R B> for task edge (S2, S3A): O = 0.22125, P = 0.985; (S4B, S5): O = 0.1475, P = 0.985; probability of being correct 0.662506

@@ -1,4 +1,4 @@
-# Synthesized by `mrsc synth task2-world.yaml --method pact-nois-nocomm` (docs/synthesis.md), 8 robots, evaluator: exact chain with exact gradients.
+# Synthesized by `mrsc synth task2-world.yaml --method pact-nois-nocomm --optimizer gradient` (docs/synthesis.md), 8 robots, evaluator: exact chain with exact gradients.
 # 434 evaluations. Decisions:
 #  [baseline] Fig. 4.4 pairs <CORNER R G> with <B CORNER R G> for task edge (S1, S2): O = 0.33, P = 0.78; probability of being correct 0.577007
 #  [baseline] Fig. 4.4 pairs <FLUSH R B> with <G RIGHT FLUSH R B> for task edge (S2, S3A): O = 0.22125, P = 0.985; (S4B, S5): O = 0.1475, P = 0.985; probability of being correct 0.662506
