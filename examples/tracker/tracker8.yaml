@@ -2,7 +2,7 @@
 # Stage S_k shows a landmark <L_k> seen nowhere else and a shared <work>; a robot that sees <L_k> sets
 # its internal state to m_k (from any value) and does stage k's action only on <work> while in m_k.
 # Robots can lag behind the task, so without lumping the count vectors spread over all 8 values
-# (C(N + k, k) in stage k); robots remembering an older landmark act alike from then on, and lumped
+# (nearly C(N + k, k) in stage k); robots remembering an older landmark act alike from then on, and lumped
 # there are at most N + 1 per stage (docs/exact-analysis.md, "Lumping internal states").
 # Each stage is decided by the first robot to apply its action, so P(success) = 0.9^8 for every N.
 format: mrsc/1
