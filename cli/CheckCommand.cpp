@@ -16,6 +16,7 @@ namespace mrsc::cli {
 namespace {
 
 std::uint64_t co_unlumped_max_states() { return ControllerCheckOptions{}.unlumped_max_states; }
+std::uint64_t co_unlumped_max_transitions() { return ControllerCheckOptions{}.unlumped_max_transitions; }
 
 struct CheckOptions {
   std::string model;
@@ -203,7 +204,7 @@ int run_check(const CheckOptions& opt) {
     if (ctl->chain.built)
       std::cout << "  exact chain   " << ctl->chain.states << " states, " << ctl->chain.transitions << " transitions, "
                 << ctl->chain.closed_classes << (ctl->chain.closed_classes == 1 ? " closed class (" : " closed classes (") << m.robots << (m.robots == 1 ? " robot" : " robots")
-                << (ctl->chain.lumped ? "; lumped: counted per internal state it has more than " + std::to_string(co_unlumped_max_states()) + " states" : "") << ")\n";
+                << (ctl->chain.lumped ? "; lumped: counted per internal state it has more than " + std::to_string(co_unlumped_max_states()) + " states or " + std::to_string(co_unlumped_max_transitions()) + " transitions" : "") << ")\n";
     else
       std::cout << "  exact chain   not built: " << ctl->chain.skipped << "\n";
     std::cout << "  harmless perceptual aliasing: " << ctl->aliasing.harmless

@@ -65,6 +65,7 @@ struct AbsorbingChain {
 
 struct BuildOptions {
   std::uint64_t max_states = 10'000'000;  // --max-states: a LimitError when exceeded
+  std::uint64_t max_transitions = 0;      // a LimitError past this many transitions; 0 = no limit
   bool track_rules = false;               // attribute failures to Act rules (--explain)
   bool iid_path = true;                   // the O(N) one-active-class walk (tests turn it off)
   // Memory the chain may take (MemoryBudget.hpp): a LimitError beyond it; 0 = none. The default is

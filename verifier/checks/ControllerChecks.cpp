@@ -341,16 +341,23 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
   std::optional<AbsorbingChain<double>> chain;
   if (options.use_chain) {
     try {
+      // The lumped chain first: it is the small one, and when nothing lumps it is the whole answer.
       BuildOptions bo;
-      bo.lump = false;
-      bo.max_states = std::min(options.max_states, options.unlumped_max_states);
-      try {
-        chain = build_chain<double>(model, bo);
-      } catch (const LimitError&) {
-        bo.lump = true;
-        bo.max_states = options.max_states;
-        chain = build_chain<double>(model, bo);
-        rep.chain.lumped = true;
+      bo.max_states = options.max_states;
+      chain = build_chain<double>(model, bo);
+      rep.chain.lumped = !chain->representative.empty();
+      if (rep.chain.lumped) {
+        // Where it does lump, the chain per internal state decides the guards exactly, if it is cheap.
+        BuildOptions plain;
+        plain.lump = false;
+        plain.max_states = std::min(options.max_states, options.unlumped_max_states);
+        plain.max_transitions = options.unlumped_max_transitions;
+        try {
+          chain = build_chain<double>(model, plain);
+          rep.chain.lumped = false;
+        } catch (const LimitError&) {
+          // keep the lumped one; the summary says so
+        }
       }
     } catch (const LimitError& e) {
       // --max-states, or the memory guard; without the "error: " of the exception's own text.

@@ -17,10 +17,11 @@ namespace mrsc {
 struct ControllerCheckOptions {
   bool use_chain = true;                  // build the exact chain for the chain-based checks
   std::uint64_t max_states = 10'000'000;  // its --max-states guard; beyond it those checks are skipped
-  // The chain is first built per internal state (the guards then know exactly which internal states
-  // robots hold); past this many states it is built lumped (IStateLumping.hpp) instead, which is
-  // far smaller but can leave an internal-state guard undecided.
+  // The chain is built lumped (IStateLumping.hpp); where that lumps internal states it is rebuilt
+  // per internal state, so the guards know exactly which internal states robots hold, unless that
+  // chain passes these sizes (then the lumped one stays, and can leave a guard undecided).
   std::uint64_t unlumped_max_states = 100'000;
+  std::uint64_t unlumped_max_transitions = 2'000'000;
   int max_stuck_classes = 10;             // closed classes reported with a witness (the rest are counted)
   // When the double chain shows a closed class or no success, it is rebuilt in exact rationals to
   // confirm (a tiny probability can underflow to 0 in doubles) if it is at most this big.
