@@ -7,6 +7,7 @@
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
 #include "synth/ControllerDraft.hpp"
+#include "synth/RunMeter.hpp"
 #include "synth/DActNoISNoComm.hpp"
 #include "synth/Structure.hpp"
 
@@ -21,12 +22,6 @@ namespace mrsc::synth {
 namespace {
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
-
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
 
 // A value of the internal state: entered from `parent` on `trigger` (the root, m0, has neither).
 struct Node {
@@ -423,9 +418,7 @@ private:
 }  // namespace
 
 SynthesisResult synthesize_dact_is_nocomm(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const long evals0 = evaluator.evaluations();
-  const double secs0 = evaluator.seconds();
+  const RunMeter meter(evaluator);
   SynthesisResult out;
   out.method = Method::DActISNoComm;
   const std::vector<ActRule> base = baseline_rules(model, options.baseline, &out.decisions);
@@ -521,9 +514,7 @@ SynthesisResult synthesize_dact_is_nocomm(const Model& model, const SynthOptions
 
   out.evaluation = evaluator.evaluate(out.model);
   out.evaluator = evaluator.describe();
-  out.evaluations = evaluator.evaluations() - evals0;
-  out.evaluation_seconds = evaluator.seconds() - secs0;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  meter.stop(out, evaluator);
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include "parse/ModelWriter.hpp"
 #include "synth/ControllerDraft.hpp"
+#include "synth/RunMeter.hpp"
 #include "synth/DActNoISNoComm.hpp"
 #include "synth/Structure.hpp"
 #include "verifier/checks/Coloring.hpp"
@@ -32,12 +33,6 @@ std::string obs_set(const Model& m, const std::vector<ObsId>& xs) {
   std::string out = "{";
   for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
   return out + "}";
-}
-
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
 }
 
 // Per task state: the pairs correct there (X_a), where they would fire wrongly (W), X_m.
@@ -289,9 +284,7 @@ private:
 }  // namespace
 
 SynthesisResult synthesize_dact_nois_comm(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const long evals0 = evaluator.evaluations();
-  const double secs0 = evaluator.seconds();
+  const RunMeter meter(evaluator);
   SynthesisResult out;
   out.method = Method::DActNoISComm;
   Method3 m3(model, options, evaluator);
@@ -346,9 +339,7 @@ SynthesisResult synthesize_dact_nois_comm(const Model& model, const SynthOptions
 
   out.evaluation = evaluator.evaluate(out.model);
   out.evaluator = evaluator.describe();
-  out.evaluations = evaluator.evaluations() - evals0;
-  out.evaluation_seconds = evaluator.seconds() - secs0;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  meter.stop(out, evaluator);
   return out;
 }
 

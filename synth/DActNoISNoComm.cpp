@@ -4,6 +4,7 @@
 
 #include "parse/ModelWriter.hpp"
 #include "synth/ControllerDraft.hpp"
+#include "synth/RunMeter.hpp"
 #include "synth/Structure.hpp"
 #include "verifier/checks/CommunicationSets.hpp"
 
@@ -22,12 +23,6 @@ double p_to(const Model& m, StateId u, ActionId a, StateId v) {
   for (const auto& o : e->outcomes)
     if (o.kind == Outcome::Kind::Task && o.target == v) p += o.p.value();
   return p;
-}
-
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
 }
 
 }  // namespace

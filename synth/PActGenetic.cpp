@@ -5,6 +5,7 @@
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
 #include "synth/ControllerDraft.hpp"
+#include "synth/RunMeter.hpp"
 #include "synth/DActNoISNoComm.hpp"
 #include "synth/Random.hpp"
 
@@ -19,12 +20,6 @@ namespace mrsc::synth {
 namespace {
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
-
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
 
 using Chromosome = std::vector<long>;  // k_i: rule i has probability k_i / 10^digits
 
@@ -48,9 +43,7 @@ GenerationPlan generation_plan(const GeneticOptions& o) {
 }
 
 SynthesisResult synthesize_pact_genetic(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const long evals0 = evaluator.evaluations();
-  const double secs0 = evaluator.seconds();
+  const RunMeter meter(evaluator);
   SynthesisResult out;
   out.method = Method::PActNoISNoComm;
   const std::vector<ActRule> base = baseline_rules(model, options.baseline, &out.decisions);
@@ -153,9 +146,7 @@ SynthesisResult synthesize_pact_genetic(const Model& model, const SynthOptions& 
 
   out.evaluation = evaluator.evaluate(out.model);
   out.evaluator = evaluator.describe();
-  out.evaluations = evaluator.evaluations() - evals0;
-  out.evaluation_seconds = evaluator.seconds() - secs0;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  meter.stop(out, evaluator);
   return out;
 }
 

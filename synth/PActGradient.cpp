@@ -5,6 +5,7 @@
 
 #include "model/Errors.hpp"
 #include "synth/ControllerDraft.hpp"
+#include "synth/RunMeter.hpp"
 #include "synth/DActNoISNoComm.hpp"
 #include "synth/Random.hpp"
 #include "verifier/analysis/Gradient.hpp"
@@ -19,12 +20,6 @@
 namespace mrsc::synth {
 namespace {
 
-
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
 
 Model model_at(const Model& model, const std::vector<ActRule>& rules, const std::vector<double>& theta) {
   ControllerDraft d = act_only_draft(rules);
@@ -142,9 +137,7 @@ GradientPoint gradient_point(const Model& model, const std::vector<ActRule>& rul
 }
 
 SynthesisResult synthesize_pact_gradient(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const long evals0 = evaluator.evaluations();
-  const double secs0 = evaluator.seconds();
+  const RunMeter meter(evaluator);
   if (evaluator.options().kind != EvaluatorKind::Exact)
     throw InputError("--optimizer gradient needs the exact evaluator (--evaluator exact): the gradient comes from the chain");
   SynthesisResult out;
@@ -268,9 +261,7 @@ SynthesisResult synthesize_pact_gradient(const Model& model, const SynthOptions&
                                ".",
                            {}, "", {}});
   out.evaluator = evaluator.describe() + " with exact gradients";
-  out.evaluations = evaluator.evaluations() - evals0;
-  out.evaluation_seconds = evaluator.seconds() - secs0;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  meter.stop(out, evaluator);
   return out;
 }
 
