@@ -3,6 +3,7 @@
 #include "support/BruteForce.hpp"
 
 #include "model/Errors.hpp"
+#include "support/AliasingModels.hpp"
 #include "support/ModelBuilder.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,44 +14,6 @@ namespace {
 mpq_class Q(const char* text) { return q(text).exact(); }
 
 StateId id(const Model& m, const char* state) { return *m.world.states.find(state); }
-
-// The world of examples/aliasing: S0 gives <y> or <x>, <a> in S0 leads to S1; S1 gives <x> or <z>,
-// <b> in S1 leads to the terminal S2; unlisted actions fail.
-ModelBuilder aliasing_world(int robots) {
-  ModelBuilder b;
-  b.robots(robots)
-      .unlisted(UnlistedPolicy::Fail)
-      .state("S0").state("S1").terminal("S2")
-      .edge("S0", "S1").edge("S1", "S2")
-      .observe("S0", "<y>", q("1/2")).observe("S0", "<x>", q("1/2"))
-      .outcome("S0", "<a>", "S1", q("1"))
-      .observe("S1", "<x>", q("1/2")).observe("S1", "<z>", q("1/2"))
-      .outcome("S1", "<b>", "S2", q("1"));
-  return b;
-}
-
-Model stateless(int robots) {
-  return aliasing_world(robots)
-      .act_rule("<y>", "*", {}, "<a>", q("1"))
-      .act_rule("<x>", "*", {}, "<b>", q("1"))
-      .build();
-}
-
-Model internal_state(int robots) {
-  return aliasing_world(robots)
-      .istate_rule("m0", "<z>", "m1", q("1"))
-      .act_rule("<y>", "m0", {}, "<a>", q("1"))
-      .act_rule("<x>", "m1", {}, "<b>", q("1"))
-      .build();
-}
-
-Model communication(int robots) {
-  return aliasing_world(robots)
-      .comm_rule("<z>", "c0", q("1"))
-      .act_rule("<y>", "*", {}, "<a>", q("1"))
-      .act_rule("<x>", "*", {"c0"}, "<b>", q("1"))
-      .build();
-}
 
 void check_totals(const BruteForceResult& r) {
   CHECK(r.success + r.failure + r.stuck == 1);

@@ -1,6 +1,7 @@
 # tests/support: test-only code that checks the engines independently: the brute-force exact
 # evaluator of docs/semantics.md, the random model generator and a small in-code model builder.
 add_library(mrsc_test_support STATIC
+  AliasingModels.cpp
   BruteForce.cpp
   ModelBuilder.cpp
   RandomModel.cpp

@@ -1,6 +1,6 @@
 // One rule of docs/semantics.md per test, each on a model built so that getting that rule wrong
 // changes the answer: fall-through, IState on the pre-update m, Act on the updated m, one message, ⊥.
-#include "aliasing_models.hpp"
+#include "support/AliasingModels.hpp"
 
 #include "montecarlo/Simulate.hpp"
 #include "support/ModelBuilder.hpp"

@@ -1,6 +1,6 @@
 // simulate() against values computed by hand: the aliasing models of the issue inside 99.9%
 // intervals, timeouts, reach, mean rounds, thread invariance, the stopping rules, and coverage.
-#include "aliasing_models.hpp"
+#include "support/AliasingModels.hpp"
 
 #include "model/Errors.hpp"
 #include "montecarlo/Simulate.hpp"

@@ -1,6 +1,6 @@
 // Single trials of docs/semantics.md: reproducible from (seed, trial index), the worked example's
 // mid-round reach, terminal start, timeouts, non-edge targets, `stay`, and fall-through order.
-#include "aliasing_models.hpp"
+#include "support/AliasingModels.hpp"
 
 #include "model/Errors.hpp"
 #include "montecarlo/CompiledModel.hpp"

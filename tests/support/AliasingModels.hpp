@@ -1,4 +1,4 @@
-// The models of the Monte Carlo tests, built in code: the three aliasing models of the issue
+// Models of the engine tests (Monte Carlo, brute force), built in code: the three aliasing models of the issue
 // (examples/aliasing/*.yaml) and small models whose P(success) is known by construction.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The test models of aliasing_models.hpp, through the test ModelBuilder (no YAML reader needed).
+// The test models of AliasingModels.hpp, through the test ModelBuilder (no YAML reader needed).
 // Kept identical to examples/aliasing/*.yaml so that library and CLI tests check the same numbers.
-#include "aliasing_models.hpp"
+#include "support/AliasingModels.hpp"
 
 #include "support/ModelBuilder.hpp"
 
