@@ -11,12 +11,12 @@
 #include <set>
 
 using namespace mrsc;
+using test::action;
+using test::obs;
+using test::state;
+using test::with_code;
 
 namespace {
-
-ObsId obs(const Model& m, const char* name) { return *m.world.observations.find(name); }
-StateId state(const Model& m, const char* name) { return *m.world.states.find(name); }
-ActionId action(const Model& m, const char* name) { return *m.world.actions.find(name); }
 
 std::vector<ObsId> ids(const Model& m, std::initializer_list<const char*> names) {
   std::vector<ObsId> out;

@@ -7,19 +7,12 @@
 #include <catch2/catch.hpp>
 
 using namespace mrsc;
+using test::action;
+using test::obs;
+using test::state;
+using test::with_code;
 
 namespace {
-
-std::vector<const Finding*> with_code(const std::vector<Finding>& fs, const std::string& code) {
-  std::vector<const Finding*> out;
-  for (const auto& f : fs)
-    if (f.code == code) out.push_back(&f);
-  return out;
-}
-
-StateId state(const Model& m, const char* name) { return *m.world.states.find(name); }
-ObsId obs(const Model& m, const char* name) { return *m.world.observations.find(name); }
-ActionId action(const Model& m, const char* name) { return *m.world.actions.find(name); }
 
 ControllerReport run(const Model& m, bool chain = true) {
   ControllerCheckOptions o;

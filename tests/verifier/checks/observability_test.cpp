@@ -12,21 +12,11 @@
 #include <set>
 
 using namespace mrsc;
+using test::action;
+using test::obs;
+using test::state;
+using test::with_code;
 using test::q;
-
-namespace {
-
-std::vector<const Finding*> with_code(const std::vector<Finding>& fs, const std::string& code) {
-  std::vector<const Finding*> out;
-  for (const auto& f : fs)
-    if (f.code == code) out.push_back(&f);
-  return out;
-}
-
-ObsId obs(const Model& m, const char* name) { return *m.world.observations.find(name); }
-StateId state(const Model& m, const char* name) { return *m.world.states.find(name); }
-
-}  // namespace
 
 TEST_CASE("a state whose observations are a subset of another's is named fundamentally unobservable", "[checks][observability]") {
   Model m = test::example_model("checks/unobservable.yaml");
