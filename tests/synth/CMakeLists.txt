@@ -13,7 +13,7 @@ mrsc_add_test(test_synth
 mrsc_add_test(test_synth_slow SOURCES gradient_grid_test.cpp LIBS mrsc_synth mrsc_synth_fixtures LABELS slow)
 
 # The CLI tests run the mrsc binary (MRSC_BINARY), so it must be built first.
-mrsc_add_test(test_synth_cli SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+mrsc_add_test(test_synth_cli SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_synth_cli mrsc)
-mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS nlohmann_json::nlohmann_json LABELS slow)
+mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(test_synth_cli_slow mrsc)

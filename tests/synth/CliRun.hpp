@@ -1,39 +1,20 @@
-// Running the mrsc binary from the synthesis CLI tests: the output, the exit code, and every method on
+// The synthesis CLI tests' shared steps (the binary run by tests/support/RunMrsc): every method on
 // one file with the written model checked by `mrsc check` (tests/synth/cli*_test.cpp).
 #pragma once
 
+#include "support/RunMrsc.hpp"
+
 #include <catch2/catch.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
 namespace mrsc::test {
 
-
-struct Run {
-  int code = -1;
-  std::string out;
-};
-
-inline Run run_mrsc(const std::string& args) {
-  const std::string cmd = std::string(MRSC_BINARY) + " " + args + " 2>/dev/null";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-inline std::string example(const std::string& rel) { return std::string(MRSC_SOURCE_DIR) + "/examples/" + rel; }
+// The binary's stdout and exit code (tests/support/RunMrsc; stderr is kept apart).
+using Run = CliRun;
 
 inline std::string temp_file(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("mrsc-synth-test-" + std::to_string(getpid()) + "-" + name)).string();

@@ -24,13 +24,13 @@ TEST_CASE("mrsc synth runs every method on the construction worlds", "[cli][synt
 TEST_CASE("mrsc synth runs every method on every construction example file", "[cli][synth][construction][slow]") {
   // The model files (format mrsc/1), not the layouts (mrsc-construction/1) beside them.
   int models = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(example("construction"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(MRSC_SOURCE_DIR) + "/examples/construction")) {
     if (entry.path().extension() != ".yaml") continue;
     std::ifstream in(entry.path());
     std::stringstream text;
     text << in.rdbuf();
     if (text.str().find("\nformat: mrsc/1\n") == std::string::npos) continue;
-    every_method(entry.path().string(), "--robots 3");
+    every_method(quote(entry.path().string()), "--robots 3");
     ++models;
   }
   CHECK(models == 10);
