@@ -25,6 +25,18 @@ Probability ObservationFunction::nothing(StateId s) const {
   return Probability(rest);
 }
 
+bool ShareCondition::holds(const mpq_class& share) const {
+  switch (op) {
+    case Op::Less: return share < value;
+    case Op::LessEqual: return share <= value;
+    case Op::Greater: return share > value;
+    case Op::GreaterEqual: return share >= value;
+    case Op::Equal: return share == value;
+    case Op::NotEqual: return share != value;
+  }
+  return false;
+}
+
 const ActionEffect* TransitionFunction::find(StateId s, ActionId a) const {
   for (const auto& e : by_state.at(static_cast<std::size_t>(s)))
     if (e.action == a) return &e;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/ControllerClass.hpp"
+#include "model/Population.hpp"
 #include "model/Probability.hpp"
 #include "model/SourceLoc.hpp"
 #include "model/SymbolTable.hpp"
@@ -155,8 +156,13 @@ struct Model {
   std::string name;
   int robots = 1;    // N
   SourceLoc robots_loc;
+  // The symbol tables of `world` name the states, observations and actions of both kinds of world;
+  // its O and P tables are a task-graph world's. A population world (Section 5.2) is `population`.
   World world;
+  std::optional<Population> population;
   TaskDag task;
+  std::optional<long> horizon;  // task.horizon: rounds for "done within K rounds", when the file gives one
+  SourceLoc horizon_loc;
   std::optional<Controller> controller;
 
   int state_count() const { return world.states.size(); }

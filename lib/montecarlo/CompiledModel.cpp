@@ -3,6 +3,7 @@
 #include "montecarlo/CompiledModel.hpp"
 
 #include "model/Errors.hpp"
+#include "world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -28,6 +29,8 @@ void check_id(int id, int count, const SourceLoc& loc, const std::string& file, 
     throw InputError(where(loc, file) + ": " + what + " id " + std::to_string(id) + " is out of range (0.." +
                      std::to_string(count - 1) + ")");
 }
+
+}  // namespace
 
 // Vose's alias method: O(1) draws from a fixed discrete distribution with K outcomes.
 void build_alias(const std::vector<double>& weights, const std::vector<std::int32_t>& values,
@@ -56,15 +59,16 @@ void build_alias(const std::vector<double>& weights, const std::vector<std::int3
   // What is left is 1 up to rounding: those cells keep their own value.
 }
 
-std::int32_t outcome_code(const Model& model, StateId s, const Outcome& o) {
+namespace {
+
+// A world outcome as a code of step 5: a task state entered, or stay, or fail.
+std::int32_t outcome_code(const ActionOutcome<Probability>& o) {
+  using K = ActionOutcome<Probability>::Kind;
   switch (o.kind) {
-    case Outcome::Kind::Stay: return kOutcomeStay;
-    case Outcome::Kind::Fail: return kOutcomeFail;
-    case Outcome::Kind::Task:
-      check_id(o.target, model.state_count(), o.loc, model.file, "outcome target state");
-      if (o.target == s) return kOutcomeStay;
-      if (model.task.is_edge(s, o.target)) return o.target;
-      return kOutcomeFail;  // incorrect task execution (Section 3.3); the target is not reached
+    case K::Stay: return kOutcomeStay;
+    case K::Failure: return kOutcomeFail;
+    case K::Move:
+    case K::Success: return o.task;
   }
   return kOutcomeFail;
 }
@@ -95,30 +99,37 @@ CompiledModel compile(const Model& model) {
   check_id(ctl.initial, istates, ctl.loc, file, "initial internal state");
 
   CompiledModel c;
+  c.world = make_world(model);
+  const WorldFunctions& world = *c.world;
+  c.roles_matter = world.roles_matter();
+  c.roles = world.role_count();
+  c.initial_roles = world.initial_roles();
   c.robots = model.robots;
   c.state_count = states;
   c.observation_count = observations;
   c.start = model.task.start;
   c.initial_istate = ctl.initial;
-  c.unlisted_code = model.world.P.unlisted == UnlistedPolicy::Stay ? kOutcomeStay : kOutcomeFail;
   c.terminal.assign(model.task.terminal.begin(), model.task.terminal.end());
 
-  // O(s, .) with ⊥ as one more outcome, zero weights left out.
+  // O(s, .) from the world functions, with ⊥ as one more outcome, zero weights left out. Where the
+  // roles matter the observations change with the allocation: the trial runner asks the world then.
   c.alias_begin.push_back(0);
+  std::vector<ObservationChance<Probability>> chances;
   for (StateId s = 0; s < states; ++s) {
-    if (!c.terminal[static_cast<std::size_t>(s)]) {
+    if (!c.terminal[static_cast<std::size_t>(s)] && !c.roles_matter) {
       std::vector<double> weights;
       std::vector<std::int32_t> values;
-      for (const auto& w : model.world.O.of(s)) {
-        check_id(w.obs, observations, w.loc, file, "observation");
-        check_probability(w.p, w.loc, file, "an observation");
-        if (w.p.is_zero()) continue;
+      world.observe(s, nullptr, 0, chances);
+      mpq_class nothing(1);
+      for (const auto& w : chances) {
+        check_id(w.obs, observations, {}, file, "observation");
+        check_probability(w.p, {}, file, "an observation");
+        nothing -= w.p.exact();
         weights.push_back(w.p.value());
         values.push_back(w.obs);
       }
-      const Probability nothing = model.world.O.nothing(s);
-      if (!nothing.is_zero()) {
-        weights.push_back(nothing.value());
+      if (sgn(nothing) > 0) {  // sums within the reader's tolerance above 1 leave nothing
+        weights.push_back(nothing.get_d());
         values.push_back(kNoObservation);
       }
       build_alias(weights, values, c.alias);
@@ -165,30 +176,35 @@ CompiledModel compile(const Model& model) {
   });
   c.messages_matter = std::any_of(c.act.begin(), c.act.end(), [](const auto& a) { return a.needs != 0; });
 
-  // P(s, a, .) as cumulative steps; the last step catches every draw so rounding cannot fall off.
+  // P(s, a, .) of the listed actions as cumulative steps, each distribution divided by its total
+  // (semantics.md: sums within 1e-9 of 1); the last step catches every draw so rounding cannot fall
+  // off. Every other action has the world's unlisted effect.
   c.effects_begin.push_back(0);
+  std::vector<ActionOutcome<Probability>> outcomes;
   for (StateId s = 0; s < states; ++s) {
     std::vector<CompiledModel::Effect> listed;
-    for (const auto& e : model.world.P.by_state[static_cast<std::size_t>(s)]) {
-      check_id(e.action, actions, e.loc, file, "listed action");
-      CompiledModel::Effect eff{e.action, static_cast<std::uint32_t>(c.outcomes.size()), 0};
-      double total = 0.0;
-      for (const auto& o : e.outcomes) {
-        check_probability(o.p, o.loc, file, "an outcome");
-        total += o.p.value();
+    if (!c.terminal[static_cast<std::size_t>(s)] && !c.roles_matter) {
+      for (ActionId a : world.listed_actions(s)) {
+        check_id(a, actions, {}, file, "listed action");
+        world.apply(s, nullptr, 0, a, outcomes);
+        CompiledModel::Effect eff{a, static_cast<std::uint32_t>(c.outcomes.size()), 0};
+        double total = 0.0;
+        for (const auto& o : outcomes) {
+          check_probability(o.p, {}, file, "an outcome");
+          total += o.p.value();
+        }
+        if (!(total > 0.0))
+          throw InputError(where({}, file) + ": the outcomes of action " + model.action_name(a) + " in state " +
+                           model.state_name(s) + " have total probability 0");
+        double cumulative = 0.0;
+        for (const auto& o : outcomes) {
+          cumulative += o.p.value() / total;
+          c.outcomes.push_back({cumulative, outcome_code(o)});
+        }
+        c.outcomes.back().cumulative = std::numeric_limits<double>::infinity();
+        eff.end = static_cast<std::uint32_t>(c.outcomes.size());
+        listed.push_back(eff);
       }
-      if (!(total > 0.0))
-        throw InputError(where(e.loc, file) + ": the outcomes of action " + model.action_name(e.action) + " in state " +
-                         model.state_name(s) + " have total probability 0");
-      double cumulative = 0.0;
-      for (const auto& o : e.outcomes) {
-        if (o.p.is_zero()) continue;
-        cumulative += o.p.value() / total;
-        c.outcomes.push_back({cumulative, outcome_code(model, s, o)});
-      }
-      c.outcomes.back().cumulative = std::numeric_limits<double>::infinity();
-      eff.end = static_cast<std::uint32_t>(c.outcomes.size());
-      listed.push_back(eff);
     }
     std::sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.action < b.action; });
     for (std::size_t i = 1; i < listed.size(); ++i)
@@ -197,6 +213,18 @@ CompiledModel compile(const Model& model) {
                          model.action_name(listed[i].action) + " twice");
     c.effects.insert(c.effects.end(), listed.begin(), listed.end());
     c.effects_begin.push_back(static_cast<std::uint32_t>(c.effects.size()));
+    // What every other action does here: ask the world about the first action it does not list.
+    std::int32_t unlisted = kOutcomeStay;
+    if (!c.terminal[static_cast<std::size_t>(s)] && !c.roles_matter) {
+      ActionId other = 0;
+      while (other < actions && std::any_of(listed.begin(), listed.end(), [&](const auto& e) { return e.action == other; })) ++other;
+      if (other < actions) {
+        world.apply(s, nullptr, 0, other, outcomes);
+        if (outcomes.size() == 1) unlisted = outcome_code(outcomes[0]);
+        else throw InputError(where({}, file) + ": an unlisted action has no single outcome in state " + model.state_name(s));
+      }
+    }
+    c.unlisted_code.push_back(unlisted);
   }
 
   // Dead states: over-approximate what can fire (any internal state; any message some robot could
@@ -204,9 +232,8 @@ CompiledModel compile(const Model& model) {
   c.dead.assign(static_cast<std::size_t>(states), 0);
   for (StateId s = 0; s < states; ++s) {
     if (c.terminal[static_cast<std::size_t>(s)]) continue;
-    std::vector<ObsId> seen;
-    for (const auto& w : model.world.O.of(s))
-      if (!w.p.is_zero()) seen.push_back(w.obs);
+    if (c.roles_matter) continue;  // a population world's allocation always moves: never dead
+    const std::vector<ObsId>& seen = world.possible_observations(s);
     auto sendable_on = [&](ObsId x) {
       std::uint64_t bits = 0;
       for (std::uint32_t i = c.comm_begin[static_cast<std::size_t>(x)]; i < c.comm_begin[static_cast<std::size_t>(x) + 1]; ++i)
@@ -229,7 +256,7 @@ CompiledModel compile(const Model& model) {
         if (e != end && e->action == rule.action) {
           for (std::uint32_t k = e->begin; k < e->end; ++k)
             if (c.outcomes[k].code != kOutcomeStay) can_change = true;
-        } else if (c.unlisted_code != kOutcomeStay) {
+        } else if (c.unlisted_code[static_cast<std::size_t>(s)] != kOutcomeStay) {
           can_change = true;
         }
       }

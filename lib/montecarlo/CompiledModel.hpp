@@ -3,8 +3,10 @@
 #pragma once
 
 #include "model/Model.hpp"
+#include "world/WorldFunctions.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mrsc::mc {
@@ -46,12 +48,19 @@ struct CompiledModel {
     std::uint32_t begin, end;  // into outcomes
   };
 
+  // The world functions (lib/world). A task-graph world is compiled into the tables below; where the
+  // roles matter (a population world) the trial runner asks the world each round (Trial.cpp).
+  std::shared_ptr<const WorldFunctions> world;
+  bool roles_matter = false;
+  int roles = 1;
+  std::vector<std::uint32_t> initial_roles;  // robots per role at the start of a trial
+
   int robots = 1;
   int state_count = 0;
   int observation_count = 0;
   StateId start = 0;
   IStateId initial_istate = 0;
-  std::int32_t unlisted_code = kOutcomeFail;
+  std::vector<std::int32_t> unlisted_code;  // by state: what an action the state does not list does
   // True when no Act rule needs a message: Comm then cannot influence anything, and a robot's whole
   // round (observe, update, act) can run in one pass without waiting for everyone's messages.
   bool messages_matter = false;
@@ -61,6 +70,7 @@ struct CompiledModel {
   // that could fire there leads to `stay`). A trial there never ends: it times out, whatever happens.
   std::vector<char> dead;
 
+  // Task-graph worlds only (empty where the roles matter):
   std::vector<AliasCell> alias;           // the cells of state s are alias[alias_begin[s] .. alias_begin[s + 1])
   std::vector<std::uint32_t> alias_begin;  // size state_count + 1
 
@@ -75,6 +85,9 @@ struct CompiledModel {
   std::vector<std::uint32_t> effects_begin;
   std::vector<OutcomeStep> outcomes;
 };
+
+// Vose's alias method: appends the cells of an O(1) sampler of `values` with `weights` to `out`.
+void build_alias(const std::vector<double>& weights, const std::vector<std::int32_t>& values, std::vector<CompiledModel::AliasCell>& out);
 
 // Validates what the engine relies on (a controller, ids in range, at most kMaxMessages messages)
 // and throws InputError naming the problem. Rules with p = 0 and outcomes with p = 0 are dropped:

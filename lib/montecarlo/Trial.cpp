@@ -55,7 +55,7 @@ inline std::int32_t apply(Xoshiro256& rng, const CompiledModel& c, StateId s, st
   const auto* begin = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s)];
   const auto* end = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s) + 1];
   const auto* e = std::lower_bound(begin, end, a, [](const CompiledModel::Effect& eff, std::int32_t v) { return eff.action < v; });
-  if (e == end || e->action != a) return c.unlisted_code;
+  if (e == end || e->action != a) return c.unlisted_code[static_cast<std::size_t>(s)];
   const auto* step = c.outcomes.data() + e->begin;
   if (e->end - e->begin == 1) return step->code;
   const double u = rng.uniform01();
@@ -80,6 +80,7 @@ TrialRunner::TrialRunner(const CompiledModel& model)
       obs_(static_cast<std::size_t>(model.robots)),
       acts_(static_cast<std::size_t>(model.robots)),
       reached_flag_(static_cast<std::size_t>(model.state_count), 0) {
+  if (model.roles_matter && !model.world) throw InputError("the compiled model has no world functions");
   reached_.reserve(static_cast<std::size_t>(model.state_count));
 }
 
@@ -92,6 +93,11 @@ void TrialRunner::reach(StateId s) {
 }
 
 TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds) {
+  return run(seed, trial, max_rounds, nullptr, false);
+}
+
+TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run) {
+  if (model_->roles_matter) return run_population(seed, trial, max_rounds, observer, free_run);
   const CompiledModel& c = *model_;
   for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
   reached_.clear();
@@ -150,6 +156,127 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
     }
   }
   return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+}
+
+std::pair<std::uint32_t, std::uint32_t> TrialRunner::observation_table(StateId s, RoleId own) {
+  const CompiledModel& c = *model_;
+  key_.clear();
+  key_.push_back(static_cast<std::uint32_t>(s));
+  key_.push_back(static_cast<std::uint32_t>(own));
+  key_.insert(key_.end(), role_counts_.begin(), role_counts_.end());
+  std::uint64_t& slot = tables_[key_];
+  if (slot == 0) {
+    c.world->observe(s, role_counts_.data(), own, chances_);
+    std::vector<double> weights;
+    std::vector<std::int32_t> values;
+    double observed = 0.0;
+    for (const auto& ch : chances_) {
+      weights.push_back(ch.p);
+      values.push_back(ch.obs);
+      observed += ch.p;
+    }
+    if (observed < 1.0) {
+      weights.push_back(1.0 - observed);
+      values.push_back(kNoObservation);
+    }
+    const auto first = static_cast<std::uint32_t>(cells_.size());
+    build_alias(weights, values, cells_);
+    slot = ((static_cast<std::uint64_t>(first) << 32) | (cells_.size() - first)) + 1;
+  }
+  return {static_cast<std::uint32_t>((slot - 1) >> 32), static_cast<std::uint32_t>((slot - 1) & 0xffffffffu)};
+}
+
+// The same round as run() where the roles matter: O per (role, counts) from the world, and each
+// applied action asked of the world in the configuration it meets (docs/semantics.md, step 5).
+TrialRunner::Summary TrialRunner::run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer,
+                                                 bool free_run) {
+  const CompiledModel& c = *model_;
+  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
+  reached_.clear();
+  Xoshiro256 rng = trial_stream(seed, trial);
+  StateId s = c.start;
+  reach(s);
+  if (c.terminal[static_cast<std::size_t>(s)] && !free_run) return {TrialOutcome::Success, 0, s, false, 0};
+  const int n = c.robots;
+  std::fill(istate_.begin(), istate_.end(), c.initial_istate);
+  role_.resize(static_cast<std::size_t>(n));
+  actor_.resize(static_cast<std::size_t>(n));
+  role_counts_ = c.initial_roles;
+  for (int r = 0, k = 0; r < c.roles; ++r)
+    for (std::uint32_t j = 0; j < c.initial_roles[static_cast<std::size_t>(r)]; ++j) role_[static_cast<std::size_t>(k++)] = r;
+
+  Summary verdict{TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+  bool ended = c.terminal[static_cast<std::size_t>(s)];
+  if (ended) verdict = {TrialOutcome::Success, 0, s, false, 0};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> table(static_cast<std::size_t>(c.roles));
+  for (int round = 1; round <= max_rounds; ++round) {
+    // Step 1 reads the configuration at the start of the round: one table per role present.
+    for (int r = 0; r < c.roles; ++r)
+      if (role_counts_[static_cast<std::size_t>(r)] > 0) table[static_cast<std::size_t>(r)] = observation_table(ended ? c.start : s, r);
+    std::uint64_t cr = 0;
+    for (int r = 0; r < n; ++r) {
+      const auto& t = table[static_cast<std::size_t>(role_[static_cast<std::size_t>(r)])];
+      const std::int32_t x = observe(rng, cells_.data() + t.first, t.second);
+      obs_[static_cast<std::size_t>(r)] = x;
+      if (x == kNoObservation) continue;
+      istate_[static_cast<std::size_t>(r)] = update(rng, c, x, istate_[static_cast<std::size_t>(r)]);
+      if (c.messages_matter) cr |= send(rng, c, x);
+    }
+    int acting = 0;
+    for (int r = 0; r < n; ++r) {
+      const std::int32_t x = obs_[static_cast<std::size_t>(r)];
+      if (x == kNoObservation) continue;
+      const std::int32_t a = choose(rng, c, x, istate_[static_cast<std::size_t>(r)], cr);
+      if (a >= 0) {
+        acts_[static_cast<std::size_t>(acting)] = a;
+        actor_[static_cast<std::size_t>(acting++)] = r;
+      }
+    }
+    // Step 5 in a uniformly random order (Fisher-Yates, one position at a time).
+    for (int i = 0; i < acting; ++i) {
+      if (acting - i > 1) {
+        const int j = i + static_cast<int>(rng.below(static_cast<std::uint32_t>(acting - i)));
+        std::swap(acts_[static_cast<std::size_t>(i)], acts_[static_cast<std::size_t>(j)]);
+        std::swap(actor_[static_cast<std::size_t>(i)], actor_[static_cast<std::size_t>(j)]);
+      }
+      const auto robot = static_cast<std::size_t>(actor_[static_cast<std::size_t>(i)]);
+      const RoleId own = role_[robot];
+      c.world->apply(ended ? c.start : s, role_counts_.data(), own, acts_[static_cast<std::size_t>(i)], outcomes_);
+      std::size_t pick = 0;
+      if (outcomes_.size() > 1) {
+        double total = 0.0;
+        for (const auto& o : outcomes_) total += o.p;
+        const double u = rng.uniform01() * total;
+        double cumulative = 0.0;
+        for (pick = 0; pick + 1 < outcomes_.size(); ++pick) {
+          cumulative += outcomes_[pick].p;
+          if (u < cumulative) break;
+        }
+      }
+      const auto& o = outcomes_[pick];
+      if (o.role != own) {
+        --role_counts_[static_cast<std::size_t>(own)];
+        ++role_counts_[static_cast<std::size_t>(o.role)];
+        role_[robot] = o.role;
+      }
+      if (ended) continue;  // free run after the verdict: only the allocation moves on
+      using K = ActionOutcome<double>::Kind;
+      if (o.kind == K::Failure) {
+        verdict = {TrialOutcome::Failure, round, -1, false, round};
+        ended = true;
+      } else if (o.kind == K::Move || o.kind == K::Success) {
+        s = o.task;
+        reach(s);
+        if (o.kind == K::Success) {
+          verdict = {TrialOutcome::Success, round, s, false, round};
+          ended = true;
+        }
+      }
+      if (ended && !free_run) return verdict;  // the round's remaining actions are discarded
+    }
+    if (observer) observer->after_round(round, s, role_counts_);
+  }
+  return verdict;
 }
 
 TrialRecord run_trial(const CompiledModel& model, std::uint64_t seed, std::uint64_t trial, int max_rounds) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "montecarlo/CompiledModel.hpp"
+#include "util/FlatKeyMap.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -36,8 +37,21 @@ public:
   // The task states reached by the last run, in the order first reached (start first).
   const std::vector<StateId>& reached() const { return reached_; }
 
+  // Where the roles matter (a population world): called after every round of run() with the round
+  // number and the robots per role at its end; the trial's task verdict does not stop it when
+  // `free_run` is set (the robots keep working for curves of the allocation over time, while the
+  // Summary still reports the task's outcome and when it happened).
+  struct RoundObserver {
+    virtual ~RoundObserver() = default;
+    virtual void after_round(int round, StateId task, const std::vector<std::uint32_t>& roles) = 0;
+  };
+  Summary run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
+
 private:
   void reach(StateId s);
+  Summary run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
+  // The alias cells of O for a robot of role `own` with the current role counts: [first, count).
+  std::pair<std::uint32_t, std::uint32_t> observation_table(StateId s, RoleId own);
 
   const CompiledModel* model_;
   std::vector<std::int32_t> istate_;  // m_r
@@ -45,6 +59,16 @@ private:
   std::vector<std::int32_t> acts_;    // the actions of this round's acting robots
   std::vector<char> reached_flag_;
   std::vector<StateId> reached_;
+  // Population worlds: every robot's role, the counts, and O's alias tables per configuration met
+  // (a cache of this runner's own: the contents depend on the model only, so results do not).
+  std::vector<std::int32_t> role_;
+  std::vector<std::uint32_t> role_counts_;
+  std::vector<std::int32_t> actor_;  // the robot of each acting slot
+  std::vector<CompiledModel::AliasCell> cells_;
+  FlatKeyMap<std::uint64_t> tables_;  // [s, own, counts...] -> (first << 32 | count) + 1
+  std::vector<std::uint32_t> key_;
+  std::vector<ObservationChance<double>> chances_;
+  std::vector<ActionOutcome<double>> outcomes_;
 };
 
 // A single trial with everything a test wants to look at.

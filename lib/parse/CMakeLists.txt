@@ -2,6 +2,7 @@ add_library(mrsc_parse STATIC
   YamlNodes.cpp
   RuleText.cpp
   ModelReader.cpp
+  PopulationReader.cpp
   ModelValidate.cpp
   ModelWriter.cpp)
 target_link_libraries(mrsc_parse PUBLIC mrsc_model yaml-cpp)

@@ -3,9 +3,11 @@
 #include "parse/ModelReader.hpp"
 
 #include "parse/ModelValidate.hpp"
+#include "parse/PopulationReader.hpp"
 #include "parse/RuleText.hpp"
 #include "parse/YamlNodes.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -44,12 +46,26 @@ public:
 
     YAML::Node world = y_.required(root, "world", "the model");
     YAML::Node task = y_.required(root, "task", "the model");
-    y_.entries(world, "world", {"unlisted", "states", "actions"});
-    y_.entries(task, "task", {"start", "terminal", "edges"});
-
-    declare_states(world, task);
-    read_world(world);
+    y_.entries(world, "world");  // a mapping, no duplicate keys; the keys are checked by kind below
+    std::string kind = "task-graph";
+    if (YAML::Node k = world["kind"]) kind = y_.scalar(k, "world.kind");
+    if (kind == "population") {
+      // Section 5.2: the world state is the robots' own allocation over roles (docs/model-format.md).
+      y_.entries(task, "task", {"states", "start", "terminal", "edges", "tolerance", "corridors", "horizon"});
+      read_population_world(y_, world, task, model_);
+    } else if (kind == "task-graph") {
+      y_.entries(world, "world", {"kind", "unlisted", "states", "actions"});
+      y_.entries(task, "task", {"start", "terminal", "edges", "horizon"});
+      declare_states(world, task);
+      read_world(world);
+    } else {
+      y_.fail(world["kind"], "world.kind must be 'task-graph' (the default) or 'population', got '" + kind + "'");
+    }
     read_task(task);
+    if (YAML::Node horizon = task["horizon"]) {
+      model_.horizon = static_cast<long>(y_.integer(horizon, "task.horizon (rounds)", 1, 1000000000));
+      model_.horizon_loc = y_.loc(horizon);
+    }
     if (YAML::Node controller = root["controller"]) read_controller(controller);
 
     validate_model(model_, result_.warnings);
@@ -77,7 +93,9 @@ private:
   StateId known_state(const YAML::Node& n, const std::string& what) {
     std::string s = state_name(n, what);
     auto id = model_.world.states.find(s);
-    if (!id) y_.fail(n, "unknown task state '" + s + "' in " + what + " (task states are the keys of world.states and the states in task.terminal)");
+    if (!id)
+      y_.fail(n, "unknown task state '" + s + "' in " + what +
+                     (model_.population ? " (task states are the keys of task.states)" : " (task states are the keys of world.states and the states in task.terminal)"));
     return *id;
   }
 
@@ -192,7 +210,8 @@ private:
     TaskDag& t = model_.task;
     YAML::Node start = y_.required(task, "start", "task");
     t.start = known_state(start, "task.start");
-    if (t.start >= first_terminal_) y_.fail(start, "task.start '" + model_.state_name(t.start) + "' is a terminal state: the task would be complete before it starts");
+    if (std::find(t.terminals.begin(), t.terminals.end(), t.start) != t.terminals.end())
+      y_.fail(start, "task.start '" + model_.state_name(t.start) + "' is a terminal state: the task would be complete before it starts");
     start_loc_ = y_.loc(start);
     YAML::Node edges = y_.required(task, "edges", "task");
     for (const auto& e : y_.items(edges, "task.edges")) {

@@ -119,6 +119,20 @@ void check_triggers(const Model& m) {
   }
 }
 
+// A population world's actions are the role switches of world.actions (Eq. 5.3); any other action
+// would have no meaning there.
+void check_population_actions(const Model& m) {
+  if (!m.population || !m.controller) return;
+  int index = 0;
+  for (const auto& r : m.controller->act) {
+    ++index;
+    const auto& sw = m.population->switches;
+    if (static_cast<std::size_t>(r.action) >= sw.size() || !sw[static_cast<std::size_t>(r.action)])
+      throw InputError(r.loc, "Act rule " + std::to_string(index) + " (" + rule_text(m, r) + ") does action " + m.action_name(r.action) +
+                                  ", which world.actions does not declare; in a population world every action is a role switch {switch: ROLE}");
+  }
+}
+
 void warn(std::vector<Diagnostic>& out, const SourceLoc& loc, std::string msg) {
   out.push_back(Diagnostic{Diagnostic::Severity::Warning, loc, std::move(msg)});
 }
@@ -144,6 +158,9 @@ void collect_warnings(const Model& m, std::vector<Diagnostic>& out) {
   if (!m.controller) return;
   const Controller& c = *m.controller;
   auto occurs = [&](ObsId x) {
+    if (m.population)  // a population world's observations are its predicates (any may hold)
+      return std::any_of(m.population->observations.begin(), m.population->observations.end(),
+                         [&](const ObservationPredicate& p) { return p.obs == x; });
     for (StateId s = 0; s < m.state_count(); ++s)
       if (!m.task.is_terminal(s))
         for (const auto& w : m.world.O.of(s))
@@ -168,6 +185,7 @@ void collect_warnings(const Model& m, std::vector<Diagnostic>& out) {
       bool sent = std::any_of(c.comm.begin(), c.comm.end(), [&](const CommRule& cr) { return cr.send == need && !cr.p.is_zero(); });
       if (!sent) warn(out, r.loc, "Act rule " + std::to_string(i) + " (" + rule_text(m, r) + ") needs message " + c.messages.name(need) + ", which no Comm rule sends: it can never fire");
     }
+    if (m.population) continue;  // its actions are all declared (check_population_actions)
     bool listed = m.world.action_specs[static_cast<std::size_t>(r.action)].trigger.has_value();
     for (StateId s = 0; s < m.state_count() && !listed; ++s)
       if (!m.task.is_terminal(s) && m.world.P.find(s, r.action)) listed = true;
@@ -188,8 +206,9 @@ void validate_model(const Model& m, std::vector<Diagnostic>& warnings) {
   check_terminal_edges(m);
   check_cycle(m);
   check_paths_to_terminal(m);
-  check_distributions(m);
+  if (!m.population) check_distributions(m);  // a population world's distributions are exact by construction
   check_triggers(m);
+  check_population_actions(m);
   collect_warnings(m, warnings);
 }
 

@@ -1,8 +1,10 @@
 // The brute-force evaluator: one round enumerated literally from docs/semantics.md, robot by robot,
-// then the chain over (s, m_1..m_N) solved by dense rational Gaussian elimination. Shares no engine code.
+// then the chain over (s, m_1..m_N, roles) solved by dense rational Gaussian elimination. It shares
+// no engine code: only the world functions O and P (lib/world), which every engine reads.
 #include "support/BruteForce.hpp"
 
 #include "model/Errors.hpp"
+#include "world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -125,23 +127,37 @@ struct RobotDraw {
   friend auto operator<=>(const RobotDraw&, const RobotDraw&) = default;
 };
 
-// Step 1. Observe: x with probability O(s, x); ⊥ with the remaining probability 1 − Σₓ O(s, x).
-std::vector<Choice<std::optional<ObsId>>> observe(const Model& model, StateId s) {
+// The role counts of a tuple of robots' roles.
+std::vector<std::uint32_t> role_counts(const WorldFunctions& world, const std::vector<RoleId>& roles) {
+  std::vector<std::uint32_t> n(static_cast<std::size_t>(world.role_count()), 0);
+  for (RoleId r : roles) ++n.at(static_cast<std::size_t>(r));
+  return n;
+}
+
+// Step 1. Observe: x with probability O(s, x) (for this robot's role, given everyone's roles); ⊥
+// with the remaining probability 1 − Σₓ O(s, x).
+std::vector<Choice<std::optional<ObsId>>> observe(const WorldFunctions& world, StateId s, const std::vector<std::uint32_t>& roles,
+                                                  RoleId own) {
+  std::vector<ObservationChance<Probability>> chances;
+  world.observe(s, roles.data(), own, chances);
   std::vector<Choice<std::optional<ObsId>>> out;
   mpq_class nothing = 1;
-  for (const auto& w : model.world.O.of(s)) {
+  for (const auto& w : chances) {
+    if (sgn(w.p.exact()) < 0 || w.p.exact() > 1) throw InputError("brute force: an observation probability is outside [0, 1]");
     nothing -= w.p.exact();
     if (sgn(w.p.exact()) > 0) out.push_back({w.obs, w.p.exact()});
   }
+  if (sgn(nothing) < 0) throw InputError("brute force: the observation probabilities of a state sum above 1");
   if (sgn(nothing) > 0) out.push_back({std::nullopt, nothing});
   return out;
 }
 
-// Steps 1, 2 and 3 for one robot with internal state m_r in task state s.
-std::vector<Choice<RobotDraw>> draw_robot(const Model& model, StateId s, IStateId m_r) {
+// Steps 1, 2 and 3 for one robot with internal state m_r and role `own` in task state s.
+std::vector<Choice<RobotDraw>> draw_robot(const Model& model, const WorldFunctions& world, StateId s,
+                                          const std::vector<std::uint32_t>& roles, RoleId own, IStateId m_r) {
   const Controller& c = *model.controller;
   Dist<RobotDraw> merged;  // equal draws reached by different branches are one event: add them
-  for (const auto& [x, px] : observe(model, s)) {
+  for (const auto& [x, px] : observe(world, s, roles, own)) {
     // Step 2: IState(m, x, m') matches when x = x_r and (m = m_r or m = *); ⊥ matches nothing.
     auto update = fall_through(c.istate, [&](const IStateRule& r) {
       return x && r.on == *x && (r.in == kAnyIState || r.in == m_r);
@@ -209,66 +225,79 @@ std::vector<Choice<std::optional<ActionId>>> act_robot(const Model& model, const
 
 // ---- Step 5 -----------------------------------------------------------------------------------
 
-struct Target {
-  Outcome::Kind kind;
-  StateId state;  // for Kind::Task
-};
-
-// P(s_cur, a, ·): the distribution s_cur lists for a, else the world's unlisted policy.
-std::vector<Choice<Target>> outcomes(const Model& model, StateId s_cur, ActionId a) {
-  std::vector<Choice<Target>> out;
-  if (const ActionEffect* listed = model.world.P.find(s_cur, a)) {
-    for (const auto& o : listed->outcomes)
-      if (sgn(o.p.exact()) > 0) out.push_back({Target{o.kind, o.target}, o.p.exact()});
-  } else {
-    bool fail = model.world.P.unlisted == UnlistedPolicy::Fail;
-    out.push_back({Target{fail ? Outcome::Kind::Fail : Outcome::Kind::Stay, -1}, mpq_class(1)});
+// P(s_cur, a, ·) for a robot of role `own`, given everyone's current roles: the world's outcomes
+// with the task's verdict (a task state entered, stay, failure) and the robot's new role.
+using Outcome5 = ActionOutcome<Probability>;
+std::vector<Choice<Outcome5>> outcomes(const WorldFunctions& world, StateId s_cur, const std::vector<std::uint32_t>& roles, RoleId own,
+                                       ActionId a) {
+  std::vector<Outcome5> listed;
+  world.apply(s_cur, roles.data(), own, a, listed);
+  std::vector<Choice<Outcome5>> out;
+  mpq_class total = 0;
+  for (const auto& o : listed) {
+    if (sgn(o.p.exact()) < 0) throw InputError("brute force: a negative outcome probability");
+    total += o.p.exact();
+    if (sgn(o.p.exact()) > 0) out.push_back({o, o.p.exact()});
   }
+  if (total != 1) throw InputError("brute force: an outcome distribution does not sum to exactly 1");
   return out;
 }
 
 struct ApplyContext {
   const Model& model;
-  const std::vector<ActionId>& order;   // the acting robots' actions in the drawn order
-  const std::vector<IStateId>& m_after; // for step 6
+  const WorldFunctions& world;
+  const std::vector<int>& order;          // the acting robots in the drawn order
+  const std::vector<std::optional<ActionId>>& act;  // by robot
+  const std::vector<IStateId>& m_after;   // for step 6
   Dist<RoundEnd>& out;
   Budget& budget;
 };
 
-// Applies order[i..] from s_cur; `reached` marks the values s_cur has taken this round.
-void apply_from(ApplyContext& ctx, std::size_t i, StateId s_cur, std::vector<char>& reached, const mpq_class& p) {
+// Applies the actions of order[i..] from s_cur with the robots' current roles; `reached` marks the
+// values s_cur has taken this round.
+void apply_from(ApplyContext& ctx, std::size_t i, StateId s_cur, std::vector<RoleId>& roles, std::vector<char>& reached,
+                const mpq_class& p) {
   ctx.budget.spend();
   if (i == ctx.order.size()) {
-    // Step 6: the next round starts from s_cur with the internal states of step 2.
-    ctx.out[RoundEnd{RoundEnd::Kind::Continue, SystemState{s_cur, ctx.m_after}, reached}] += p;
+    // Step 6: the next round starts from s_cur with the internal states of step 2 and the roles now.
+    // A task-graph world has no roles to record (SystemState::roles stays empty).
+    ctx.out[RoundEnd{RoundEnd::Kind::Continue, SystemState{s_cur, ctx.m_after, ctx.world.roles_matter() ? roles : std::vector<RoleId>{}}, reached}] += p;
     return;
   }
-  for (const auto& [o, po] : outcomes(ctx.model, s_cur, ctx.order[i])) {
+  const int robot = ctx.order[i];
+  const RoleId own = roles[static_cast<std::size_t>(robot)];
+  const auto counts = role_counts(ctx.world, roles);
+  using K = Outcome5::Kind;
+  for (const auto& [o, po] : outcomes(ctx.world, s_cur, counts, own, *ctx.act[static_cast<std::size_t>(robot)])) {
     const mpq_class q = p * po;
-    if (o.kind == Outcome::Kind::Stay || (o.kind == Outcome::Kind::Task && o.state == s_cur)) {
-      apply_from(ctx, i + 1, s_cur, reached, q);  // nothing changes
-    } else if (o.kind == Outcome::Kind::Fail) {
-      ctx.out[RoundEnd{RoundEnd::Kind::Failure, SystemState{}, reached}] += q;
-    } else if (!ctx.model.task.is_edge(s_cur, o.state)) {
-      // Incorrect task execution: failure, and t is not considered reached.
-      ctx.out[RoundEnd{RoundEnd::Kind::Failure, SystemState{}, reached}] += q;
-    } else {
-      const StateId t = o.state;
-      const char before = reached[static_cast<std::size_t>(t)];
-      reached[static_cast<std::size_t>(t)] = 1;  // s_cur ← t: t is reached
-      if (ctx.model.task.is_terminal(t))
-        ctx.out[RoundEnd{RoundEnd::Kind::Success, SystemState{t, {}}, reached}] += q;  // rest discarded
-      else
-        apply_from(ctx, i + 1, t, reached, q);
-      reached[static_cast<std::size_t>(t)] = before;
+    roles[static_cast<std::size_t>(robot)] = o.role;
+    switch (o.kind) {
+      case K::Stay: apply_from(ctx, i + 1, s_cur, roles, reached, q); break;  // the task state does not change
+      case K::Failure: ctx.out[RoundEnd{RoundEnd::Kind::Failure, SystemState{}, reached}] += q; break;
+      case K::Success:
+      case K::Move: {
+        const StateId t = o.task;
+        if (!ctx.model.task.is_edge(s_cur, t)) throw InputError("brute force: the world moved the task along a non-edge");
+        const char before = reached[static_cast<std::size_t>(t)];
+        reached[static_cast<std::size_t>(t)] = 1;  // s_cur ← t: t is reached
+        if (o.kind == K::Success) {
+          if (!ctx.model.task.is_terminal(t)) throw InputError("brute force: success in a non-terminal state");
+          ctx.out[RoundEnd{RoundEnd::Kind::Success, SystemState{t, {}, {}}, reached}] += q;  // rest discarded
+        } else {
+          apply_from(ctx, i + 1, t, roles, reached, q);
+        }
+        reached[static_cast<std::size_t>(t)] = before;
+        break;
+      }
     }
+    roles[static_cast<std::size_t>(robot)] = own;
   }
 }
 
 // Step 5 for one result of step 4: every order of the k acting robots with probability 1/k!, and
 // every outcome draw along the order.
-void apply(const Model& model, const AfterAct& acted, const mpq_class& p, StateId s, Dist<RoundEnd>& out,
-           Budget& budget) {
+void apply(const Model& model, const WorldFunctions& world, const AfterAct& acted, const std::vector<RoleId>& roles, const mpq_class& p,
+           StateId s, Dist<RoundEnd>& out, Budget& budget) {
   std::vector<int> acting;  // robot indices, sorted, so next_permutation visits all k! orders once
   for (std::size_t r = 0; r < acted.act.size(); ++r)
     if (acted.act[r]) acting.push_back(static_cast<int>(r));
@@ -276,12 +305,11 @@ void apply(const Model& model, const AfterAct& acted, const mpq_class& p, StateI
   for (std::size_t k = 2; k <= acting.size(); ++k) orders *= static_cast<unsigned long>(k);
   const mpq_class p_order = p / mpq_class(orders);
   do {
-    std::vector<ActionId> actions;
-    for (int r : acting) actions.push_back(*acted.act[static_cast<std::size_t>(r)]);
     std::vector<char> reached(static_cast<std::size_t>(model.state_count()), 0);
     reached[static_cast<std::size_t>(s)] = 1;  // s_cur = s at the start of step 5
-    ApplyContext ctx{model, actions, acted.m, out, budget};
-    apply_from(ctx, 0, s, reached, p_order);
+    std::vector<RoleId> now = roles;
+    ApplyContext ctx{model, world, acting, acted.act, acted.m, out, budget};
+    apply_from(ctx, 0, s, now, reached, p_order);
   } while (std::next_permutation(acting.begin(), acting.end()));
 }
 
@@ -387,14 +415,19 @@ std::map<RoundEnd, mpq_class> round_distribution(const Model& model, const Syste
     throw InputError("brute force: a round starts from a non-terminal task state");
   if (from.robots.size() != static_cast<std::size_t>(model.robots))
     throw InputError("brute force: the system state must give one internal state per robot");
+  const auto world = make_world(model);
+  std::vector<RoleId> roles = from.roles;
+  if (roles.empty()) roles.assign(from.robots.size(), 0);  // a task-graph world: one role
+  if (roles.size() != from.robots.size()) throw InputError("brute force: the system state must give one role per robot");
+  const std::vector<std::uint32_t> counts = role_counts(*world, roles);
   const StateId s = from.task;
   Budget budget(options.max_branches, "branches in one round");
 
   // Steps 1-3, robot by robot.
   std::vector<std::vector<Choice<RobotDraw>>> draws;
   std::size_t combinations = 1;
-  for (IStateId m_r : from.robots) {
-    draws.push_back(draw_robot(model, s, m_r));
+  for (std::size_t r = 0; r < from.robots.size(); ++r) {
+    draws.push_back(draw_robot(model, *world, s, counts, roles[r], from.robots[r]));
     combinations *= std::max<std::size_t>(draws.back().size(), 1);
     if (combinations > options.max_branches)  // refuse before enumerating anything
       throw LimitError("brute force: more than " + std::to_string(options.max_branches) +
@@ -425,7 +458,7 @@ std::map<RoundEnd, mpq_class> round_distribution(const Model& model, const Syste
 
   // Step 5.
   Dist<RoundEnd> out;
-  for (const auto& [a, p] : acted) apply(model, a, p, s, out, budget);
+  for (const auto& [a, p] : acted) apply(model, *world, a, roles, p, s, out, budget);
   return out;
 }
 
@@ -440,8 +473,12 @@ BruteForceResult brute_force(const Model& model, const BruteForceOptions& option
   const std::vector<int> rank = topological_rank(model);
 
   // "If the start is terminal, the trial has succeeded in zero rounds."
-  const SystemState initial{model.task.start,
-                            std::vector<IStateId>(static_cast<std::size_t>(model.robots), model.controller->initial)};
+  // Roles robot by robot: the initial counts, robots numbered role by role (robots are exchangeable).
+  SystemState initial{model.task.start, std::vector<IStateId>(static_cast<std::size_t>(model.robots), model.controller->initial), {}};
+  if (const auto world = make_world(model); world->roles_matter()) {
+    const std::vector<std::uint32_t> n = world->initial_roles();
+    for (RoleId r = 0; r < world->role_count(); ++r) initial.roles.insert(initial.roles.end(), n[static_cast<std::size_t>(r)], r);
+  }
   if (model.task.is_terminal(initial.task)) {
     res.success = 1;
     res.terminal[static_cast<std::size_t>(initial.task)] = 1;

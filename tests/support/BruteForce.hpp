@@ -21,10 +21,12 @@ struct BruteForceOptions {
   std::size_t max_unknowns = 3000;      // size of one dense linear system: LimitError beyond
 };
 
-// semantics.md, "State": the task state and every robot's internal state, robot by robot.
+// semantics.md, "State": the task state and every robot's internal state, robot by robot, and
+// where the world has roles (a population world) every robot's role.
 struct SystemState {
   StateId task = -1;
   std::vector<IStateId> robots;  // m_1..m_N
+  std::vector<int> roles;        // ρ_1..ρ_N; empty in a task-graph world
   friend auto operator<=>(const SystemState&, const SystemState&) = default;
 };
 

@@ -256,7 +256,7 @@ TEST_CASE("A terminal start succeeds in zero rounds", "[brute]") {
 
 TEST_CASE("One round's distribution sums to exactly 1 and records what it passed through", "[brute]") {
   const Model m = stateless(2);
-  auto round = round_distribution(m, SystemState{id(m, "S0"), {0, 0}});
+  auto round = round_distribution(m, SystemState{id(m, "S0"), {0, 0}, {}});
   mpq_class total = 0, success = 0;
   for (const auto& [end, p] : round) {
     total += p;

@@ -166,7 +166,7 @@ TEST_CASE("Every round of a random model's initial state is an exact distributio
   for (int seed = 0; seed < kSeeds; ++seed) {
     INFO("seed " << seed);
     const Model m = random_model(static_cast<std::uint64_t>(seed));
-    SystemState start{m.task.start, std::vector<IStateId>(static_cast<std::size_t>(m.robots), m.controller->initial)};
+    SystemState start{m.task.start, std::vector<IStateId>(static_cast<std::size_t>(m.robots), m.controller->initial), {}};
     mpq_class total = 0;
     for (const auto& [end, p] : round_distribution(m, start)) {
       CHECK(sgn(p) > 0);

@@ -8,6 +8,7 @@
 #include "verifier/chain/RoundKernel.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace mrsc {
@@ -22,12 +23,16 @@ struct SparseRows {
 template <class Scalar>
 struct AbsorbingChain {
   int robots = 0;
-  int istates = 0;  // length of each count vector (the controller's internal state values)
+  int istates = 0;  // the controller's internal state values
+  int roles = 1;    // the world's roles (WorldFunctions::role_count; 1 in a task-graph world)
+  std::vector<std::string> role_names;  // by role, where roles matter; empty otherwise
   int initial = 0;  // the initial chain state: (start, all robots in the initial internal state)
 
   // Per transient chain state.
   std::vector<StateId> task_state;
-  std::vector<std::uint32_t> counts;  // flat: istates per state (per class representative when lumped)
+  // Flat: classes() per state, robots per class c = role * istates + internal state (per class
+  // representative when lumped; roles = 1 in a task-graph world, so then c is the internal state).
+  std::vector<std::uint32_t> counts;
   // IStateLumping: representative[s][m] is the internal state m's robots are counted under in task
   // state s; empty when nothing is lumped (then every count is that internal state's own).
   std::vector<std::vector<IStateId>> representative;
@@ -58,7 +63,8 @@ struct AbsorbingChain {
 
   int size() const { return static_cast<int>(task_state.size()); }
   std::int64_t transition_count() const { return static_cast<std::int64_t>(transitions.value.size()); }
-  const std::uint32_t* counts_of(int i) const { return &counts[static_cast<std::size_t>(i) * static_cast<std::size_t>(istates)]; }
+  int classes() const { return roles * istates; }
+  const std::uint32_t* counts_of(int i) const { return &counts[static_cast<std::size_t>(i) * static_cast<std::size_t>(classes())]; }
   // exit_i = 1 - sum_j Q_ij, the one-round absorption probability, summed exactly from its parts.
   Scalar exit(int i) const { return to_success[static_cast<std::size_t>(i)] + to_failure[static_cast<std::size_t>(i)]; }
 };

@@ -9,43 +9,43 @@
 namespace mrsc {
 
 template <class Scalar>
-EffectTable<Scalar>::EffectTable(const Model& model) : model_(model) {}
+const std::vector<Effect<Scalar>>& EffectTable<Scalar>::of(StateId s, const std::uint32_t* roles, RoleId own, ActionId a) {
+  if (!world_.roles_matter()) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(a);
+    auto it = by_state_action_.find(key);
+    if (it != by_state_action_.end()) return store_[it->second];
+    const auto& made = make(s, roles, own, a);
+    by_state_action_.emplace(key, store_.size() - 1);
+    return made;
+  }
+  key_.clear();
+  key_.push_back(static_cast<std::uint32_t>(s));
+  key_.push_back(static_cast<std::uint32_t>(own));
+  key_.push_back(static_cast<std::uint32_t>(a));
+  key_.insert(key_.end(), roles, roles + world_.role_count());
+  std::size_t& slot = by_configuration_[key_];
+  if (slot != 0) return store_[slot - 1];
+  const auto& made = make(s, roles, own, a);
+  slot = store_.size();
+  return made;
+}
 
 template <class Scalar>
-const std::vector<Effect<Scalar>>& EffectTable<Scalar>::of(StateId s, ActionId a) {
-  std::uint64_t key = (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(a);
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second;
+const std::vector<Effect<Scalar>>& EffectTable<Scalar>::make(StateId s, const std::uint32_t* roles, RoleId own, ActionId a) {
+  std::vector<ActionOutcome<Probability>> outcomes;
+  world_.apply(s, roles, own, a, outcomes);
   std::vector<Effect<Scalar>> out;
-  auto add = [&](typename Effect<Scalar>::Kind kind, StateId target, const Scalar& p) {
-    if (is_zero(p)) return;
-    for (auto& e : out)
-      if (e.kind == kind && e.target == target) {
-        e.p += p;
-        return;
-      }
-    out.push_back(Effect<Scalar>{kind, target, p});
-  };
-  using K = typename Effect<Scalar>::Kind;
-  const ActionEffect* listed = model_.world.P.find(s, a);
-  if (!listed) {
-    add(model_.world.P.unlisted == UnlistedPolicy::Fail ? K::Failure : K::Stay, -1, Scalar(1));
-  } else {
-    for (const Outcome& o : listed->outcomes) {
-      Scalar p = prob<Scalar>(o.p);
-      switch (o.kind) {
-        case Outcome::Kind::Stay: add(K::Stay, -1, p); break;
-        case Outcome::Kind::Fail: add(K::Failure, -1, p); break;
-        case Outcome::Kind::Task:
-          if (o.target == s) add(K::Stay, -1, p);
-          else if (!model_.task.is_edge(s, o.target)) add(K::Failure, -1, p);  // leaves the task (Section 3.3)
-          else if (model_.task.is_terminal(o.target)) add(K::Success, o.target, p);
-          else add(K::Move, o.target, p);
-          break;
-      }
-    }
+  for (const auto& o : outcomes) {
+    const auto kind = static_cast<typename Effect<Scalar>::Kind>(o.kind);
+    const StateId target = (o.kind == ActionOutcome<Probability>::Kind::Move || o.kind == ActionOutcome<Probability>::Kind::Success) ? o.task : -1;
+    const Scalar p = prob<Scalar>(o.p);
+    if (is_zero(p)) continue;
+    auto same = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.kind == kind && e.target == target && e.role == o.role; });
+    if (same != out.end()) same->p += p;
+    else out.push_back(Effect<Scalar>{kind, target, o.role, p});
   }
-  return cache_.emplace(key, std::move(out)).first->second;
+  store_.push_back(std::move(out));
+  return store_.back();
 }
 
 std::size_t SegmentTable::Hash::operator()(const std::vector<PathStep>& v) const noexcept {
@@ -95,21 +95,20 @@ std::size_t ApplyStage<Scalar>::KeyHash::operator()(const std::vector<std::uint3
 }
 
 template <class Scalar>
-ApplyStage<Scalar>::ApplyStage(const Model& model, EffectTable<Scalar>& effects, SegmentTable& segments,
-                               std::vector<ActionId> action_of_act, bool track_failures)
-    : model_(model), effects_(effects), segments_(segments), action_of_act_(std::move(action_of_act)), track_failures_(track_failures) {}
+ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>& effects, SegmentTable& segments, MoveTable& moves,
+                               const ActTypes& types, bool track_failures)
+    : world_(world), effects_(effects), segments_(segments), moves_(moves), types_(types), track_failures_(track_failures) {}
 
 namespace {
 
-
 template <class Scalar>
-void accumulate_end(std::vector<RoundEnd<Scalar>>& into, StateId s, int segment, const Scalar& p) {
+void accumulate_end(std::vector<RoundEnd<Scalar>>& into, StateId s, int segment, int moves, const Scalar& p) {
   for (auto& e : into)
-    if (e.state == s && e.segment == segment) {
+    if (e.state == s && e.segment == segment && e.moves == moves) {
       e.p += p;
       return;
     }
-  into.push_back(RoundEnd<Scalar>{s, segment, p});
+  into.push_back(RoundEnd<Scalar>{s, segment, p, moves});
 }
 
 template <class Scalar>
@@ -125,10 +124,13 @@ void accumulate_failure(std::vector<FailureSource<Scalar>>& into, StateId at, in
 }  // namespace
 
 template <class Scalar>
-const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vector<std::pair<int, std::uint32_t>>& K) {
+const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K) {
+  const bool with_roles = world_.roles_matter();
+  const std::size_t R = with_roles ? static_cast<std::size_t>(world_.role_count()) : 0;
   std::vector<std::uint32_t> key;
-  key.reserve(1 + 2 * K.size());
+  key.reserve(1 + R + 2 * K.size());
   key.push_back(static_cast<std::uint32_t>(s));
+  if (with_roles) key.insert(key.end(), roles, roles + R);
   std::uint32_t total = 0;
   for (const auto& [t, c] : K) {
     key.push_back(static_cast<std::uint32_t>(t));
@@ -141,38 +143,51 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::vecto
   ApplyResult<Scalar> r;
   r.failure = Scalar(0);
   if (total == 0) {
-    r.end.push_back(RoundEnd<Scalar>{s, 0, Scalar(1)});
+    r.end.push_back(RoundEnd<Scalar>{s, 0, Scalar(1), 0});
   } else {
     using EK = typename Effect<Scalar>::Kind;
+    std::vector<std::uint32_t> next_roles(roles && with_roles ? roles : nullptr, roles && with_roles ? roles + R : nullptr);
     for (std::size_t i = 0; i < K.size(); ++i) {
       // The next action applied is one of the K_t robots of act type t: probability K_t / |K|.
       Scalar pick = Scalar(K[i].second) / Scalar(total);
       std::vector<std::pair<int, std::uint32_t>> rest = K;
       if (--rest[i].second == 0) rest.erase(rest.begin() + static_cast<long>(i));
-      int act = K[i].first;
+      const int act = K[i].first;
+      const RoleId own = types_.role(act);
+      const int base = types_.base(act);  // what --explain attributes to
       // Copy: the recursion below may insert into the effect cache.
-      std::vector<Effect<Scalar>> effects = effects_.of(s, action_of_act_[static_cast<std::size_t>(act)]);
+      std::vector<Effect<Scalar>> effects = effects_.of(s, roles, own, types_.action(act));
       for (const auto& e : effects) {
         Scalar p = pick * e.p;
         switch (e.kind) {
           case EK::Failure:
             r.failure += p;
-            if (track_failures_) accumulate_failure(r.failures, s, act, 0, p);
+            if (track_failures_) accumulate_failure(r.failures, s, base, 0, p);
             break;
           case EK::Success:
             accumulate(r.entries, e.target, p);
-            accumulate_end(r.success, e.target, segments_.prepend(PathStep{act, e.target}, 0), p);
+            accumulate_end(r.success, e.target, segments_.prepend(PathStep{base, e.target}, 0), 0, p);
             break;
           case EK::Stay:
           case EK::Move: {
             const bool move = e.kind == EK::Move;
+            const bool switched = with_roles && e.role != own;
             StateId next = move ? e.target : s;
             if (move) accumulate(r.entries, next, p);
-            ApplyResult<Scalar> sub = apply(next, rest);  // copy: the memo may rehash
+            if (switched) {
+              --next_roles[static_cast<std::size_t>(own)];
+              ++next_roles[static_cast<std::size_t>(e.role)];
+            }
+            ApplyResult<Scalar> sub = apply(next, next_roles.data(), rest);  // copy: the memo may rehash
+            if (switched) {
+              ++next_roles[static_cast<std::size_t>(own)];
+              --next_roles[static_cast<std::size_t>(e.role)];
+            }
             // The sub-round's segments start at `next`; a move here comes first.
-            auto lift = [&](int seg) { return move ? segments_.prepend(PathStep{act, next}, seg) : seg; };
-            for (const auto& x : sub.end) accumulate_end(r.end, x.state, lift(x.segment), Scalar(p * x.p));
-            for (const auto& x : sub.success) accumulate_end(r.success, x.state, lift(x.segment), Scalar(p * x.p));
+            auto lift = [&](int seg) { return move ? segments_.prepend(PathStep{base, next}, seg) : seg; };
+            auto moved = [&](int m) { return switched ? moves_.add(m, act, e.role) : m; };
+            for (const auto& x : sub.end) accumulate_end(r.end, x.state, lift(x.segment), moved(x.moves), Scalar(p * x.p));
+            for (const auto& x : sub.success) accumulate_end(r.success, x.state, lift(x.segment), 0, Scalar(p * x.p));
             for (const auto& [st, q] : sub.entries) accumulate(r.entries, st, Scalar(p * q));
             r.failure += p * sub.failure;
             if (track_failures_)

@@ -1,37 +1,47 @@
 // Step 5 of docs/semantics.md: the acting robots' actions applied one at a time in a uniformly
-// random order, each outcome drawn from the CURRENT state's P(s_cur, a, .), with mid-round ends.
+// random order, each outcome drawn from the world's P in the CURRENT configuration, with mid-round ends.
 #pragma once
 
 #include "model/Model.hpp"
+#include "util/FlatKeyMap.hpp"
+#include "verifier/chain/ActTypes.hpp"
 #include "verifier/chain/Scalar.hpp"
+#include "world/WorldFunctions.hpp"
 
 #include <compare>
 #include <cstdint>
+#include <deque>
 #include <unordered_map>
 #include <vector>
 
 namespace mrsc {
 
-// What one action does in one task state, with the task's verdict already applied.
+// What one action does in one configuration, with the task's verdict already applied.
 template <class Scalar>
 struct Effect {
   enum class Kind { Stay, Move, Success, Failure };
   Kind kind = Kind::Stay;
   StateId target = -1;  // Move and Success: the task state entered
+  RoleId role = 0;      // the acting robot's role afterwards
   Scalar p{};
 };
 
-// P(s, a, .) of the model, resolved: `stay` and s itself are Stay, `fail` and non-edge task states
-// are Failure, edges are Move or (terminal) Success; unlisted actions follow world.unlisted.
+// The world's P (WorldFunctions::apply) in the kernel's number type, equal outcomes merged,
+// cached per (s, a) in a task-graph world and per (s, roles, own role, a) where roles matter.
+// References stay valid while the table lives.
 template <class Scalar>
 class EffectTable {
 public:
-  explicit EffectTable(const Model& model);
-  const std::vector<Effect<Scalar>>& of(StateId s, ActionId a);
+  explicit EffectTable(const WorldFunctions& world) : world_(world) {}
+  const std::vector<Effect<Scalar>>& of(StateId s, const std::uint32_t* roles, RoleId own, ActionId a);
 
 private:
-  const Model& model_;
-  std::unordered_map<std::uint64_t, std::vector<Effect<Scalar>>> cache_;
+  const std::vector<Effect<Scalar>>& make(StateId s, const std::uint32_t* roles, RoleId own, ActionId a);
+  const WorldFunctions& world_;
+  std::deque<std::vector<Effect<Scalar>>> store_;
+  std::unordered_map<std::uint64_t, std::size_t> by_state_action_;
+  FlatKeyMap<std::size_t> by_configuration_;  // [s, own, a, roles...] -> index + 1
+  std::vector<std::uint32_t> key_;
 };
 
 // One move of the task during a round: the act type that made it and the task state it entered.
@@ -74,16 +84,17 @@ struct FailureSource {
 };
 
 // A way the round can end: in task state `state` (still running, or the terminal reached), after
-// the moves of `segment`.
+// the moves of `segment`, with the role changes `moves` (MoveTable; 0 in a task-graph world).
 template <class Scalar>
 struct RoundEnd {
   StateId state = -1;
   int segment = 0;
   Scalar p{};
+  int moves = 0;
 };
 
-// The distribution of what the apply stage does to the task, for one start state and one multiset
-// of act types. Entries count every task state entered (the start excluded), for reach.
+// The distribution of what the apply stage does to the task, for one start configuration and one
+// multiset of act types. Entries count every task state entered (the start excluded), for reach.
 template <class Scalar>
 struct ApplyResult {
   std::vector<RoundEnd<Scalar>> end;                // the round ends here, task still running
@@ -93,16 +104,17 @@ struct ApplyResult {
   std::vector<FailureSource<Scalar>> failures;      // split of `failure` (when tracked)
 };
 
-// Apply(s, K) for a multiset K of act types, memoised over (s, K): a pure function of the model,
-// shared by every chain state. Recursion: the next action is act type t with probability K_t / |K|.
+// Apply(s, roles, K) for a multiset K of act types, memoised: a pure function of the model, shared by
+// every chain state. Recursion: the next action is act type t with probability K_t / |K|.
 template <class Scalar>
 class ApplyStage {
 public:
-  ApplyStage(const Model& model, EffectTable<Scalar>& effects, SegmentTable& segments, std::vector<ActionId> action_of_act,
+  ApplyStage(const WorldFunctions& world, EffectTable<Scalar>& effects, SegmentTable& segments, MoveTable& moves, const ActTypes& types,
              bool track_failures);
 
-  // K as (act type, count) pairs sorted by act type, every count > 0.
-  const ApplyResult<Scalar>& apply(StateId s, const std::vector<std::pair<int, std::uint32_t>>& K);
+  // K as (act type, count) pairs sorted by act type, every count > 0. `roles`: the role counts at
+  // the start of the apply stage (read only where roles matter).
+  const ApplyResult<Scalar>& apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K);
 
   std::size_t memo_size() const { return memo_.size(); }
   void clear() { memo_.clear(); }
@@ -111,10 +123,11 @@ private:
   struct KeyHash {
     std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
   };
-  const Model& model_;
+  const WorldFunctions& world_;
   EffectTable<Scalar>& effects_;
   SegmentTable& segments_;
-  std::vector<ActionId> action_of_act_;
+  MoveTable& moves_;
+  const ActTypes& types_;
   bool track_failures_;
   std::unordered_map<std::vector<std::uint32_t>, ApplyResult<Scalar>, KeyHash> memo_;
 };

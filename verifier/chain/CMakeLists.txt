@@ -1,5 +1,6 @@
 # verifier/chain: the exact round kernel and the compiled absorbing chain (docs/exact-analysis.md).
 add_library(mrsc_chain STATIC
+  ActTypes.cpp
   RobotOutcomes.cpp
   ApplyStage.cpp
   RoundKernel.cpp
@@ -7,4 +8,4 @@ add_library(mrsc_chain STATIC
   MemoryBudget.cpp
   ChainBuilder.cpp)
 target_include_directories(mrsc_chain PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrsc_chain PUBLIC mrsc_model)
+target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world)

@@ -3,7 +3,7 @@
 #include "model/Errors.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
 #include "verifier/chain/Dual.hpp"
-#include "verifier/chain/FlatKeyMap.hpp"
+#include "util/FlatKeyMap.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -53,17 +53,23 @@ std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& cha
   const Controller& c = *model.controller;
   const StateId s = chain.task_state[static_cast<std::size_t>(i)];
   bool first = true;
-  for (int m = 0; m < chain.istates; ++m) {
-    if (n[m] == 0) continue;
+  for (int k = 0; k < chain.classes(); ++k) {
+    if (n[k] == 0) continue;
+    const int m = k % chain.istates;
     out += first ? ", " : " ";
-    // A lumped class is named by all its members: "m1|m3:4" is 4 robots in m1 or m3.
+    // A lumped class is named by all its members: "m1|m3:4" is 4 robots in m1 or m3; where roles
+    // matter the role comes first: "Red/m0:7" (or "Red:7" for a controller with one internal state).
     std::string name = c.istates.name(m);
     if (!chain.representative.empty()) {
       const auto& rep = chain.representative[static_cast<std::size_t>(s)];
-      for (int k = m + 1; k < chain.istates; ++k)
-        if (rep[static_cast<std::size_t>(k)] == m) name += "|" + c.istates.name(k);
+      for (int j = m + 1; j < chain.istates; ++j)
+        if (rep[static_cast<std::size_t>(j)] == m) name += "|" + c.istates.name(j);
     }
-    out += name + ":" + std::to_string(n[m]);
+    if (!chain.role_names.empty()) {
+      const std::string& role = chain.role_names[static_cast<std::size_t>(k / chain.istates)];
+      name = chain.istates == 1 ? role : role + "/" + name;
+    }
+    out += name + ":" + std::to_string(n[k]);
     first = false;
   }
   return out + ")";
@@ -75,10 +81,13 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   auto t0 = std::chrono::steady_clock::now();
   AbsorbingChain<Scalar> chain;
   chain.robots = model.robots;
-  chain.istates = model.controller->istates.size();
-  const std::size_t M = static_cast<std::size_t>(chain.istates);
-
   RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters);
+  const WorldFunctions& world = kernel.world();
+  chain.istates = model.controller->istates.size();
+  chain.roles = world.role_count();
+  if (world.roles_matter())
+    for (RoleId r = 0; r < chain.roles; ++r) chain.role_names.push_back(world.role_name(r));
+  const std::size_t M = static_cast<std::size_t>(chain.classes());
   IStateLumping lumping;
   if (options.lump) lumping = kernel.lumping();
   chain.representative = lumping.representative;
@@ -111,7 +120,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   };
 
   std::vector<std::uint32_t> initial(M, 0u);
-  initial[static_cast<std::size_t>(model.controller->initial)] = static_cast<std::uint32_t>(model.robots);
+  const std::vector<std::uint32_t> initial_roles = world.initial_roles();
+  for (RoleId r = 0; r < chain.roles; ++r)
+    initial[static_cast<std::size_t>(r * chain.istates + model.controller->initial)] = initial_roles[static_cast<std::size_t>(r)];
   chain.initial = intern(model.task.start, initial.data());
 
   RoundDistribution<Scalar> round;

@@ -38,7 +38,7 @@ std::vector<StateId> future_of(const Model& model, EffectTable<Scalar>& effects,
   seen[static_cast<std::size_t>(s)] = 1;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (ActionId a = 0; a < model.world.actions.size(); ++a)
-      for (const auto& e : effects.of(order[i], a))
+      for (const auto& e : effects.of(order[i], nullptr, 0, a))
         if (e.kind == Effect<Scalar>::Kind::Move && !seen[static_cast<std::size_t>(e.target)]) {
           seen[static_cast<std::size_t>(e.target)] = 1;
           order.push_back(e.target);

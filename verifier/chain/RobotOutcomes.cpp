@@ -1,5 +1,5 @@
-// One robot's round, steps 1-4 of docs/semantics.md, as exact probabilities: observe, IState with
-// fall-through (Fig. 3.3 lines 6-8), Comm (lines 9-11), Act given Cr (lines 12-14).
+// One robot's round, steps 1-4 of docs/semantics.md, as exact probabilities: observe (the world's
+// O), IState with fall-through (Fig. 3.3 lines 6-8), Comm (lines 9-11), Act given Cr (lines 12-14).
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include "model/Errors.hpp"
@@ -14,45 +14,38 @@ constexpr int kMaxRelevantMessages = 16;  // 2^16 message sets per task state; b
 }
 
 template <class Scalar>
-RobotOutcomes<Scalar>::RobotOutcomes(const Model& model, bool track_rules, const RuleParameters* parameters)
-    : model_(model), track_rules_(track_rules), parameters_(parameters), rules_(static_cast<std::size_t>(model.state_count())) {}
-
-template <class Scalar>
-int RobotOutcomes<Scalar>::act_type_count() const {
-  return track_rules_ ? static_cast<int>(model_.controller->act.size()) : model_.world.actions.size();
+RobotOutcomes<Scalar>::RobotOutcomes(const Model& model, const WorldFunctions& world, ActTypes& types, const RuleParameters* parameters)
+    : model_(model),
+      world_(world),
+      types_(types),
+      parameters_(parameters),
+      rules_on_(static_cast<std::size_t>(model.world.observations.size())),
+      rules_(static_cast<std::size_t>(model.state_count())) {
+  const Controller& c = *model.controller;
+  for (std::size_t i = 0; i < c.istate.size(); ++i) rules_on_[static_cast<std::size_t>(c.istate[i].on)].istate.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < c.comm.size(); ++i) rules_on_[static_cast<std::size_t>(c.comm[i].on)].comm.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < c.act.size(); ++i) rules_on_[static_cast<std::size_t>(c.act[i].on)].act.push_back(static_cast<int>(i));
+  if (!world.roles_matter()) {
+    // The context of a task-graph world is its task state: build them all up front, ids = StateId.
+    for (StateId s = 0; s < model.state_count(); ++s) make_context(s, nullptr, 0);
+  }
 }
 
 template <class Scalar>
-const TaskStateRules<Scalar>& RobotOutcomes<Scalar>::rules(StateId s) {
+const TaskStateRules& RobotOutcomes<Scalar>::rules(StateId s) {
   auto& slot = rules_[static_cast<std::size_t>(s)];
   if (slot) return *slot;
-  auto t = std::make_unique<TaskStateRules<Scalar>>();
+  auto t = std::make_unique<TaskStateRules>();
   const Controller& c = *model_.controller;
-  Scalar observed(0);
-  for (const auto& w : model_.world.O.of(s)) {
-    if (w.p.is_zero()) continue;
-    typename TaskStateRules<Scalar>::Observation o;
-    o.x = w.obs;
-    o.p = prob<Scalar>(w.p);
-    observed += o.p;
-    for (std::size_t i = 0; i < c.istate.size(); ++i)
-      if (c.istate[i].on == w.obs) o.istate.push_back(static_cast<int>(i));
-    for (std::size_t i = 0; i < c.comm.size(); ++i)
-      if (c.comm[i].on == w.obs) o.comm.push_back(static_cast<int>(i));
-    for (std::size_t i = 0; i < c.act.size(); ++i)
-      if (c.act[i].on == w.obs) o.act.push_back(static_cast<int>(i));
-    t->observations.push_back(std::move(o));
-  }
-  // "Nothing observed" takes the rest; sums within the reader's 1e-9 tolerance above 1 leave none.
-  t->nothing = Scalar(1) - observed;
-  if (!is_positive(t->nothing)) t->nothing = Scalar(0);
-
   std::vector<char> needed(static_cast<std::size_t>(c.messages.size()), 0), sendable(needed);
-  for (const auto& o : t->observations) {
-    for (int i : o.act)
-      for (MessageId m : c.act[static_cast<std::size_t>(i)].needs) needed[static_cast<std::size_t>(m)] = 1;
-    for (int i : o.comm)
-      if (!c.comm[static_cast<std::size_t>(i)].p.is_zero() || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
+  if (!model_.task.is_terminal(s)) {
+    for (ObsId x : world_.possible_observations(s)) {
+      const RulesOn& on = rules_on_[static_cast<std::size_t>(x)];
+      for (int i : on.act)
+        for (MessageId m : c.act[static_cast<std::size_t>(i)].needs) needed[static_cast<std::size_t>(m)] = 1;
+      for (int i : on.comm)
+        if (!c.comm[static_cast<std::size_t>(i)].p.is_zero() || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
+    }
   }
   t->local_of_message.assign(needed.size(), -1);
   for (MessageId m = 0; m < c.messages.size(); ++m)
@@ -69,43 +62,63 @@ const TaskStateRules<Scalar>& RobotOutcomes<Scalar>::rules(StateId s) {
 }
 
 template <class Scalar>
-bool RobotOutcomes<Scalar>::no_effect(StateId s, ActionId a) {
-  std::uint64_t key = (static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(a);
+const typename RobotOutcomes<Scalar>::Context& RobotOutcomes<Scalar>::make_context(StateId s, const std::uint32_t* roles, RoleId own) {
+  Context ctx;
+  ctx.s = s;
+  ctx.own = own;
+  Scalar observed(0);
+  if (!model_.task.is_terminal(s)) {
+    std::vector<ObservationChance<Probability>> chances;
+    world_.observe(s, roles, own, chances);
+    for (const auto& c : chances) {
+      Observation o{c.obs, prob<Scalar>(c.p)};
+      observed += o.p;
+      ctx.observations.push_back(std::move(o));
+    }
+  }
+  // "Nothing observed" takes the rest; sums within the reader's 1e-9 tolerance above 1 leave none.
+  ctx.nothing = Scalar(1) - observed;
+  if (!is_positive(ctx.nothing)) ctx.nothing = Scalar(0);
+  contexts_.push_back(std::move(ctx));
+  return contexts_.back();
+}
+
+template <class Scalar>
+int RobotOutcomes<Scalar>::context(StateId s, const std::uint32_t* roles, RoleId own) {
+  if (!world_.roles_matter()) return s;
+  const int R = world_.role_count();
+  key_.clear();
+  key_.push_back(static_cast<std::uint32_t>(s));
+  key_.push_back(static_cast<std::uint32_t>(own));
+  key_.insert(key_.end(), roles, roles + R);
+  int& slot = context_index_[key_];
+  if (slot == 0) {
+    make_context(s, roles, own);
+    slot = static_cast<int>(contexts_.size());
+  }
+  return slot - 1;
+}
+
+template <class Scalar>
+bool RobotOutcomes<Scalar>::no_effect(StateId s, RoleId own, ActionId a) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(s) << 40) ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(own)) << 28) ^
+                            static_cast<std::uint32_t>(a);
   auto it = no_effect_.find(key);
   if (it != no_effect_.end()) return it->second;
-  // A round from s can only move along task edges, so the states to check are s's descendants.
-  std::vector<char> seen(static_cast<std::size_t>(model_.state_count()), 0);
-  std::vector<StateId> work{s};
-  seen[static_cast<std::size_t>(s)] = 1;
-  bool inert = true;
-  while (!work.empty() && inert) {
-    StateId t = work.back();
-    work.pop_back();
-    if (model_.task.is_terminal(t)) continue;
-    const ActionEffect* e = model_.world.P.find(t, a);
-    if (!e) {
-      inert = model_.world.P.unlisted == UnlistedPolicy::Stay;
-    } else {
-      for (const Outcome& o : e->outcomes)
-        if (!o.p.is_zero() && !(o.kind == Outcome::Kind::Stay || (o.kind == Outcome::Kind::Task && o.target == t))) inert = false;
-    }
-    for (StateId c : model_.task.children[static_cast<std::size_t>(t)])
-      if (!seen[static_cast<std::size_t>(c)]) {
-        seen[static_cast<std::size_t>(c)] = 1;
-        work.push_back(c);
-      }
-  }
+  const bool inert = world_.inert(s, own, a);
   no_effect_.emplace(key, inert);
   return inert;
 }
 
 template <class Scalar>
-const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId s, IStateId m, std::uint32_t S) {
-  const TaskStateRules<Scalar>& t = rules(s);
-  std::uint64_t key = (static_cast<std::uint64_t>(s) << 44) ^ (static_cast<std::uint64_t>(m) << 20) ^ S;
+const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(int ctx_id, IStateId m, std::uint32_t S) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(ctx_id) << 40) ^ (static_cast<std::uint64_t>(m) << 20) ^ S;
   auto found = cache_.find(key);
   if (found != cache_.end()) return found->second;
 
+  const Context& ctx = contexts_[static_cast<std::size_t>(ctx_id)];
+  const StateId s = ctx.s;
+  const TaskStateRules& t = rules(s);
   const Controller& c = *model_.controller;
   std::vector<RobotOutcome<Scalar>> out;
   auto add = [&](IStateId next, int act, int message, const Scalar& p) {
@@ -119,13 +132,14 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
   };
 
   // Step 1: observe nothing (matches no rule: keeps m, sends nothing, competency action).
-  add(m, kNoAct, kNoMessage, t.nothing);
+  add(m, kNoAct, kNoMessage, ctx.nothing);
 
-  for (const auto& o : t.observations) {
+  for (const auto& o : ctx.observations) {
+    const RulesOn& on = rules_on_[static_cast<std::size_t>(o.x)];
     // Step 2: IState, ordered with fall-through; `*` matches any m; the rest keeps m.
     std::vector<std::pair<IStateId, Scalar>> next;
     Scalar go_on(1);
-    for (int i : o.istate) {
+    for (int i : on.istate) {
       const IStateRule& r = c.istate[static_cast<std::size_t>(i)];
       if (r.in != kAnyIState && r.in != m) continue;
       Scalar fire = go_on * rule_p(r.p, &RuleParameters::istate, i);
@@ -138,7 +152,7 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
     // contradict Cr = S and are dropped; irrelevant ones are as good as none.
     std::vector<std::pair<int, Scalar>> sent;  // local message index or kNoMessage
     Scalar silent(1);
-    for (int i : o.comm) {
+    for (int i : on.comm) {
       const CommRule& r = c.comm[static_cast<std::size_t>(i)];
       Scalar fire = silent * rule_p(r.p, &RuleParameters::comm, i);
       silent -= fire;
@@ -157,7 +171,7 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
       // in Cr = S; if none fires, the competency action.
       std::vector<std::pair<int, Scalar>> acts;
       Scalar idle(1);
-      for (int i : o.act) {
+      for (int i : on.act) {
         const ActRule& r = c.act[static_cast<std::size_t>(i)];
         if (r.in != kAnyIState && r.in != m2) continue;
         bool have = true;
@@ -169,10 +183,10 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(StateId
         Scalar fire = idle * rule_p(r.p, &RuleParameters::act, i);
         idle -= fire;
         if (is_zero(fire)) continue;
-        // An action that cannot change the task from here on is as good as a competency action
+        // An action that cannot change anything from here on is as good as a competency action
         // (it can neither move, succeed nor fail): folding it in shrinks the act multisets.
-        if (no_effect(s, r.action)) acts.emplace_back(kNoAct, fire);
-        else acts.emplace_back(track_rules_ ? i : r.action, fire);
+        if (no_effect(s, ctx.own, r.action)) acts.emplace_back(kNoAct, fire);
+        else acts.emplace_back(types_.of(ctx.own, m2, types_.track_rules() ? i : r.action), fire);
       }
       if (!is_zero(idle)) acts.emplace_back(kNoAct, idle);
       // Merge the competency entries (several folded rules plus the default).

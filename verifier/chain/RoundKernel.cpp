@@ -20,17 +20,6 @@ namespace {
 
 constexpr std::uint64_t kMaxCompositions = 50'000'000;  // per class and round: a LimitError beyond
 
-std::vector<ActionId> act_table(const Model& model, bool track_rules) {
-  std::vector<ActionId> t;
-  if (track_rules) {
-    for (const auto& r : model.controller->act) t.push_back(r.action);
-  } else {
-    for (ActionId a = 0; a < model.world.actions.size(); ++a) t.push_back(a);
-  }
-  return t;
-}
-
-
 // Position of local message bit `local` among the set bits of S, i.e. its bit in the compressed mask.
 std::uint32_t compressed_bit(std::uint32_t S, int local) {
   if (local < 0) return 0;
@@ -43,20 +32,23 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 template <class Scalar>
 RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path, const RuleParameters* parameters)
     : model_(model),
+      world_(make_world(model)),
       track_rules_(track_rules),
-      iid_path_(iid_path),
+      iid_path_(iid_path && !world_->roles_matter()),  // the walk carries no roles
       istates_(model.controller->istates.size()),
-      outcomes_(model, track_rules, parameters),
-      effects_(model),
+      roles_(world_->role_count()),
+      types_(model, track_rules, world_->roles_matter()),
+      outcomes_(model, *world_, types_, parameters),
+      effects_(*world_),
       segments_(track_rules),
-      apply_(model, effects_, segments_, act_table(model, track_rules), track_rules) {}
+      apply_(*world_, effects_, segments_, moves_, types_, track_rules) {}
 
 template <class Scalar>
-bool RoundKernel<Scalar>::inert(StateId s, IStateId m, std::uint32_t relevant_mask) {
+bool RoundKernel<Scalar>::inert(int ctx, IStateId m, std::uint32_t relevant_mask) {
   // A class is inert in s if, whatever Cr is, its robots keep m, send no relevant message and do
   // not act: they cannot change anything, so they need not be combined.
   for (std::uint32_t S = 0;; S = (S - relevant_mask) & relevant_mask) {
-    const auto& o = outcomes_.outcomes(s, m, S);
+    const auto& o = outcomes_.outcomes(ctx, m, S);
     if (o.size() != 1 || o[0].next != m || o[0].act != kNoAct || o[0].message != kNoMessage || !(o[0].p == Scalar(1)))
       return false;
     if (S == relevant_mask) break;
@@ -108,7 +100,7 @@ void RoundKernel<Scalar>::add_success(StateId terminal, int segment, const Scala
 
 template <class Scalar>
 void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out) {
-  out.istates = istates_;
+  out.classes = classes();
   out.target_state.clear();
   out.target_segment.clear();
   out.target_counts.clear();
@@ -121,9 +113,17 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
 
   const auto& rules = outcomes_.rules(s);
   std::uint32_t relevant_mask = rules.relevant.empty() ? 0u : ((1u << rules.relevant.size()) - 1u);
-  std::vector<IStateId> active;
-  for (IStateId m = 0; m < istates_; ++m)
-    if (n[m] > 0 && !inert(s, m, relevant_mask)) active.push_back(m);
+  // The role counts: what a robot observes and what an action does may depend on them.
+  role_counts_.assign(static_cast<std::size_t>(roles_), 0u);
+  for (int c = 0; c < classes(); ++c) role_counts_[static_cast<std::size_t>(c / istates_)] += n[c];
+  std::vector<int> active, contexts;  // active classes and their observation contexts
+  for (int c = 0; c < classes(); ++c) {
+    if (n[c] == 0) continue;
+    const int ctx = outcomes_.context(s, role_counts_.data(), c / istates_);
+    if (inert(ctx, c % istates_, relevant_mask)) continue;
+    active.push_back(c);
+    contexts.push_back(ctx);
+  }
 
   // Every subset S of the relevant messages, as the round's exact Cr (restricted to them).
   const bool iid = active.empty() || (active.size() == 1 && iid_path_);
@@ -132,7 +132,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
       IStateId m = active.empty() ? 0 : active[0];
       iid_path(s, m, active.empty() ? 0u : n[m], n, S, out);
     } else {
-      multinomial_path(s, active, n, S, out);
+      multinomial_path(s, active, contexts, n, S, out);
     }
     if (S == relevant_mask) break;
   }
@@ -146,6 +146,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
 template <class Scalar>
 void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S,
                                    RoundDistribution<Scalar>& out) {
+  // Only in a task-graph world: one role, classes are internal states and the context is s.
   static const std::vector<RobotOutcome<Scalar>> kNone;
   const auto& types = robots > 0 ? outcomes_.outcomes(s, m, S) : kNone;
   const int q = __builtin_popcount(S);
@@ -209,7 +210,7 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
           next_layer[key2] += w;
           continue;
         }
-        for (const auto& e : effects_.of(s_cur, outcomes_.action_of(t.act))) {
+        for (const auto& e : effects_.of(s_cur, nullptr, 0, types_.action(t.act))) {
           Scalar p = w * e.p;
           switch (e.kind) {
             case EK::Stay:
@@ -240,12 +241,14 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
     layer.swap(next_layer);
   }
 
-  std::vector<std::uint32_t> counts(static_cast<std::size_t>(istates_));
+  // Every class is counted (the walk has no robots at all when every class is inert, also where
+  // roles matter); the walking class m is replaced by its robots' new internal states.
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(classes()));
   for (const auto& entry : layer.entries()) {
     const auto key = layer.key(entry);
     const Scalar& mass = entry.value;
     if (key[1] != full) continue;  // the messages sent were not exactly S
-    for (IStateId k = 0; k < istates_; ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
+    for (int k = 0; k < classes(); ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
     if (robots > 0) {
       if (track_counts) {
         for (std::size_t v = 0; v < next_values.size(); ++v) counts[static_cast<std::size_t>(next_values[v])] += key[3 + v];
@@ -261,12 +264,13 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
 // classes are combined by convolution keyed by (messages sent, new counts, multiset of acts), and the
 // apply stage is evaluated once per multiset of acts.
 template <class Scalar>
-void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId>& active, const std::uint32_t* n,
-                                           std::uint32_t S, RoundDistribution<Scalar>& out) {
+void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& active, const std::vector<int>& contexts,
+                                           const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out) {
   const int q = __builtin_popcount(S);
   const std::uint32_t full = (1u << q) - 1u;
-  const std::size_t M = static_cast<std::size_t>(istates_);
-  // Key layout: [Q, n'_0 .. n'_{M-1}, act_1, count_1, act_2, count_2, ...] with acts ascending.
+  const std::size_t M = static_cast<std::size_t>(classes());
+  // Key layout: [Q, n'_0 .. n'_{M-1}, act_1, count_1, act_2, count_2, ...] with acts ascending; n'
+  // counts every robot by (its role at the start of the round, its new internal state).
   std::vector<std::uint32_t> k;
   auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
     k.clear();
@@ -297,9 +301,11 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
     std::vector<std::uint32_t> zero(1 + M, 0u);
     conv[zero] = Scalar(1);
   }
-  for (IStateId m : active) {
-    const auto& types = outcomes_.outcomes(s, m, S);
-    const std::uint32_t robots = n[m];
+  for (std::size_t a = 0; a < active.size(); ++a) {
+    const int klass = active[a];
+    const std::size_t role_base = static_cast<std::size_t>(klass / istates_) * static_cast<std::size_t>(istates_);
+    const auto& types = outcomes_.outcomes(contexts[a], klass % istates_, S);
+    const std::uint32_t robots = n[klass];
     if (types.empty()) return;  // no outcome of this class is consistent with Cr = S
     const std::size_t T = types.size();
     // Powers p_t^k for k = 0..robots.
@@ -325,7 +331,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
         for (std::size_t i = 0; i < T; ++i) {
           if (c[i] == 0) continue;
           key[0] |= compressed_bit(S, types[i].message);
-          key[1 + static_cast<std::size_t>(types[i].next)] += c[i];
+          key[1 + role_base + static_cast<std::size_t>(types[i].next)] += c[i];
           if (types[i].act != kNoAct) {
             auto a = static_cast<std::uint32_t>(types[i].act);
             auto it = std::find_if(acts.begin(), acts.end(), [&](const auto& x) { return x.first == a; });
@@ -355,20 +361,33 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<IStateId
     conv.swap(next);
   }
 
-  std::vector<std::uint32_t> counts(M);
+  std::vector<std::uint32_t> counts(M), moved(M);
   std::vector<std::pair<int, std::uint32_t>> K;
   for (const auto& entry : conv.entries()) {
     const auto key = conv.key(entry);
     const Scalar& P = entry.value;
     if (key[0] != full) continue;  // the messages sent were not exactly S
     for (std::size_t i = 0; i < M; ++i) counts[i] = key[1 + i];
-    for (IStateId m = 0; m < istates_; ++m)
-      if (n[m] > 0 && std::find(active.begin(), active.end(), m) == active.end()) counts[static_cast<std::size_t>(m)] += n[m];
+    for (int c = 0; c < classes(); ++c)
+      if (n[c] > 0 && std::find(active.begin(), active.end(), c) == active.end()) counts[static_cast<std::size_t>(c)] += n[c];
     K.clear();
     for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
     // Copy: later apply() calls may rehash the memo.
-    ApplyResult<Scalar> r = apply_.apply(s, K);
-    for (const auto& x : r.end) add_target(x.state, x.segment, counts, Scalar(P * x.p), out);
+    ApplyResult<Scalar> r = apply_.apply(s, role_counts_.data(), K);
+    for (const auto& x : r.end) {
+      if (x.moves == 0) {
+        add_target(x.state, x.segment, counts, Scalar(P * x.p), out);
+        continue;
+      }
+      // Robots whose action changed their role end the round in their new role's class.
+      moved = counts;
+      for (const RoleMove& mv : moves_.of(x.moves)) {
+        const auto next = static_cast<std::size_t>(types_.next(mv.act));
+        moved[static_cast<std::size_t>(types_.role(mv.act)) * static_cast<std::size_t>(istates_) + next] -= mv.count;
+        moved[static_cast<std::size_t>(mv.role) * static_cast<std::size_t>(istates_) + next] += mv.count;
+      }
+      add_target(x.state, x.segment, moved, Scalar(P * x.p), out);
+    }
     for (const auto& x : r.success) add_success(x.state, x.segment, Scalar(P * x.p), out);
     for (const auto& [st, p] : r.entries) accumulate(out.entries, st, Scalar(P * p));
     if (track_rules_) {

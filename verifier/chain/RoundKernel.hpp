@@ -1,14 +1,17 @@
 // The exact one-round transition distribution of the counting-abstraction chain: from (s, n) to
 // (s', n'), success or failure, combining the robots as multinomials (docs/exact-analysis.md).
+// n counts robots per class (role, internal state); a task-graph world has one role.
 #pragma once
 
 #include "model/Model.hpp"
+#include "util/FlatKeyMap.hpp"
+#include "verifier/chain/ActTypes.hpp"
 #include "verifier/chain/ApplyStage.hpp"
-#include "verifier/chain/FlatKeyMap.hpp"
 #include "verifier/chain/IStateLumping.hpp"
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -18,7 +21,7 @@ namespace mrsc {
 // running; `success` is split by terminal state; `entries` counts task states entered (for reach).
 template <class Scalar>
 struct RoundDistribution {
-  int istates = 0;                     // length of each count vector
+  int classes = 0;                     // length of each count vector: roles x internal states
   std::vector<StateId> target_state;   // one per target
   std::vector<int> target_segment;     // the round's moves to get there (0 unless rules are tracked)
   std::vector<std::uint32_t> target_counts;  // flat, istates per target
@@ -45,36 +48,45 @@ public:
   // parameters: rule probabilities whose derivatives a Dual chain carries (Dual.hpp).
   RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr);
 
-  // One round from task state s with count vector n (n[m] robots in internal state m).
+  // One round from task state s with count vector n (n[c] robots in class c = role * istates + m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
 
-  // The internal-state classes of IStateLumping.hpp, from this kernel's own outcome distributions.
-  IStateLumping lumping() { return lump_istates(model_, outcomes_, effects_); }
+  // The internal-state classes of IStateLumping.hpp, from this kernel's own outcome distributions
+  // (none where roles matter: the lumping is defined for task-graph worlds).
+  IStateLumping lumping() { return world_->roles_matter() ? IStateLumping{} : lump_istates(model_, outcomes_, effects_); }
 
   const KernelStats& stats() const { return stats_; }
   int istates() const { return istates_; }
+  int roles() const { return roles_; }
+  int classes() const { return roles_ * istates_; }
+  const WorldFunctions& world() const { return *world_; }
   const SegmentTable& segments() const { return segments_; }
-  ActionId action_of(int act) const { return outcomes_.action_of(act); }
+  ActionId action_of(int act) const { return types_.action(act); }
 
 private:
   using KeyMap = FlatKeyMap<Scalar>;
 
-  bool inert(StateId s, IStateId m, std::uint32_t relevant_mask);
+  bool inert(int ctx, IStateId m, std::uint32_t relevant_mask);
   void iid_path(StateId s, IStateId m, std::uint32_t robots, const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out);
-  void multinomial_path(StateId s, const std::vector<IStateId>& active, const std::uint32_t* n, std::uint32_t S,
-                        RoundDistribution<Scalar>& out);
+  void multinomial_path(StateId s, const std::vector<int>& active, const std::vector<int>& contexts, const std::uint32_t* n,
+                        std::uint32_t S, RoundDistribution<Scalar>& out);
   void add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
 
   const Model& model_;
+  std::unique_ptr<WorldFunctions> world_;
   bool track_rules_;
   bool iid_path_;
   int istates_;
+  int roles_;
+  ActTypes types_;
   RobotOutcomes<Scalar> outcomes_;
   EffectTable<Scalar> effects_;
   SegmentTable segments_;
+  MoveTable moves_;
   ApplyStage<Scalar> apply_;
+  std::vector<std::uint32_t> role_counts_;  // per round: robots per role
   FlatKeyMap<std::size_t> target_index_;  // per round: (state, segment, counts) -> target + 1
   std::vector<std::uint32_t> key_buffer_;
   KernelStats stats_;

@@ -1,0 +1,47 @@
+// Interning of act types and of the role changes of a round, for the exact kernel's keys.
+#include "verifier/chain/ActTypes.hpp"
+
+#include <algorithm>
+
+namespace mrsc {
+
+ActTypes::ActTypes(const Model& model, bool track_rules, bool with_roles)
+    : model_(model), track_rules_(track_rules), with_roles_(with_roles) {}
+
+int ActTypes::of(RoleId role, IStateId next, int base) {
+  if (!with_roles_) return base;
+  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(role)) << 48) ^
+                            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(next)) << 24) ^ static_cast<std::uint32_t>(base);
+  auto [it, fresh] = index_.try_emplace(key, static_cast<int>(types_.size()));
+  if (fresh) types_.push_back(Type{role, next, base});
+  return it->second;
+}
+
+std::size_t MoveTable::Hash::operator()(const std::vector<RoleMove>& v) const noexcept {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& m : v) {
+    for (std::uint64_t x : {static_cast<std::uint64_t>(m.act), static_cast<std::uint64_t>(m.role), static_cast<std::uint64_t>(m.count)}) {
+      h ^= x;
+      h *= 1099511628211ull;
+    }
+  }
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+int MoveTable::add(int moves, int act, RoleId role) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(moves)) << 32) ^
+                            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(act)) << 8) ^ static_cast<std::uint32_t>(role);
+  auto found = added_.find(key);
+  if (found != added_.end()) return found->second;
+  std::vector<RoleMove> v = moves_[static_cast<std::size_t>(moves)];
+  auto it = std::find_if(v.begin(), v.end(), [&](const RoleMove& m) { return m.act == act && m.role == role; });
+  if (it != v.end()) ++it->count;
+  else v.push_back(RoleMove{act, role, 1});
+  std::sort(v.begin(), v.end());
+  auto [slot, fresh] = index_.try_emplace(v, static_cast<int>(moves_.size()));
+  if (fresh) moves_.push_back(v);
+  added_.emplace(key, slot->second);
+  return slot->second;
+}
+
+}  // namespace mrsc
