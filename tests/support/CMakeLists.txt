@@ -5,6 +5,7 @@ add_library(mrsc_test_support STATIC
   BruteForce.cpp
   ModelBuilder.cpp
   RandomModel.cpp
+  RandomPopulation.cpp
   RunMrsc.cpp)
 target_include_directories(mrsc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(mrsc_test_support PUBLIC mrsc_model mrsc_world mrsc_gmp mrsc_parse)

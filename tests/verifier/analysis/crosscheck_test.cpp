@@ -1,6 +1,8 @@
 // The two independent methods agree: on random models the Monte Carlo interval covers the exact
 // P(success/failure within K rounds) in about the proportion the confidence level promises.
+#include "parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
+#include "support/RandomPopulation.hpp"
 #include "verifier/analysis/Crosscheck.hpp"
 
 #include <catch2/catch.hpp>
@@ -33,3 +35,26 @@ TEST_CASE("Monte Carlo intervals cover the exact values at about the nominal rat
   CHECK(covered >= 104);
 }
 
+
+TEST_CASE("Monte Carlo intervals cover the exact values at about the nominal rate on random population worlds", "[crosscheck][population]") {
+  const int models = 60;
+  int covered = 0, total = 0;
+  for (std::uint64_t seed = 0; seed < models; ++seed) {
+    Model m = read_model_string(test::random_population_yaml(seed), "random").model;
+    CrosscheckOptions o;
+    o.simulation.trials = 4000;
+    o.simulation.seed = 2000 + seed;
+    o.simulation.max_rounds = 8;
+    o.simulation.threads = 2;
+    o.simulation.confidence = 0.95;
+    CrosscheckResult r = crosscheck(m, o);
+    REQUIRE(r.comparisons.size() == 2);
+    for (const auto& c : r.comparisons) {
+      ++total;
+      covered += c.agree ? 1 : 0;
+    }
+  }
+  // As above: Binomial(120, 0.95) has mean 114 and sd 2.4.
+  INFO(covered << " of " << total << " covered");
+  CHECK(covered >= 104);
+}

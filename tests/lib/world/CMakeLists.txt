@@ -1,0 +1,1 @@
+mrsc_add_test(test_lib_world SOURCES population_world_test.cpp LIBS mrsc_world mrsc_parse)
