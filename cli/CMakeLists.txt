@@ -9,6 +9,7 @@ add_executable(mrsc
   ColorCommand.cpp
   SynthCommand.cpp
   ConstructionCommand.cpp
+  CurvesCommand.cpp
   Output.cpp
   SimulationArgs.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   mrsc::cli::register_color(app, run);
   mrsc::cli::register_synth(app, run);
   mrsc::cli::register_construction(app, run);
+  mrsc::cli::register_curves(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

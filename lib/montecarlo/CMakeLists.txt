@@ -4,6 +4,7 @@ add_library(mrsc_montecarlo STATIC
   CompiledModel.cpp
   Trial.cpp
   Interval.cpp
-  Simulate.cpp)
+  Simulate.cpp
+  SimulateCurves.cpp)
 target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model mrsc_world PRIVATE Threads::Threads)
 target_include_directories(mrsc_montecarlo SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})

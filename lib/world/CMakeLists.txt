@@ -2,6 +2,7 @@
 add_library(mrsc_world STATIC
   WorldFunctions.cpp
   TaskGraphWorld.cpp
-  PopulationWorld.cpp)
+  PopulationWorld.cpp
+  FreeRunning.cpp)
 target_include_directories(mrsc_world PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(mrsc_world PUBLIC mrsc_model)

@@ -4,6 +4,7 @@
 #include "world/PopulationWorld.hpp"
 
 #include "model/Errors.hpp"
+#include "world/Compositions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,42 +45,6 @@ double binom_d(std::uint32_t n, std::uint32_t k) {
   double r = 1.0;
   for (std::uint32_t i = 1; i <= k; ++i) r = r * static_cast<double>(n - k + i) / static_cast<double>(i);
   return r;
-}
-
-// Visits every vector v with 0 <= v[i] <= cap[i] and sum v = total (in lexicographic order).
-template <class Visit>
-void for_each_composition(const std::vector<std::uint32_t>& cap, std::uint32_t total, Visit&& visit) {
-  const std::size_t R = cap.size();
-  std::vector<std::uint32_t> suffix(R + 1, 0);  // room in roles i..R-1
-  for (std::size_t i = R; i-- > 0;) suffix[i] = suffix[i + 1] + cap[i];
-  if (suffix[0] < total) return;
-  std::vector<std::uint32_t> v(R, 0);
-  // Explicit stack: position i holds v[i]; no recursion (R is at most 64, but keep it flat).
-  std::vector<std::uint32_t> left(R + 1, 0);
-  left[0] = total;
-  std::size_t i = 0;
-  // v[i] starts at the least value that still lets the rest fill up.
-  auto least = [&](std::size_t j) { return left[j] > suffix[j + 1] ? left[j] - suffix[j + 1] : 0u; };
-  if (R == 0) return;
-  v[0] = least(0);
-  for (;;) {
-    if (i + 1 == R) {
-      v[i] = left[i];
-      visit(v);
-      // Backtrack to the last position that can grow.
-      for (;;) {
-        if (i == 0) return;
-        --i;
-        if (v[i] < std::min(cap[i], left[i])) {
-          ++v[i];
-          break;
-        }
-      }
-    }
-    left[i + 1] = left[i] - v[i];
-    ++i;
-    v[i] = least(i);
-  }
 }
 
 }  // namespace
@@ -222,6 +187,12 @@ int PopulationWorld::observation_of(RoleId own, const std::vector<std::uint32_t>
     if (holds) return pred.obs;
   }
   return -1;
+}
+
+ObsId PopulationWorld::observation_of_reading(RoleId own, const std::vector<std::uint32_t>& others_read) const {
+  std::vector<std::uint32_t> read = others_read;
+  if (spec_.view_self) ++read[static_cast<std::size_t>(own)];  // a robot knows its own role
+  return observation_of(own, read, static_cast<std::uint32_t>(spec_.view_others) + (spec_.view_self ? 1u : 0u));
 }
 
 // The distribution of the observation: sum over the views (who is seen, hypergeometric) and the

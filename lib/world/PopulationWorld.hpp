@@ -39,6 +39,9 @@ public:
   ActionOutcome<Probability>::Kind verdict(StateId s, const std::uint32_t* roles, StateId* entered) const;
   // The role an action switches to, or -1.
   RoleId switch_role(ActionId a) const;
+  // What a robot of role `own` observes when it reads the robots it sees besides itself as
+  // `others_read` (counts by role; view.others of them): an observation, or -1 for nothing.
+  ObsId observation_of_reading(RoleId own, const std::vector<std::uint32_t>& others_read) const;
 
 private:
   template <class Number, class Chance>

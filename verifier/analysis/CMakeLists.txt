@@ -6,5 +6,7 @@ add_library(mrsc_analysis STATIC
   Export.cpp
   Explain.cpp
   Gradient.cpp
-  Crosscheck.cpp)
-target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo)
+  Crosscheck.cpp
+  Curves.cpp
+  MeanField.cpp)
+target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo PRIVATE Eigen3::Eigen)

@@ -79,6 +79,7 @@ struct BuildOptions {
   std::uint64_t max_memory = default_chain_memory_budget();
   bool lump = true;                       // count robots per internal-state class (--no-lumping turns it off)
   const RuleParameters* parameters = nullptr;  // for build_chain<Dual>: the gradient's parameters
+  const WorldFunctions* world = nullptr;       // world functions instead of the model's own (e.g. FreeRunning)
 };
 
 // Builds the chain of the model's controller with model.robots robots, exploring only states

@@ -81,7 +81,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   auto t0 = std::chrono::steady_clock::now();
   AbsorbingChain<Scalar> chain;
   chain.robots = model.robots;
-  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters);
+  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters, options.world);
   const WorldFunctions& world = kernel.world();
   chain.istates = model.controller->istates.size();
   chain.roles = world.role_count();

@@ -30,9 +30,11 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 }  // namespace
 
 template <class Scalar>
-RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path, const RuleParameters* parameters)
+RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path, const RuleParameters* parameters,
+                                 const WorldFunctions* world)
     : model_(model),
-      world_(make_world(model)),
+      owned_world_(world ? nullptr : make_world(model)),
+      world_(world ? world : owned_world_.get()),
       track_rules_(track_rules),
       iid_path_(iid_path && !world_->roles_matter()),  // the walk carries no roles
       istates_(model.controller->istates.size()),

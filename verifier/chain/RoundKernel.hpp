@@ -46,7 +46,9 @@ public:
   // track_rules: act types are Act rule indices, and failures are attributed (for --explain).
   // iid_path: use the O(N) walk when one class is active (off only to test it against the other).
   // parameters: rule probabilities whose derivatives a Dual chain carries (Dual.hpp).
-  RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr);
+  // world: the world functions to use instead of the model's own (make_world); must outlive the kernel.
+  RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr,
+              const WorldFunctions* world = nullptr);
 
   // One round from task state s with count vector n (n[c] robots in class c = role * istates + m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
@@ -75,7 +77,8 @@ private:
   void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
 
   const Model& model_;
-  std::unique_ptr<WorldFunctions> world_;
+  std::unique_ptr<WorldFunctions> owned_world_;
+  const WorldFunctions* world_;
   bool track_rules_;
   bool iid_path_;
   int istates_;
