@@ -1,4 +1,4 @@
-# verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export).
+# verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export, query).
 add_library(mrsc_analysis STATIC
   TransientSystem.cpp
   ChainSolution.cpp
@@ -6,5 +6,6 @@ add_library(mrsc_analysis STATIC
   Export.cpp
   Explain.cpp
   Gradient.cpp
-  Crosscheck.cpp)
+  Crosscheck.cpp
+  PropertyParser.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo)

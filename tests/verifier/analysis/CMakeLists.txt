@@ -4,3 +4,7 @@ mrsc_add_test(test_verifier_analysis SOURCES hand_values_test.cpp brute_force_ag
 # The same solvers on every example at the file's own N: heavy (the construction chains), so the
 # sanitizer pass skips it (label slow).
 mrsc_add_test(test_verifier_analysis_examples SOURCES examples_solvers_test.cpp LIBS mrsc_analysis mrsc_parse LABELS slow)
+
+# mrsc query: the property parser, the checker against the brute force and hand values, the exports.
+mrsc_add_test(test_verifier_properties SOURCES property_parser_test.cpp
+  LIBS mrsc_analysis mrsc_parse)
