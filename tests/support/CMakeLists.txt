@@ -14,3 +14,8 @@ target_compile_definitions(mrsc_test_support PRIVATE
 mrsc_add_test(test_support
   SOURCES BruteForceTest.cpp RandomModelTest.cpp ReaderRoundTripTest.cpp
   LIBS mrsc_test_support)
+
+# The brute-force evaluator of properties. It reads the property syntax tree of verifier/analysis
+# (the parser is shared, as the model reader is) and none of the engine's chains or checkers.
+add_library(mrsc_test_properties STATIC BruteForceProperties.cpp)
+target_link_libraries(mrsc_test_properties PUBLIC mrsc_test_support mrsc_analysis)

@@ -7,5 +7,7 @@ add_library(mrsc_analysis STATIC
   Explain.cpp
   Gradient.cpp
   Crosscheck.cpp
-  PropertyParser.cpp)
+  PropertyParser.cpp
+  MomentChain.cpp
+  PropertyCheck.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo)
