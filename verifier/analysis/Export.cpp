@@ -1,37 +1,16 @@
-// PRISM explicit format: .tra "states transitions" then "src dst prob" sorted by source; .lab the
-// label names then "state: labels"; .sta the variable names then "i:(values)". Probabilities %.17g.
+// PRISM explicit format for the round chain: .tra "states transitions" then "src dst prob" sorted by
+// source; .lab the label names then "state: labels"; .sta the variable names then "i:(values)".
 #include "verifier/analysis/Export.hpp"
 
-#include "model/Errors.hpp"
+#include "verifier/analysis/ExportFile.hpp"
 #include "verifier/analysis/TransientSystem.hpp"
 
 #include <cstdio>
-#include <fstream>
-#include <memory>
 
 namespace mrsc {
-namespace {
 
-struct File {
-  explicit File(const std::string& path) : path(path), f(std::fopen(path.c_str(), "w")) {
-    if (!f) throw InputError(SourceLoc{path, 0, 0}, "cannot write this file");
-  }
-  ~File() {
-    if (f) std::fclose(f);
-  }
-  void close() {
-    bool bad = std::ferror(f) != 0;
-    bad = std::fclose(f) != 0 || bad;
-    f = nullptr;
-    if (bad) throw InputError(SourceLoc{path, 0, 0}, "error while writing this file");
-  }
-  std::string path;
-  std::FILE* f;
-};
-
-}  // namespace
-
-PrismFiles write_prism(const Model& model, const AbsorbingChain<double>& chain, const std::string& prefix) {
+template <class Scalar>
+PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& prefix) {
   const int n = chain.size();
   const int success = n, failure = n + 1;
   PrismFiles out;
@@ -41,64 +20,85 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<double>& chain, 
   out.states = n + 2;
   out.transitions = chain.transition_count() + 2;
   for (int i = 0; i < n; ++i) {
-    out.transitions += chain.to_success[static_cast<std::size_t>(i)] > 0 ? 1 : 0;
-    out.transitions += chain.to_failure[static_cast<std::size_t>(i)] > 0 ? 1 : 0;
+    out.transitions += is_positive(chain.to_success[static_cast<std::size_t>(i)]) ? 1 : 0;
+    out.transitions += is_positive(chain.to_failure[static_cast<std::size_t>(i)]) ? 1 : 0;
   }
   {
-    File t(out.tra);
-    std::fprintf(t.f, "%d %lld\n", out.states, static_cast<long long>(out.transitions));
+    ExportFile t(out.tra);
+    std::FILE* f = t.get();
+    std::fprintf(f, "%d %lld\n", out.states, static_cast<long long>(out.transitions));
+    auto row = [&](int i, int j, const Scalar& p) {
+      std::fprintf(f, "%d %d ", i, j);
+      write_probability(f, p);
+      std::fputc('\n', f);
+    };
     for (int i = 0; i < n; ++i) {
-      for (std::int64_t k = chain.transitions.begin[static_cast<std::size_t>(i)]; k < chain.transitions.begin[static_cast<std::size_t>(i) + 1]; ++k)
-        std::fprintf(t.f, "%d %d %.17g\n", i, chain.transitions.index[static_cast<std::size_t>(k)], chain.transitions.value[static_cast<std::size_t>(k)]);
-      if (chain.to_success[static_cast<std::size_t>(i)] > 0) std::fprintf(t.f, "%d %d %.17g\n", i, success, chain.to_success[static_cast<std::size_t>(i)]);
-      if (chain.to_failure[static_cast<std::size_t>(i)] > 0) std::fprintf(t.f, "%d %d %.17g\n", i, failure, chain.to_failure[static_cast<std::size_t>(i)]);
+      const auto u = static_cast<std::size_t>(i);
+      const std::int64_t b = chain.transitions.begin[u], e = chain.transitions.begin[u + 1];
+      // PRISM's solvers divide by 1 - (self-loop); mrsc's by the row's exit plus its other
+      // transitions (SparseSystem.hpp). Writing the self-loop as 1 - (the others) makes them one
+      // number and the row sum 1 in doubles. If rounding left nothing positive, the chain's own value stays.
+      Scalar others = chain.to_success[u] + chain.to_failure[u];
+      for (std::int64_t k = b; k < e; ++k)
+        if (chain.transitions.index[static_cast<std::size_t>(k)] != i) others += chain.transitions.value[static_cast<std::size_t>(k)];
+      for (std::int64_t k = b; k < e; ++k) {
+        const int j = chain.transitions.index[static_cast<std::size_t>(k)];
+        Scalar self = Scalar(1) - others;
+        row(i, j, j == i && is_positive(self) ? self : chain.transitions.value[static_cast<std::size_t>(k)]);
+      }
+      if (is_positive(chain.to_success[u])) row(i, success, chain.to_success[u]);
+      if (is_positive(chain.to_failure[u])) row(i, failure, chain.to_failure[u]);
     }
-    std::fprintf(t.f, "%d %d 1\n%d %d 1\n", success, success, failure, failure);
+    std::fprintf(f, "%d %d 1\n%d %d 1\n", success, success, failure, failure);
     t.close();
   }
-  TransientSystem<double> sys = transient_system(chain);
+  TransientSystem<Scalar> sys = transient_system(chain);
   {
-    File l(out.lab);
-    std::fprintf(l.f, "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\"\n");
-    std::vector<char> trapped(static_cast<std::size_t>(n), 0);
-    for (const auto& c : sys.closed_classes)
-      for (int i : c) trapped[static_cast<std::size_t>(i)] = 1;
+    // stuck: the chain states from which neither success nor failure can be reached (a trial there
+    // never ends), the set analyze counts as stuck_states.
+    ExportFile l(out.lab);
+    std::FILE* f = l.get();
+    std::fprintf(f, "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\"\n");
     for (int i = 0; i < n; ++i) {
-      if (i == chain.initial && trapped[static_cast<std::size_t>(i)]) std::fprintf(l.f, "%d: 0 3\n", i);
-      else if (i == chain.initial) std::fprintf(l.f, "%d: 0\n", i);
-      else if (trapped[static_cast<std::size_t>(i)]) std::fprintf(l.f, "%d: 3\n", i);
+      const bool stuck = !sys.can_end[static_cast<std::size_t>(i)];
+      if (i == chain.initial && stuck) std::fprintf(f, "%d: 0 3\n", i);
+      else if (i == chain.initial) std::fprintf(f, "%d: 0\n", i);
+      else if (stuck) std::fprintf(f, "%d: 3\n", i);
     }
-    std::fprintf(l.f, "%d: 1\n%d: 2\n", success, failure);
+    std::fprintf(f, "%d: 1\n%d: 2\n", success, failure);
     l.close();
   }
   {
     // Variables: the task state's index (model order; -1 = success, -2 = failure) and the count of
-    // robots in each internal state.
-    File s(out.sta);
+    // robots in each internal state (of a class under its smallest member when lumped).
+    ExportFile s(out.sta);
+    std::FILE* f = s.get();
     const Controller& c = *model.controller;
-    std::fprintf(s.f, "(task");
-    for (int m = 0; m < chain.istates; ++m) std::fprintf(s.f, ",n_%s", c.istates.name(m).c_str());
-    std::fprintf(s.f, ")\n");
+    std::fprintf(f, "(task");
+    for (int m = 0; m < chain.istates; ++m) std::fprintf(f, ",n_%s", c.istates.name(m).c_str());
+    std::fprintf(f, ")\n");
     for (int i = 0; i < n; ++i) {
-      std::fprintf(s.f, "%d:(%d", i, chain.task_state[static_cast<std::size_t>(i)]);
-      for (int m = 0; m < chain.istates; ++m) std::fprintf(s.f, ",%u", chain.counts_of(i)[m]);
-      std::fprintf(s.f, ")\n");
+      std::fprintf(f, "%d:(%d", i, chain.task_state[static_cast<std::size_t>(i)]);
+      for (int m = 0; m < chain.istates; ++m) std::fprintf(f, ",%u", chain.counts_of(i)[m]);
+      std::fprintf(f, ")\n");
     }
     for (int k = 0; k < 2; ++k) {
-      std::fprintf(s.f, "%d:(%d", n + k, -1 - k);
-      for (int m = 0; m < chain.istates; ++m) std::fprintf(s.f, ",0");
-      std::fprintf(s.f, ")\n");
+      std::fprintf(f, "%d:(%d", n + k, -1 - k);
+      for (int m = 0; m < chain.istates; ++m) std::fprintf(f, ",0");
+      std::fprintf(f, ")\n");
     }
     s.close();
   }
   return out;
 }
 
-void write_dot(const Model& model, const AbsorbingChain<double>& chain, const std::string& path, int max_states) {
+template <class Scalar>
+void write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states) {
   if (chain.size() > max_states)
     throw InputError("the chain has " + std::to_string(chain.size()) + " states; --dot draws chains of at most " +
                      std::to_string(max_states) + " (use --prism for larger ones)");
-  File d(path);
+  ExportFile d(path);
+  std::FILE* f = d.get();
   auto esc = [](std::string s) {
     std::string o;
     for (char c : s) {
@@ -107,18 +107,25 @@ void write_dot(const Model& model, const AbsorbingChain<double>& chain, const st
     }
     return o;
   };
-  std::fprintf(d.f, "digraph chain {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n");
-  std::fprintf(d.f, "  success [shape=doublecircle, label=\"success\"];\n  failure [shape=doublecircle, label=\"failure\"];\n");
+  std::fprintf(f, "digraph chain {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n");
+  std::fprintf(f, "  success [shape=doublecircle, label=\"success\"];\n  failure [shape=doublecircle, label=\"failure\"];\n");
   for (int i = 0; i < chain.size(); ++i)
-    std::fprintf(d.f, "  s%d [label=\"%s\"%s];\n", i, esc(describe_state(model, chain, i)).c_str(), i == chain.initial ? ", style=bold" : "");
+    std::fprintf(f, "  s%d [label=\"%s\"%s];\n", i, esc(describe_state(model, chain, i)).c_str(), i == chain.initial ? ", style=bold" : "");
   for (int i = 0; i < chain.size(); ++i) {
-    for (std::int64_t k = chain.transitions.begin[static_cast<std::size_t>(i)]; k < chain.transitions.begin[static_cast<std::size_t>(i) + 1]; ++k)
-      std::fprintf(d.f, "  s%d -> s%d [label=\"%.4g\"];\n", i, chain.transitions.index[static_cast<std::size_t>(k)], chain.transitions.value[static_cast<std::size_t>(k)]);
-    if (chain.to_success[static_cast<std::size_t>(i)] > 0) std::fprintf(d.f, "  s%d -> success [label=\"%.4g\"];\n", i, chain.to_success[static_cast<std::size_t>(i)]);
-    if (chain.to_failure[static_cast<std::size_t>(i)] > 0) std::fprintf(d.f, "  s%d -> failure [label=\"%.4g\"];\n", i, chain.to_failure[static_cast<std::size_t>(i)]);
+    const auto u = static_cast<std::size_t>(i);
+    for (std::int64_t k = chain.transitions.begin[u]; k < chain.transitions.begin[u + 1]; ++k)
+      std::fprintf(f, "  s%d -> s%d [label=\"%.4g\"];\n", i, chain.transitions.index[static_cast<std::size_t>(k)],
+                   to_double(chain.transitions.value[static_cast<std::size_t>(k)]));
+    if (is_positive(chain.to_success[u])) std::fprintf(f, "  s%d -> success [label=\"%.4g\"];\n", i, to_double(chain.to_success[u]));
+    if (is_positive(chain.to_failure[u])) std::fprintf(f, "  s%d -> failure [label=\"%.4g\"];\n", i, to_double(chain.to_failure[u]));
   }
-  std::fprintf(d.f, "}\n");
+  std::fprintf(f, "}\n");
   d.close();
 }
+
+template PrismFiles write_prism<double>(const Model&, const AbsorbingChain<double>&, const std::string&);
+template PrismFiles write_prism<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, const std::string&);
+template void write_dot<double>(const Model&, const AbsorbingChain<double>&, const std::string&, int);
+template void write_dot<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, const std::string&, int);
 
 }  // namespace mrsc

@@ -1,8 +1,9 @@
-// Writes the compiled chain for other tools: PRISM's explicit-model files (.tra, .lab, .sta) and a
-// Graphviz picture, so that `prism -importtrans` checks the same number (docs/exact-analysis.md).
+// Writes the compiled chain for other tools: PRISM's explicit-model files (.tra, .lab, .sta, .srew)
+// and a Graphviz picture, so that `prism -importtrans` checks the same numbers (docs/exact-analysis.md).
 #pragma once
 
 #include "model/Model.hpp"
+#include "verifier/analysis/MomentChain.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
 
 #include <string>
@@ -10,17 +11,36 @@
 namespace mrsc {
 
 struct PrismFiles {
-  std::string tra, lab, sta;  // the paths written
-  int states = 0;             // including the two absorbing states
+  std::string tra, lab, sta, srew;  // the paths written (srew: moment exports only)
+  int states = 0;                   // every state written, absorbing and padding ones included
   std::int64_t transitions = 0;
+  int steps_per_round = 1;          // PRISM steps per round: F<=K rounds is F<=K*steps_per_round in PRISM
 };
 
-// States 0..n-1 are the chain's transient states in build order (the initial state is 0), n is
-// success and n+1 is failure, both with a self-loop. Labels: init, success, failure, stuck (states in
-// closed classes). Throws InputError when a file cannot be written.
-PrismFiles write_prism(const Model& model, const AbsorbingChain<double>& chain, const std::string& prefix);
+// The round chain: states 0..n-1 are the chain's transient states in build order (the initial state
+// is 0), n is success and n+1 is failure, both with a self-loop. Labels: init, success, failure, stuck
+// (the chain states from which the trial cannot end: analyze's stuck_states). A row's self-loop is
+// written as 1 - (the sum of the row's other entries), the exit rate mrsc solves with, so that the
+// row sums to 1 in doubles and PRISM's 1 - (self-loop) is that exit; with rationals (export --exact)
+// every entry is the exact fraction. Throws InputError when a file cannot be written.
+template <class Scalar>
+PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& prefix);
+
+// The moment chain (MomentChain.hpp, export --mid-round), padded so that every round takes exactly
+// L = max_depth + 1 PRISM steps: state 0 is the trial's first moment, moments keep their order, and
+// a round that goes on enters the next round start through copies of it (its labels) at step L.
+// Labels: init, success, failure, stuck and one per task state (its name, or task_<index> when the
+// name is not a PRISM identifier or is taken); .sta: (task, end, stuck, n_<istate>...); .srew: the reward
+// structure "rounds", 1 at every round start. Throws InputError when a file cannot be written.
+template <class Scalar>
+PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>& chain, const MomentChain<Scalar>& moments,
+                               const std::string& prefix);
+
+// The PRISM label of each task state in write_prism_moments.
+std::vector<std::string> prism_task_labels(const Model& model);
 
 // A DOT graph of the chain; refuses (InputError) chains with more than max_states states.
-void write_dot(const Model& model, const AbsorbingChain<double>& chain, const std::string& path, int max_states = 500);
+template <class Scalar>
+void write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states = 500);
 
 }  // namespace mrsc

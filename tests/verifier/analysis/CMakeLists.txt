@@ -6,5 +6,5 @@ mrsc_add_test(test_verifier_analysis SOURCES hand_values_test.cpp brute_force_ag
 mrsc_add_test(test_verifier_analysis_examples SOURCES examples_solvers_test.cpp LIBS mrsc_analysis mrsc_parse LABELS slow)
 
 # mrsc query: the property parser, the checker against the brute force and hand values, the exports.
-mrsc_add_test(test_verifier_properties SOURCES property_parser_test.cpp property_check_test.cpp
+mrsc_add_test(test_verifier_properties SOURCES property_parser_test.cpp property_check_test.cpp property_export_test.cpp
   LIBS mrsc_analysis mrsc_test_properties mrsc_parse)
