@@ -2,6 +2,7 @@
 // Options go into AnalysisOptions; everything else is verifier/analysis.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "PropertyOutput.hpp"
 
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
@@ -27,6 +28,7 @@ struct AnalyzeOptions {
   long long paths = 5;
   bool json = false;
   bool no_lumping = false;
+  std::vector<std::string> properties;  // --property, checked as by mrsc query
 };
 
 std::string g(double x) {
@@ -117,7 +119,16 @@ int run_analyze(const AnalyzeOptions& opt) {
     if (*opt.horizon < 0 || *opt.horizon > 100'000'000) throw InputError("--horizon must be a number of rounds between 0 and 100000000");
     a.horizon = static_cast<long>(*opt.horizon);
   }
+  std::vector<Property> props;
+  if (!opt.properties.empty()) props = load_properties(m, opt.properties, "");  // bad ones stop before the analysis
   AnalysisResult res = analyze(m, a);
+  std::optional<QueryResult> query_result;
+  if (!props.empty()) {
+    QueryOptions q;
+    q.solver = a.solver;
+    q.build = a.build;
+    query_result = query(m, props, q);
+  }
   std::optional<Explanation> ex;
   if (opt.explain) {
     if (opt.paths < 0 || opt.paths > 100000) throw InputError("--paths must be between 0 and 100000");
@@ -172,8 +183,9 @@ int run_analyze(const AnalyzeOptions& opt) {
           res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
     }
     if (ex) j["explain"] = explain_json(m, *ex);
+    if (query_result) j["properties"] = properties_json(props, *query_result);
     std::cout << j.dump(2) << "\n";
-    return 0;
+    return query_result ? verdict_exit_code(*query_result) : 0;
   }
 
   auto line = [](const std::string& label, const Number& n) {
@@ -217,6 +229,11 @@ int run_analyze(const AnalyzeOptions& opt) {
   for (StateId s = 0; s < m.state_count(); ++s)
     std::printf("  %-22s %s\n", m.state_name(s).c_str(), g(res.reach[static_cast<std::size_t>(s)].value).c_str());
   if (ex) print_explanation(m, *ex);
+  if (query_result) {
+    std::printf("\n  properties (mrsc query: a chain of %d moments)\n", query_result->moments);
+    print_properties(props, *query_result);
+    return verdict_exit_code(*query_result);
+  }
   return 0;
 }
 
@@ -232,6 +249,8 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_option("--horizon", opt->horizon, "Also report P(success/failure within K rounds)");
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
   cmd->add_option("--paths", opt->paths, "With --explain: how many failure paths to list")->capture_default_str();
+  cmd->add_option("--property", opt->properties, "Also check a property, as mrsc query does (repeatable; exit 1 when a bound does not hold)")
+      ->allow_extra_args(false);
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });

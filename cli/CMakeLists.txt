@@ -6,6 +6,8 @@ add_executable(mrsc
   AnalyzeCommand.cpp
   CrosscheckCommand.cpp
   ExportCommand.cpp
+  QueryCommand.cpp
+  PropertyOutput.cpp
   ColorCommand.cpp
   SynthCommand.cpp
   ConstructionCommand.cpp

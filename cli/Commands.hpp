@@ -15,6 +15,7 @@ void register_simulate(CLI::App& app, Runner& run);
 void register_analyze(CLI::App& app, Runner& run);
 void register_crosscheck(CLI::App& app, Runner& run);
 void register_export(CLI::App& app, Runner& run);
+void register_query(CLI::App& app, Runner& run);
 void register_color(CLI::App& app, Runner& run);
 void register_synth(CLI::App& app, Runner& run);
 void register_construction(CLI::App& app, Runner& run);

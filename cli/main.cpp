@@ -1,5 +1,5 @@
 // The `mrsc` command: dispatches to a subcommand and maps every error to its exit code.
-// 0 success, 1 a finding (check error, crosscheck disagreement), 2 invalid input, 3 could not finish.
+// 0 success, 1 a finding (check error, crosscheck disagreement, property bound that fails), 2 invalid input, 3 could not finish.
 #include "Commands.hpp"
 #include "model/Errors.hpp"
 
@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mrsc::cli::register_analyze(app, run);
   mrsc::cli::register_crosscheck(app, run);
   mrsc::cli::register_export(app, run);
+  mrsc::cli::register_query(app, run);
   mrsc::cli::register_color(app, run);
   mrsc::cli::register_synth(app, run);
   mrsc::cli::register_construction(app, run);

@@ -1,2 +1,2 @@
 # tests/cli: the mrsc command end to end, on every example file, as a user runs it.
-mrsc_add_test(test_cli SOURCES cli_test.cpp examples_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
+mrsc_add_test(test_cli SOURCES cli_test.cpp examples_test.cpp query_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)

@@ -1,0 +1,81 @@
+// `mrsc query MODEL 'PROPERTY'...`: PCTL-style properties checked exactly on the model's moment chain
+// (docs/exact-analysis.md, "Properties"). Options go into QueryOptions; everything else is verifier/analysis.
+#include "Commands.hpp"
+#include "Output.hpp"
+#include "PropertyOutput.hpp"
+
+#include "model/Errors.hpp"
+#include "verifier/solver/SolverOptions.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace mrsc::cli {
+namespace {
+
+struct QueryCommandOptions {
+  std::string model;
+  std::vector<std::string> properties;
+  std::string file;
+  std::optional<long long> robots;
+  std::string solver = "topological";
+  long long max_states = 10'000'000;
+  bool no_lumping = false;
+  bool json = false;
+};
+
+int run_query(const QueryCommandOptions& opt) {
+  ReadResult r = load_model(opt.model, opt.json);
+  Model& m = r.model;
+  apply_robots(m, opt.robots);
+  require_controller(m);
+  std::vector<Property> props = load_properties(m, opt.properties, opt.file);
+  QueryOptions q;
+  q.solver.kind = solver::parse_solver_kind(opt.solver);
+  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
+  q.build.max_states = static_cast<std::uint64_t>(opt.max_states);
+  q.build.lump = !opt.no_lumping;
+  QueryResult res = query(m, props, q);
+  if (opt.json) {
+    nlohmann::json j;
+    j["model"] = opt.model;
+    j["robots"] = m.robots;
+    j["states"] = res.states;
+    j["moments"] = res.moments;
+    j["lumped"] = res.lumped;
+    j["solver"] = res.solver;
+    j["residual"] = res.residual;
+    j["build_seconds"] = res.build_seconds;
+    j["check_seconds"] = res.check_seconds;
+    j["properties"] = properties_json(props, res);
+    std::cout << j.dump(2) << "\n";
+    return verdict_exit_code(res);
+  }
+  std::printf("%s%s\n", opt.model.c_str(), m.name.empty() ? "" : (" \"" + m.name + "\"").c_str());
+  std::printf("  robots                 %d\n", m.robots);
+  std::printf("  chain                  %d round starts, %d moments (with the task states entered mid-round)%s\n", res.states,
+              res.moments, res.per_istate ? "; per internal state, since a property counts robots" : "");
+  std::printf("  solver                 %s, residual %.3g%s\n\n", res.solver.c_str(), res.residual, res.exact ? " (verified exactly)" : "");
+  print_properties(props, res);
+  return verdict_exit_code(res);
+}
+
+}  // namespace
+
+void register_query(CLI::App& app, Runner& run) {
+  auto opt = std::make_shared<QueryCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("query", "Check PCTL-style properties (P=? [ F success ], P>=0.9 [ F<=200 S5 ], R{\"rounds\"}=? [ F success ])");
+  cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
+  cmd->add_option("property", opt->properties, "Properties, each one argument (quote it): see docs/exact-analysis.md, \"Properties\"");
+  cmd->add_option("--properties", opt->file, "Also read properties from FILE, one a line (// starts a comment line)");
+  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names() + " (rational: exact fractions)")->capture_default_str();
+  cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (always so when a property counts robots)");
+  cmd->add_flag("--json", opt->json, "Print one JSON object");
+  cmd->footer("Exit codes: 0 every bound holds (or none given), 1 a bound P~b / R~b does not hold, 2 invalid input\n"
+              "(the property's column is marked), 3 the job could not be completed.");
+  cmd->callback([&run, opt] { run = [opt] { return run_query(*opt); }; });
+}
+
+}  // namespace mrsc::cli

@@ -1,0 +1,122 @@
+// `mrsc query`, `analyze --property` and `export --exact / --mid-round` as a user runs them: the
+// values on the aliasing example (3/7 and 37832/16807 are the model file's and the README's), the
+// exit codes of verdicts and of bad properties, and --help.
+#include "support/RunMrsc.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using mrsc::test::example;
+using mrsc::test::quote;
+using mrsc::test::run_mrsc;
+
+TEST_CASE("--help lists query, and query --help its options and exit codes", "[cli][query]") {
+  CHECK_THAT(run_mrsc("--help").out, Catch::Contains("query"));
+  auto h = run_mrsc("query --help");
+  CHECK(h.code == 0);
+  for (const char* o : {"--properties", "--robots", "--solver", "--max-states", "--no-lumping", "--json", "Exit codes"})
+    CHECK_THAT(h.out, Catch::Contains(o));
+  CHECK_THAT(run_mrsc("analyze --help").out, Catch::Contains("--property"));
+  auto e = run_mrsc("export --help");
+  CHECK_THAT(e.out, Catch::Contains("--exact"));
+  CHECK_THAT(e.out, Catch::Contains("--mid-round"));
+}
+
+TEST_CASE("query prints each property with its value, exact fractions with --solver rational, and exits 0", "[cli][query]") {
+  auto r = run_mrsc("query " + example("aliasing/internal-state.yaml") +
+                    " --robots 3 --solver rational 'P=? [ F success ]' 'R{\"rounds\"}=? [ F success | failure ]' 'R=? [ F success ]'");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("P=? [ F success ]"));
+  CHECK_THAT(r.out, Catch::Contains("(exactly 3/7)"));
+  CHECK_THAT(r.out, Catch::Contains("(exactly 37832/16807)"));
+  CHECK_THAT(r.out, Catch::Contains("infinity"));
+}
+
+TEST_CASE("a bound that does not hold prints false and exits 1; bounds that hold exit 0", "[cli][query]") {
+  const std::string model = example("aliasing/internal-state.yaml") + " --robots 3 --solver rational ";
+  auto no = run_mrsc("query " + model + "'P>=0.9 [ F<=200 success ]' 'P=? [ F success ]'");
+  CHECK(no.code == 1);
+  CHECK_THAT(no.out, Catch::Contains("false"));
+  auto yes = run_mrsc("query " + model + "'P<=0.5 [ F success ]' 'P>=3/7 [ F success ]' 'R>1 [ F success | failure ]'");
+  CHECK(yes.code == 0);
+  CHECK_THAT(yes.out, Catch::Contains("true"));
+  CHECK_THAT(yes.out, !Catch::Contains("false"));
+}
+
+TEST_CASE("a malformed property exits 2 naming its column, with the text and a caret, and nothing on stdout", "[cli][query]") {
+  auto r = run_mrsc("query " + example("aliasing/internal-state.yaml") + " 'P=? [ F success ]' 'P=? [ !S4 U S6 ]'");
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains("<property 2>:1:8: error: 'S4' is not a task state of the model"));
+  CHECK_THAT(r.err, Catch::Contains("  P=? [ !S4 U S6 ]\n         ^"));
+  CHECK(run_mrsc("query " + example("aliasing/internal-state.yaml")).code == 2);
+}
+
+TEST_CASE("query --json is one object with a value per property, exact strings and verdicts", "[cli][query]") {
+  auto r = run_mrsc("query " + example("aliasing/internal-state.yaml") +
+                    " --robots 3 --solver rational --json 'P=? [ F success ]' 'P<0.5 [ F success ]' 'R=? [ F success ]'");
+  REQUIRE(r.code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"model", "robots", "states", "moments", "solver", "residual", "properties"}) CHECK(j.contains(k));
+  REQUIRE(j["properties"].size() == 3);
+  CHECK(j["properties"][0]["exact"] == "3/7");
+  CHECK(j["properties"][1]["verdict"] == true);
+  CHECK(j["properties"][2]["value"].is_null());
+  CHECK(j["properties"][2]["infinite"] == true);
+}
+
+TEST_CASE("a properties file is read line by line, its errors at file:line:column", "[cli][query]") {
+  auto path = std::filesystem::temp_directory_path() / "mrsc-query-cli.props";
+  {
+    std::ofstream f(path);
+    f << "// checked by analyze too\nP=? [ F S1 ]\nP=? [ F S9 ]\n";
+  }
+  auto r = run_mrsc("query " + example("aliasing/stateless.yaml") + " --properties " + quote(path.string()));
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains(path.string() + ":3:9: error: 'S9' is not a task state"));
+  {
+    std::ofstream f(path);
+    f << "// checked by analyze too\nP=? [ F S1 ]\n";
+  }
+  auto ok = run_mrsc("query " + example("aliasing/stateless.yaml") + " --robots 2 --solver rational --properties " + quote(path.string()));
+  CHECK(ok.code == 0);
+  CHECK_THAT(ok.out, Catch::Contains("(exactly 1/2)"));  // docs/semantics.md's worked example: S1 is passed mid-round
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("analyze --property adds the properties' results to the analysis, and their verdicts to the exit code", "[cli][query]") {
+  const std::string model = example("aliasing/internal-state.yaml") + " --robots 3 --solver rational";
+  auto r = run_mrsc("analyze " + model + " --property 'P=? [ F S1 ]' --property 'P>0.5 [ F success ]'");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("P(success)"));
+  CHECK_THAT(r.out, Catch::Contains("P=? [ F S1 ]"));
+  CHECK_THAT(r.out, Catch::Contains("false"));
+  auto j = run_mrsc("analyze " + model + " --json --property 'P=? [ F success ]'");
+  REQUIRE(j.code == 0);
+  auto o = nlohmann::json::parse(j.out);
+  CHECK(o["properties"][0]["exact"] == o["p_success_exact"]);
+  CHECK(run_mrsc("analyze " + model + " --property 'P=? [ F ]'").code == 2);
+}
+
+TEST_CASE("export --exact writes fractions and --mid-round a label per task state, the rounds reward and L", "[cli][query]") {
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-query-export";
+  std::filesystem::create_directories(dir);
+  const std::string prefix = (dir / "x").string();
+  auto r = run_mrsc("export " + example("aliasing/stateless.yaml") + " --robots 2 --exact --mid-round --prism " + quote(prefix));
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("one round is 2 steps"));
+  CHECK_THAT(r.out, Catch::Contains("-exact"));
+  std::ifstream lab(prefix + ".lab"), srew(prefix + ".srew"), tra(prefix + ".tra");
+  std::string header, line, all;
+  std::getline(lab, header);
+  CHECK(header == "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\" 4=\"S0\" 5=\"S1\" 6=\"S2\"");
+  std::getline(srew, line);
+  CHECK(line == "# Reward structure \"rounds\"");
+  while (std::getline(tra, line)) all += line + "\n";
+  CHECK_THAT(all, Catch::Contains("/"));  // 1/4, 1/2, ...
+  CHECK(run_mrsc("export " + example("aliasing/stateless.yaml") + " --exact").code == 2);  // nothing to export
+  std::filesystem::remove_all(dir);
+}
