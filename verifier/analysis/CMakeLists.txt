@@ -1,12 +1,16 @@
-# verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export).
+# verifier/analysis: solving the compiled chain (mrsc analyze, crosscheck, export, query).
 add_library(mrsc_analysis STATIC
   TransientSystem.cpp
   ChainSolution.cpp
   Analysis.cpp
   Export.cpp
+  PrismMomentExport.cpp
   Explain.cpp
   Gradient.cpp
   Crosscheck.cpp
   Curves.cpp
-  MeanField.cpp)
+  MeanField.cpp
+  PropertyParser.cpp
+  MomentChain.cpp
+  PropertyCheck.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo PRIVATE Eigen3::Eigen)

@@ -88,6 +88,14 @@ struct BuildOptions {
 template <class Scalar>
 AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& options);
 
+// The name of count k of a chain state in exports: "m0" for an internal state, "Red_m0" for a
+// class (role, internal state) where roles matter.
+template <class Scalar>
+std::string class_name(const Controller& c, const AbsorbingChain<Scalar>& chain, int k) {
+  const std::string& m = c.istates.name(k % chain.istates);
+  return chain.role_names.empty() ? m : chain.role_names[static_cast<std::size_t>(k / chain.istates)] + "_" + m;
+}
+
 // "(S1, m0:3 m1:5)": a chain state for messages and exports.
 template <class Scalar>
 std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& chain, int i);
