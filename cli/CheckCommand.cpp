@@ -2,6 +2,7 @@
 // checks of docs/checks.md. Exit 0, or 1 with an error-level finding; invalid input exits 2.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "verifier/checks/PopulationChecks.hpp"
 
 #include "model/ControllerClass.hpp"
 #include "model/Errors.hpp"
@@ -98,6 +99,9 @@ int run_check(const CheckOptions& opt) {
   // The design checks (docs/checks.md): observability always, the controller checks when there is one.
   ObservabilityReport obs = observability(m);
   std::vector<Finding> findings = check_observability(m, obs);
+  if (m.population)  // a population world's aliased targets (Section 5.2.3.1), with or without a controller
+    for (auto& f : check_population(m))
+      if (f.code == "aliased-targets") findings.push_back(std::move(f));
   std::optional<ControllerReport> ctl;
   if (m.controller) {
     ControllerCheckOptions co;

@@ -1,5 +1,6 @@
 # The multi-foraging task of the dissertation's Section 5.2 (Fig. 5.10): the world and the task, no
 # controller. Every choice the text leaves open is marked CHOICE (docs/foraging.md explains each).
+# The three controllers of Section 5.2.3 are in dact-*.yaml beside it: this world and task plus rules.
 format: mrsc/1
 name: "Multi-foraging task allocation (Section 5.2, Fig. 5.10)"
 # CHOICE: N = 10 robots, so that every share of the task is whole robots (the text has 40; the
@@ -8,24 +9,38 @@ robots: 10
 world:
   kind: population
   roles: [Red, Green, Blue, Cyan, Yellow, Purple]     # the puck types (Section 5.2.1)
-  # CHOICE: a robot sees 3 of the other 9 robots, drawn uniformly (a half-disc of 12 m covers
-  # about 31% of the 729 m2 arena, Section 5.2.1.1), and not itself; it knows its own role.
-  view: {others: 3, self: false}
-  # CHOICE: observations are the shares seen, discretised by these predicates, tried in order; a
-  # robot observes the first that holds (Eq. 5.2 gives the shares; the text gives no symbols).
+  # CHOICE: a robot sees 9 of the other robots per round, drawn uniformly, and not itself (it knows
+  # its own role): at N = 40, about a quarter of them, as a 12 m half-disc in a 729 m2 arena suggests
+  # (Section 5.2.1.1); at N = 10, all of them.
+  view: {others: 9, self: false}
+  # CHOICE: observations discretise the shares seen (Eq. 5.2) into these predicates, tried in order;
+  # a robot observes the first that holds. The text gives no symbols. Shares are of the 9 robots
+  # seen, so "6/9" of the others with Red is 7 Red robots of 10 for a Red robot itself.
   observations:
-    "<Red: only red>":           {self: Red, Red: "= 100%"}
-    "<Red: yellow, no blue>":    {self: Red, Yellow: "> 0%", Blue: "= 0%"}
-    "<Red: blue, no yellow>":    {self: Red, Blue: "> 0%", Yellow: "= 0%"}
-    "<Red: other>":              {self: Red}
-    "<Yellow: no blue>":         {self: Yellow, Blue: "= 0%", Cyan: "= 0%", Purple: "= 0%"}
-    "<Yellow: other>":           {self: Yellow}
-    "<Blue: no yellow>":         {self: Blue, Yellow: "= 0%"}
-    "<Blue: other>":             {self: Blue}
-    "<Cyan: no green>":          {self: Cyan, Green: "= 0%"}
-    "<Cyan: other>":             {self: Cyan}
-    "<Green>":                   {self: Green}
-    "<Purple>":                  {self: Purple}
+    "<Red: R70 Y30>":        {self: Red, Red: "= 6/9", Yellow: "= 3/9"}
+    "<Red: R70 B30>":        {self: Red, Red: "= 6/9", Blue: "= 3/9"}
+    "<Red: over 70% red>":   {self: Red, Red: "> 6/9"}
+    "<Red: purple short>":   {self: Red, Purple: "< 4/9"}
+    "<Red: cyan short>":     {self: Red, Cyan: "< 2/9"}
+    "<Red: other>":          {self: Red}
+    "<Yellow: R70 Y30>":     {self: Yellow, Red: "= 7/9", Yellow: "= 2/9"}
+    "<Yellow: C20 Y40 P40>": {self: Yellow, Cyan: "= 2/9", Yellow: "= 3/9", Purple: "= 4/9"}
+    "<Yellow: over 30% yellow>": {self: Yellow, Yellow: ">= 3/9", Red: "> 0%"}
+    "<Yellow: over 40%, purple short>": {self: Yellow, Yellow: ">= 4/9", Purple: "< 4/9"}
+    "<Yellow: over 40%>":    {self: Yellow, Yellow: ">= 4/9"}
+    "<Yellow: other>":       {self: Yellow}
+    "<Blue: R70 B30>":       {self: Blue, Red: "= 7/9", Blue: "= 2/9"}
+    "<Blue: under 70% red>": {self: Blue, Red: "< 7/9"}
+    "<Blue: other>":         {self: Blue}
+    "<Purple: C20 Y40 P40>": {self: Purple, Cyan: "= 2/9", Yellow: "= 4/9", Purple: "= 3/9"}
+    "<Purple: over 40%, cyan short>": {self: Purple, Purple: ">= 4/9", Cyan: "< 2/9"}
+    "<Purple: over 40%>":    {self: Purple, Purple: ">= 4/9"}
+    "<Purple: other>":       {self: Purple}
+    "<Cyan: C20 Y40 P40>":   {self: Cyan, Cyan: "= 1/9", Yellow: "= 4/9", Purple: "= 4/9"}
+    "<Cyan: over 20%, purple short>": {self: Cyan, Cyan: ">= 2/9", Purple: "< 4/9"}
+    "<Cyan: over 20%>":      {self: Cyan, Cyan: ">= 2/9"}
+    "<Cyan: other>":         {self: Cyan}
+    "<Green>":               {self: Green}
   # CHOICE: a switch takes effect with probability 1/4 when it is applied (a robot first delivers
   # the puck it carries); Eq. 5.3's action <R_Red> is "switch to Red".
   actions:

@@ -28,6 +28,7 @@ public:
   const std::vector<ActionId>& listed_actions(StateId s) const override { return inner_.listed_actions(s); }
   // Inert only when the action changes no role: the task no longer counts.
   bool inert(StateId s, RoleId own, ActionId a) const override;
+  std::optional<Probability> idle_probability(RoleId own, ActionId a) const override { return inner_.idle_probability(own, a); }
   std::vector<ObservationChance<Probability>> observation_profile(StateId s) const override { return inner_.observation_profile(s); }
 
 private:

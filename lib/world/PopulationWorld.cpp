@@ -342,6 +342,14 @@ bool PopulationWorld::inert(StateId, RoleId own, ActionId a) const {
   return to < 0 || to == own || spec_.switches[static_cast<std::size_t>(a)]->p.is_zero();
 }
 
+std::optional<Probability> PopulationWorld::idle_probability(RoleId own, ActionId a) const {
+  const RoleId to = switch_role(a);
+  if (to < 0 || to == own) return std::nullopt;
+  const Probability& p = spec_.switches[static_cast<std::size_t>(a)]->p;
+  if (p.is_zero() || p.is_one()) return std::nullopt;
+  return Probability(1 - p.exact());
+}
+
 std::vector<ObservationChance<Probability>> PopulationWorld::observation_profile(StateId s) const {
   // A robot drawn uniformly at the target: its role r with probability n_r / N.
   const auto& n = nominal_[static_cast<std::size_t>(s)];

@@ -27,6 +27,7 @@ public:
   void apply(StateId s, const std::uint32_t* roles, RoleId own, ActionId a, std::vector<ActionOutcome<double>>& out) const override;
   const std::vector<ActionId>& listed_actions(StateId) const override { return switch_actions_; }
   bool inert(StateId s, RoleId own, ActionId a) const override;
+  std::optional<Probability> idle_probability(RoleId own, ActionId a) const override;
   std::vector<ObservationChance<Probability>> observation_profile(StateId s) const override;
 
   // ---- what the population checks and curves need besides ----------------------------------------

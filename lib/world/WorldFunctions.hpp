@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ public:
   // probability, in the order the model states them (the Monte Carlo engine draws in this order).
   virtual void apply(StateId s, const std::uint32_t* roles, RoleId own, ActionId a, std::vector<ActionOutcome<Probability>>& out) const = 0;
   virtual void apply(StateId s, const std::uint32_t* roles, RoleId own, ActionId a, std::vector<ActionOutcome<double>>& out) const;
+  // When applying a (by a robot of role `own`) changes nothing with a probability q that does not
+  // depend on the configuration (a switch that does not take effect), q; apply() then lists that
+  // outcome last, as a Stay keeping the robot's role. The exact engine folds it into the robot's
+  // competency action (docs/exact-analysis.md); nullopt when there is no such outcome.
+  virtual std::optional<Probability> idle_probability(RoleId own, ActionId a) const {
+    (void)own;
+    (void)a;
+    return std::nullopt;
+  }
   // The actions whose effect in s the world gives one by one (a task-graph state's listed actions);
   // every other action has the same effect as any unlisted one (the `unlisted` policy). Engines
   // use this to keep sparse tables.

@@ -50,7 +50,10 @@ TEST_CASE("mrsc check accepts every example model (exit 0, or 1 for the delibera
     CHECK((r.code == 0 || r.code == 1));
     auto j = nlohmann::json::parse(r.out);
     CHECK(j.contains("findings"));
-    if (r.code == 1) CHECK(f.string().find("/examples/checks/") != std::string::npos);
+    // Deliberate design errors: examples/checks, and the stateless communicating foraging controller
+    // of Section 5.2.3.3, which the text says does not complete the task (exactly: it never can).
+    if (r.code == 1)
+      CHECK((f.string().find("/examples/checks/") != std::string::npos || f.string().find("/examples/foraging/dact-nois-comm.yaml") != std::string::npos));
   }
 }
 

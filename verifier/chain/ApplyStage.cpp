@@ -34,11 +34,19 @@ template <class Scalar>
 const std::vector<Effect<Scalar>>& EffectTable<Scalar>::make(StateId s, const std::uint32_t* roles, RoleId own, ActionId a) {
   std::vector<ActionOutcome<Probability>> outcomes;
   world_.apply(s, roles, own, a, outcomes);
+  // An action whose idle outcome the kernel folded into the competency action (RobotOutcomes) is
+  // applied given that it takes effect: drop that outcome (the last) and divide by 1 - q.
+  const auto idle = world_.idle_probability(own, a);
+  Scalar scale(1);
+  if (idle) {
+    outcomes.pop_back();
+    scale = Scalar(1) - prob<Scalar>(*idle);
+  }
   std::vector<Effect<Scalar>> out;
   for (const auto& o : outcomes) {
     const auto kind = static_cast<typename Effect<Scalar>::Kind>(o.kind);
     const StateId target = (o.kind == ActionOutcome<Probability>::Kind::Move || o.kind == ActionOutcome<Probability>::Kind::Success) ? o.task : -1;
-    const Scalar p = prob<Scalar>(o.p);
+    const Scalar p = idle ? Scalar(prob<Scalar>(o.p) / scale) : prob<Scalar>(o.p);
     if (is_zero(p)) continue;
     auto same = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.kind == kind && e.target == target && e.role == o.role; });
     if (same != out.end()) same->p += p;
@@ -101,15 +109,34 @@ ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>&
 
 namespace {
 
+// The ends of one apply() call, merged by (state, segment, role moves) through an index: where
+// roles change, one call can have thousands of distinct ends, and a linear search is quadratic.
 template <class Scalar>
-void accumulate_end(std::vector<RoundEnd<Scalar>>& into, StateId s, int segment, int moves, const Scalar& p) {
-  for (auto& e : into)
-    if (e.state == s && e.segment == segment && e.moves == moves) {
-      e.p += p;
-      return;
+class EndList {
+public:
+  explicit EndList(std::vector<RoundEnd<Scalar>>& into) : into_(into) {}
+  void add(StateId s, int segment, int moves, const Scalar& p) {
+    const Key k{s, segment, moves};
+    auto [it, fresh] = index_.try_emplace(k, into_.size());
+    if (fresh) into_.push_back(RoundEnd<Scalar>{s, segment, p, moves});
+    else into_[it->second].p += p;
+  }
+
+private:
+  struct Key {
+    int state, segment, moves;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const noexcept {
+      std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.segment)) << 32) ^ static_cast<std::uint32_t>(k.moves);
+      h = (h ^ (h >> 31)) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint32_t>(k.state);
+      return static_cast<std::size_t>(h ^ (h >> 29));
     }
-  into.push_back(RoundEnd<Scalar>{s, segment, p, moves});
-}
+  };
+  std::vector<RoundEnd<Scalar>>& into_;
+  std::unordered_map<Key, std::size_t, Hash> index_;
+};
 
 template <class Scalar>
 void accumulate_failure(std::vector<FailureSource<Scalar>>& into, StateId at, int act, int segment, const Scalar& p) {
@@ -142,6 +169,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
 
   ApplyResult<Scalar> r;
   r.failure = Scalar(0);
+  EndList<Scalar> ends(r.end), successes(r.success);
   if (total == 0) {
     r.end.push_back(RoundEnd<Scalar>{s, 0, Scalar(1), 0});
   } else {
@@ -155,8 +183,8 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
       const int act = K[i].first;
       const RoleId own = types_.role(act);
       const int base = types_.base(act);  // what --explain attributes to
-      // Copy: the recursion below may insert into the effect cache.
-      std::vector<Effect<Scalar>> effects = effects_.of(s, roles, own, types_.action(act));
+      // A reference: the effect table keeps its entries in a deque, which insertion never moves.
+      const std::vector<Effect<Scalar>>& effects = effects_.of(s, roles, own, types_.action(act));
       for (const auto& e : effects) {
         Scalar p = pick * e.p;
         switch (e.kind) {
@@ -166,7 +194,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
             break;
           case EK::Success:
             accumulate(r.entries, e.target, p);
-            accumulate_end(r.success, e.target, segments_.prepend(PathStep{base, e.target}, 0), 0, p);
+            successes.add(e.target, segments_.prepend(PathStep{base, e.target}, 0), 0, p);
             break;
           case EK::Stay:
           case EK::Move: {
@@ -178,7 +206,8 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
               --next_roles[static_cast<std::size_t>(own)];
               ++next_roles[static_cast<std::size_t>(e.role)];
             }
-            ApplyResult<Scalar> sub = apply(next, next_roles.data(), rest);  // copy: the memo may rehash
+            // A reference: std::unordered_map keeps its elements in place when it rehashes.
+            const ApplyResult<Scalar>& sub = apply(next, next_roles.data(), rest);
             if (switched) {
               ++next_roles[static_cast<std::size_t>(own)];
               --next_roles[static_cast<std::size_t>(e.role)];
@@ -186,8 +215,8 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
             // The sub-round's segments start at `next`; a move here comes first.
             auto lift = [&](int seg) { return move ? segments_.prepend(PathStep{base, next}, seg) : seg; };
             auto moved = [&](int m) { return switched ? moves_.add(m, act, e.role) : m; };
-            for (const auto& x : sub.end) accumulate_end(r.end, x.state, lift(x.segment), moved(x.moves), Scalar(p * x.p));
-            for (const auto& x : sub.success) accumulate_end(r.success, x.state, lift(x.segment), 0, Scalar(p * x.p));
+            for (const auto& x : sub.end) ends.add(x.state, lift(x.segment), moved(x.moves), Scalar(p * x.p));
+            for (const auto& x : sub.success) successes.add(x.state, lift(x.segment), 0, Scalar(p * x.p));
             for (const auto& [st, q] : sub.entries) accumulate(r.entries, st, Scalar(p * q));
             r.failure += p * sub.failure;
             if (track_failures_)

@@ -185,8 +185,17 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(int ctx
         if (is_zero(fire)) continue;
         // An action that cannot change anything from here on is as good as a competency action
         // (it can neither move, succeed nor fail): folding it in shrinks the act multisets.
-        if (no_effect(s, ctx.own, r.action)) acts.emplace_back(kNoAct, fire);
-        else acts.emplace_back(types_.of(ctx.own, m2, types_.track_rules() ? i : r.action), fire);
+        if (no_effect(s, ctx.own, r.action)) {
+          acts.emplace_back(kNoAct, fire);
+        } else if (const auto idle = world_.idle_probability(ctx.own, r.action)) {
+          // A switch that does not take effect changes nothing whatever the order: it is a
+          // competency action too, and the act's effect is taken given that it does (EffectTable).
+          const Scalar q = prob<Scalar>(*idle);
+          acts.emplace_back(types_.of(ctx.own, m2, types_.track_rules() ? i : r.action), Scalar(fire * (Scalar(1) - q)));
+          acts.emplace_back(kNoAct, Scalar(fire * q));
+        } else {
+          acts.emplace_back(types_.of(ctx.own, m2, types_.track_rules() ? i : r.action), fire);
+        }
       }
       if (!is_zero(idle)) acts.emplace_back(kNoAct, idle);
       // Merge the competency entries (several folded rules plus the default).

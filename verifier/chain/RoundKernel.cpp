@@ -374,8 +374,8 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       if (n[c] > 0 && std::find(active.begin(), active.end(), c) == active.end()) counts[static_cast<std::size_t>(c)] += n[c];
     K.clear();
     for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
-    // Copy: later apply() calls may rehash the memo.
-    ApplyResult<Scalar> r = apply_.apply(s, role_counts_.data(), K);
+    // A reference: the memo's elements stay in place when it grows (std::unordered_map).
+    const ApplyResult<Scalar>& r = apply_.apply(s, role_counts_.data(), K);
     for (const auto& x : r.end) {
       if (x.moves == 0) {
         add_target(x.state, x.segment, counts, Scalar(P * x.p), out);

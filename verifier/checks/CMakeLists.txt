@@ -8,6 +8,7 @@ add_library(mrsc_checks STATIC
   Aliasing.cpp
   DeadEnds.cpp
   ControllerChecks.cpp
+  PopulationChecks.cpp
   CommunicationSets.cpp
   InterferenceGraph.cpp
   GreedyColoring.cpp

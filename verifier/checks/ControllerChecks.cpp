@@ -1,6 +1,7 @@
 // Assembles the controller findings (verifier/checks/ControllerChecks.hpp) from the static analysis
 // (ControllerReach, Aliasing, DeadEnds) and, when it can be built, the exact chain.
 #include "verifier/checks/ControllerChecks.hpp"
+#include "verifier/checks/PopulationChecks.hpp"
 
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
@@ -335,8 +336,10 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
   rep.derived = classify(c);
   rep.declared = c.declared;
   rep.reasons = class_reasons(model);
-
-  ControllerReach reach = controller_reach(model);
+  // A population world's actions are role switches judged on allocations: the static analysis of
+  // task edges taken by single actions does not apply; its aliasing checks and the chain's do.
+  const bool population = model.population.has_value();
+  ControllerReach reach = population ? ControllerReach{} : controller_reach(model);
 
   std::optional<AbsorbingChain<double>> chain;
   if (options.use_chain) {
@@ -377,16 +380,22 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
     chain_start = chain_round_start_istates(model, *chain);
   }
 
-  rep.aliasing = find_aliasing(model, reach, chain ? &chain_start : nullptr);
-
   auto& out = rep.findings;
   check_class(model, rep, out);
-  for (std::size_t k = 0; k < c.istate.size(); ++k) never_fires(model, reach, c.istate[k], reach.istate, static_cast<int>(k), "IState", c.istate, out);
-  for (std::size_t k = 0; k < c.comm.size(); ++k) never_fires(model, reach, c.comm[k], reach.comm, static_cast<int>(k), "Comm", c.comm, out);
-  for (std::size_t k = 0; k < c.act.size(); ++k) never_fires(model, reach, c.act[k], reach.act, static_cast<int>(k), "Act", c.act, out);
-  aliasing_findings(model, rep.aliasing, out);
-  const TaskProgress progress = task_progress(model, reach);
-  progress_findings(model, reach, progress, out);
+  TaskProgress progress;
+  progress.success_possible = true;  // unknown statically in a population world: the chain decides
+  if (!population) {
+    rep.aliasing = find_aliasing(model, reach, chain ? &chain_start : nullptr);
+    for (std::size_t k = 0; k < c.istate.size(); ++k) never_fires(model, reach, c.istate[k], reach.istate, static_cast<int>(k), "IState", c.istate, out);
+    for (std::size_t k = 0; k < c.comm.size(); ++k) never_fires(model, reach, c.comm[k], reach.comm, static_cast<int>(k), "Comm", c.comm, out);
+    for (std::size_t k = 0; k < c.act.size(); ++k) never_fires(model, reach, c.act[k], reach.act, static_cast<int>(k), "Act", c.act, out);
+    aliasing_findings(model, rep.aliasing, out);
+    progress = task_progress(model, reach);
+    progress_findings(model, reach, progress, out);
+  } else {
+    for (auto& f : check_population(model))
+      if (f.code == "troublesome-aliasing") out.push_back(std::move(f));
+  }
 
   if (chain) {
     StuckReport sr = stuck_classes(model, *chain, options.max_stuck_classes);

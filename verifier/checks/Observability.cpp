@@ -3,6 +3,7 @@
 #include "verifier/checks/Observability.hpp"
 
 #include "verifier/checks/Text.hpp"
+#include "world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <map>
@@ -11,37 +12,31 @@ namespace mrsc {
 
 namespace T = checks_text;
 
-std::vector<std::vector<ObsId>> observation_sets(const Model& model) {
-  std::vector<std::vector<ObsId>> sets(static_cast<std::size_t>(model.state_count()));
-  for (StateId s = 0; s < model.state_count(); ++s) {
-    if (model.task.is_terminal(s)) continue;
-    auto& set = sets[static_cast<std::size_t>(s)];
-    for (const auto& w : model.world.O.of(s))
-      if (!w.p.is_zero()) set.push_back(w.obs);
-    std::sort(set.begin(), set.end());
-    set.erase(std::unique(set.begin(), set.end()), set.end());
-  }
-  return sets;
+namespace {
+
+// The observation distribution that characterises each task state (WorldFunctions::
+// observation_profile: O(s, .) of a task-graph world, a robot at the target of a population world).
+std::vector<std::vector<ObservationChance<Probability>>> profiles(const Model& model) {
+  const auto world = make_world(model);
+  std::vector<std::vector<ObservationChance<Probability>>> out(static_cast<std::size_t>(model.state_count()));
+  for (StateId s = 0; s < model.state_count(); ++s)
+    if (!model.task.is_terminal(s)) out[static_cast<std::size_t>(s)] = world->observation_profile(s);
+  return out;
 }
 
-std::vector<std::vector<ObsId>> unique_observations(const Model& model) {
-  const auto sets = observation_sets(model);
-  std::vector<int> occurs(static_cast<std::size_t>(model.world.observations.size()), 0);
-  for (const auto& set : sets)
-    for (ObsId x : set) ++occurs[static_cast<std::size_t>(x)];
-  std::vector<std::vector<ObsId>> unique(sets.size());
-  for (std::size_t s = 0; s < sets.size(); ++s)
-    for (ObsId x : sets[s])
-      if (occurs[static_cast<std::size_t>(x)] == 1) unique[s].push_back(x);
-  return unique;
+mpq_class nothing_of(const std::vector<ObservationChance<Probability>>& profile) {
+  mpq_class rest(1);
+  for (const auto& w : profile) rest -= w.p.exact();
+  return sgn(rest) < 0 ? mpq_class(0) : rest;
 }
 
-ObservationDistance observation_distance(const Model& model, StateId a, StateId b) {
+ObservationDistance distance(const std::vector<ObservationChance<Probability>>& pa, const std::vector<ObservationChance<Probability>>& pb,
+                             StateId a, StateId b) {
   // Σ over the union of both listings plus "nothing observed"; halved at the end.
   std::map<ObsId, mpq_class> diff;
-  for (const auto& w : model.world.O.of(a)) diff[w.obs] += w.p.exact();
-  for (const auto& w : model.world.O.of(b)) diff[w.obs] -= w.p.exact();
-  mpq_class sum = abs(model.world.O.nothing(a).exact() - model.world.O.nothing(b).exact());
+  for (const auto& w : pa) diff[w.obs] += w.p.exact();
+  for (const auto& w : pb) diff[w.obs] -= w.p.exact();
+  mpq_class sum = abs(nothing_of(pa) - nothing_of(pb));
   for (const auto& [x, d] : diff) sum += abs(d);
   ObservationDistance out;
   out.a = a;
@@ -52,10 +47,46 @@ ObservationDistance observation_distance(const Model& model, StateId a, StateId 
   return out;
 }
 
+std::vector<std::vector<ObsId>> sets_of(const Model& model, const std::vector<std::vector<ObservationChance<Probability>>>& profile) {
+  std::vector<std::vector<ObsId>> sets(static_cast<std::size_t>(model.state_count()));
+  for (StateId s = 0; s < model.state_count(); ++s) {
+    if (model.task.is_terminal(s)) continue;
+    auto& set = sets[static_cast<std::size_t>(s)];
+    for (const auto& w : profile[static_cast<std::size_t>(s)])
+      if (!w.p.is_zero()) set.push_back(w.obs);
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+  }
+  return sets;
+}
+
+std::vector<std::vector<ObsId>> unique_of(const Model& model, const std::vector<std::vector<ObsId>>& sets) {
+  std::vector<int> occurs(static_cast<std::size_t>(model.world.observations.size()), 0);
+  for (const auto& set : sets)
+    for (ObsId x : set) ++occurs[static_cast<std::size_t>(x)];
+  std::vector<std::vector<ObsId>> unique(sets.size());
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    for (ObsId x : sets[s])
+      if (occurs[static_cast<std::size_t>(x)] == 1) unique[s].push_back(x);
+  return unique;
+}
+
+}  // namespace
+
+std::vector<std::vector<ObsId>> observation_sets(const Model& model) { return sets_of(model, profiles(model)); }
+
+std::vector<std::vector<ObsId>> unique_observations(const Model& model) { return unique_of(model, observation_sets(model)); }
+
+ObservationDistance observation_distance(const Model& model, StateId a, StateId b) {
+  const auto p = profiles(model);
+  return distance(p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)], a, b);
+}
+
 ObservabilityReport observability(const Model& model) {
   ObservabilityReport r;
-  r.observation_set = observation_sets(model);
-  r.unique = unique_observations(model);
+  const auto profile = profiles(model);
+  r.observation_set = sets_of(model, profile);
+  r.unique = unique_of(model, r.observation_set);
   for (StateId s = 0; s < model.state_count(); ++s)
     if (!model.task.is_terminal(s)) r.states.push_back(s);
 
@@ -82,7 +113,7 @@ ObservabilityReport observability(const Model& model) {
   std::vector<std::vector<std::pair<ObsId, mpq_class>>> order;
   for (StateId s : r.states) {
     std::map<ObsId, mpq_class> d;
-    for (const auto& w : model.world.O.of(s)) d[w.obs] += w.p.exact();
+    for (const auto& w : profile[static_cast<std::size_t>(s)]) d[w.obs] += w.p.exact();
     std::vector<std::pair<ObsId, mpq_class>> key;
     for (const auto& [x, p] : d)
       if (sgn(p) != 0) key.emplace_back(x, p);
@@ -95,7 +126,7 @@ ObservabilityReport observability(const Model& model) {
 
   for (std::size_t i = 0; i < r.states.size(); ++i)
     for (std::size_t j = i + 1; j < r.states.size(); ++j) {
-      ObservationDistance d = observation_distance(model, r.states[i], r.states[j]);
+      ObservationDistance d = distance(profile[static_cast<std::size_t>(r.states[i])], profile[static_cast<std::size_t>(r.states[j])], r.states[i], r.states[j]);
       if (!r.closest || d.exact < r.closest->exact) r.closest = d;
     }
   return r;

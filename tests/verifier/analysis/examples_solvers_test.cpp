@@ -3,6 +3,7 @@
 // minutes); the double solvers also run at the file's own number of robots (labelled slow).
 #include "parse/ModelReader.hpp"
 #include "verifier/analysis/Analysis.hpp"
+#include "verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -42,13 +43,17 @@ void require_agree(const AnalysisResult& a, const AnalysisResult& b, double tol)
 
 }  // namespace
 
-TEST_CASE("on every example, with 2 robots, the double solvers agree with the rational one to 1e-12", "[analysis][examples]") {
+// Population worlds (examples/foraging) keep their own N: their shares are whole robots only at
+// multiples of 10. Those whose chain at N = 10 is too big for rationals in a unit test (the stateless
+// controller: 11 210 states) are left to the slow test below.
+TEST_CASE("on every example, with 2 robots (population worlds: at their N), the double solvers agree with the rational one to 1e-12", "[analysis][examples]") {
   auto files = examples_with_controllers();
   REQUIRE(files.size() >= 10);
   for (const auto& f : files) {
     INFO(f);
     Model m = read_model_file(f).model;
-    m.robots = 2;
+    if (!m.population) m.robots = 2;
+    else if (build_chain<double>(m, BuildOptions{}).size() > 2000) continue;
     AnalysisResult exact = run(m, solver::SolverKind::Rational);
     REQUIRE(exact.exact);
     for (auto k : {solver::SolverKind::Topological, solver::SolverKind::Lu, solver::SolverKind::Iterative}) {
