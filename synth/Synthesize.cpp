@@ -70,6 +70,14 @@ void validate(const SynthOptions& o) {
 
 SynthesisResult synthesize(const Model& model, const SynthOptions& options) {
   validate(options);
+  // Figs. 4.4-4.7 pair each task edge with an (observation, action) whose P(s, a, s') moves the task
+  // along it. A population world's edge is made by several robots' switches, none of which moves
+  // the task by itself, so there is nothing to pair (docs/synthesis.md, "Population worlds").
+  if (model.population)
+    throw InputError(SourceLoc{model.file, 0, 0},
+                     "mrsc synth's methods (Section 4.2) build rules from task edges that one action can take; in a population world "
+                     "(world.kind: population) an edge needs several robots to switch, so they do not apply. Write the controller's rules "
+                     "(examples/foraging shows three) and check them with mrsc analyze and mrsc curves.");
   EvaluatorOptions eo = options.evaluator;
   options.objective.configure(eo);
   Evaluator evaluator(eo);

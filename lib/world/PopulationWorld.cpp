@@ -152,8 +152,18 @@ PopulationWorld::PopulationWorld(const Model& model)
   } else {
     initial_ = nominal_[static_cast<std::size_t>(model.task.start)];
   }
-  for (const auto& pred : p.observations)
+  for (const auto& pred : p.observations) {
     if (std::find(observations_.begin(), observations_.end(), pred.obs) == observations_.end()) observations_.push_back(pred.obs);
+    Predicate q{pred.obs, pred.self, {}};
+    for (const auto& c : pred.conditions) {
+      // Shares in the file are small fractions; a constant whose terms do not fit is refused.
+      if (!c.value.get_num().fits_slong_p() || !c.value.get_den().fits_slong_p() || abs(c.value.get_num()) > (1L << 40) ||
+          c.value.get_den() > (1L << 40))
+        throw InputError(c.loc, "the share " + exact_text(c.value) + " has a numerator or denominator too large for mrsc (at most 2^40)");
+      q.conditions.push_back({c.role, c.op, c.value.get_num().get_si(), c.value.get_den().get_si()});
+    }
+    predicates_.push_back(std::move(q));
+  }
   for (std::size_t a = 0; a < p.switches.size(); ++a)
     if (p.switches[a]) switch_actions_.push_back(static_cast<ActionId>(a));
 }
@@ -176,18 +186,34 @@ bool PopulationWorld::in_target(StateId s, const std::uint32_t* roles) const {
 }
 
 int PopulationWorld::observation_of(RoleId own, const std::vector<std::uint32_t>& perceived, std::uint32_t seen) const {
-  for (const auto& pred : spec_.observations) {
+  using Op = ShareCondition::Op;
+  for (const auto& pred : predicates_) {
     if (!pred.self.empty() && std::find(pred.self.begin(), pred.self.end(), own) == pred.self.end()) continue;
     bool holds = true;
-    for (const auto& c : pred.conditions)
-      if (!c.holds(share_of(perceived[static_cast<std::size_t>(c.role)], seen))) {
+    for (const auto& c : pred.conditions) {
+      // share = count / seen against num / den, cross-multiplied (both denominators positive).
+      const std::int64_t lhs = static_cast<std::int64_t>(perceived[static_cast<std::size_t>(c.role)]) * c.den;
+      const std::int64_t rhs = c.num * static_cast<std::int64_t>(seen);
+      bool ok = false;
+      switch (c.op) {
+        case Op::Less: ok = lhs < rhs; break;
+        case Op::LessEqual: ok = lhs <= rhs; break;
+        case Op::Greater: ok = lhs > rhs; break;
+        case Op::GreaterEqual: ok = lhs >= rhs; break;
+        case Op::Equal: ok = lhs == rhs; break;
+        case Op::NotEqual: ok = lhs != rhs; break;
+      }
+      if (!ok) {
         holds = false;
         break;
       }
+    }
     if (holds) return pred.obs;
   }
   return -1;
 }
+
+thread_local std::vector<std::uint32_t> PopulationWorld::next_roles_;
 
 ObsId PopulationWorld::observation_of_reading(RoleId own, const std::vector<std::uint32_t>& others_read) const {
   std::vector<std::uint32_t> read = others_read;
@@ -205,16 +231,21 @@ void PopulationWorld::observe_as(const std::uint32_t* roles, RoleId own, std::ve
   --others[static_cast<std::size_t>(own)];
   const std::uint32_t k = static_cast<std::uint32_t>(p.view_others);
   const std::uint32_t seen = k + (p.view_self ? 1u : 0u);
-  std::map<int, Number> by_obs;
+  std::vector<Number> by_obs(static_cast<std::size_t>(model_.world.observations.size()), Number(0));
+  std::vector<char> seen_obs(by_obs.size(), 0);
   Number views(0);
   if constexpr (exact) views = mpq_class(binom(robots_ - 1, k));
   else views = binom_d(robots_ - 1, k);
 
+  std::vector<std::uint32_t> read(roles_);
   auto record = [&](const std::vector<std::uint32_t>& perceived, const Number& w) {
-    std::vector<std::uint32_t> read = perceived;
+    std::copy(perceived.begin(), perceived.end(), read.begin());
     if (p.view_self) ++read[static_cast<std::size_t>(own)];  // a robot knows its own role
     const int x = observation_of(own, read, seen);
-    if (x >= 0) by_obs[x] += w;
+    if (x >= 0) {
+      by_obs[static_cast<std::size_t>(x)] += w;
+      seen_obs[static_cast<std::size_t>(x)] = 1;
+    }
   };
 
   for_each_composition(others, k, [&](const std::vector<std::uint32_t>& v) {
@@ -273,17 +304,16 @@ void PopulationWorld::observe_as(const std::uint32_t* roles, RoleId own, std::ve
     for (const auto& [read, pr] : readings) record(read, w * pr);
   });
   out.clear();
-  for (const auto& pred : p.observations) {  // file order, each observation once
-    auto it = by_obs.find(pred.obs);
-    if (it == by_obs.end() || it->second == Number(0)) continue;
+  for (ObsId x : observations_) {  // file order, each observation once
+    const auto k = static_cast<std::size_t>(x);
+    if (!seen_obs[k] || by_obs[k] == Number(0)) continue;
     if constexpr (exact) {
-      mpq_class v = it->second;
+      mpq_class v = by_obs[k];
       v.canonicalize();
-      out.push_back({pred.obs, Probability(v)});
+      out.push_back({x, Probability(v)});
     } else {
-      out.push_back({pred.obs, it->second});
+      out.push_back({x, by_obs[k]});
     }
-    by_obs.erase(it);
   }
 }
 
@@ -331,10 +361,22 @@ void PopulationWorld::apply(StateId s, const std::uint32_t* roles, RoleId own, A
 }
 
 void PopulationWorld::apply(StateId s, const std::uint32_t* roles, RoleId own, ActionId a, std::vector<ActionOutcome<double>>& out) const {
-  std::vector<ActionOutcome<Probability>> exact;
-  apply(s, roles, own, a, exact);
+  // The same as the exact form, without rationals: the Monte Carlo engine calls it for every action.
+  using K = ActionOutcome<double>::Kind;
   out.clear();
-  for (const auto& o : exact) out.push_back({static_cast<ActionOutcome<double>::Kind>(o.kind), o.task, o.role, o.p.value()});
+  const RoleId to = switch_role(a);
+  const auto& sw = spec_.switches.at(static_cast<std::size_t>(a));
+  if (to < 0 || to == own || sw->p.is_zero()) {
+    out.push_back({K::Stay, -1, own, 1.0});
+    return;
+  }
+  next_roles_.assign(roles, roles + roles_);
+  --next_roles_[static_cast<std::size_t>(own)];
+  ++next_roles_[static_cast<std::size_t>(to)];
+  StateId entered = -1;
+  const auto kind = static_cast<K>(verdict(s, next_roles_.data(), &entered));
+  out.push_back({kind, entered, to, sw->p.value()});
+  if (!sw->p.is_one()) out.push_back({K::Stay, -1, own, 1.0 - sw->p.value()});
 }
 
 bool PopulationWorld::inert(StateId, RoleId own, ActionId a) const {

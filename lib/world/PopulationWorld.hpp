@@ -49,14 +49,30 @@ private:
   void observe_as(const std::uint32_t* roles, RoleId own, std::vector<Chance>& out) const;
   int observation_of(RoleId own, const std::vector<std::uint32_t>& perceived, std::uint32_t seen) const;
 
+  // A predicate's share conditions as integers: count * den OP num * seen, exact and fast.
+  struct Condition {
+    int role;
+    ShareCondition::Op op;
+    std::int64_t num, den;
+  };
+  struct Predicate {
+    ObsId obs;
+    std::vector<int> self;
+    std::vector<Condition> conditions;
+  };
+
   const Model& model_;
   const Population& spec_;
+  std::vector<Predicate> predicates_;
   std::size_t roles_;
   std::uint32_t robots_;
   std::vector<std::uint32_t> initial_;
   std::vector<std::vector<std::uint32_t>> lo_, hi_, nominal_;  // by state: the target box and its point
   std::vector<ObsId> observations_;   // every predicate's observation, once, in file order
   std::vector<ActionId> switch_actions_;
+  // Scratch for apply(double). The Monte Carlo engine calls it from one thread per TrialRunner, but
+  // runners share the world: thread_local keeps them apart.
+  static thread_local std::vector<std::uint32_t> next_roles_;
 };
 
 }  // namespace mrsc

@@ -11,4 +11,4 @@ mrsc_add_test(test_verifier_properties SOURCES property_parser_test.cpp property
 
 # The claims of Section 5.2.3 on the foraging examples (N = 10 chains and Monte Carlo): seconds in a
 # release build, minutes under the sanitizers, so the sanitizer pass skips them (label slow).
-mrsc_add_test(test_verifier_analysis_foraging SOURCES foraging_test.cpp LIBS mrsc_analysis mrsc_checks mrsc_parse LABELS slow)
+mrsc_add_test(test_verifier_analysis_foraging SOURCES foraging_test.cpp LIBS mrsc_analysis mrsc_checks mrsc_synth mrsc_parse LABELS slow)

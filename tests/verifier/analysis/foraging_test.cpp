@@ -4,6 +4,8 @@
 #include "parse/ModelReader.hpp"
 #include "verifier/analysis/Analysis.hpp"
 #include "verifier/analysis/Crosscheck.hpp"
+#include "model/Errors.hpp"
+#include "synth/Synthesize.hpp"
 #include "verifier/checks/PopulationChecks.hpp"
 
 #include <catch2/catch.hpp>
@@ -73,4 +75,10 @@ TEST_CASE("Exact and Monte Carlo agree on the three foraging controllers at N = 
     const CrosscheckResult r = crosscheck(example(name), o);
     CHECK(r.agree());
   }
+}
+
+TEST_CASE("The synthesis methods refuse a population world with a reason instead of writing rules", "[foraging]") {
+  synth::SynthOptions o;
+  o.method = synth::Method::DActISNoComm;
+  CHECK_THROWS_AS(synth::synthesize(example("task.yaml"), o), InputError);
 }
