@@ -39,6 +39,7 @@ public:
   }
   const std::vector<ActionId>& listed_actions(StateId s) const override { return inner_.listed_actions(s); }
   bool inert(StateId s, RoleId own, ActionId a) const override { return inner_.inert(s, own, a); }
+  std::optional<Probability> idle_probability(RoleId own, ActionId a) const override { return inner_.idle_probability(own, a); }
   std::vector<ObservationChance<Probability>> observation_profile(StateId s) const override { return inner_.observation_profile(s); }
 
 private:
@@ -113,6 +114,10 @@ MeanFieldCurves mean_field(const Model& model, long rounds) {
           }
       pi[i] += x[i] * keep;
     }
+    // The map keeps the total mass 1; rounding does not, and (sum pi)^k would compound it.
+    double total = 0.0;
+    for (double v : pi) total += v;
+    for (double& v : pi) v /= total;
     std::vector<std::vector<double>> power(R, std::vector<double>(k + 1, 1.0));
     for (std::size_t j = 0; j < R; ++j)
       for (std::uint32_t e = 1; e <= k; ++e) power[j][e] = power[j][e - 1] * pi[j];
@@ -152,15 +157,22 @@ MeanFieldCurves mean_field(const Model& model, long rounds) {
           A(stay, static_cast<Eigen::Index>(c)) += o.p;
           continue;
         }
-        const ActionId a = types.action(o.act);
-        const RoleId to = world.switch_role(a);
-        const double p_switch = pop.switches[static_cast<std::size_t>(a)]->p.value();
+        // RobotOutcomes already split off a switch's chance of not taking effect (into kNoAct,
+        // WorldFunctions::idle_probability): an act here is a switch that takes effect.
+        const RoleId to = world.switch_role(types.action(o.act));
         const auto moved = static_cast<Eigen::Index>(static_cast<std::size_t>(to) * M + static_cast<std::size_t>(o.next));
-        A(moved, static_cast<Eigen::Index>(c)) += o.p * p_switch;
-        A(stay, static_cast<Eigen::Index>(c)) += o.p * (1.0 - p_switch);
+        A(moved, static_cast<Eigen::Index>(c)) += o.p;
       }
     }
+    // Every column of a class with robots is a distribution over the classes they end the round in
+    // (a class without robots may send a message outside Cr: its column does not matter).
+    const Eigen::RowVectorXd mass = A.colwise().sum();
+    for (Eigen::Index i = 0; i < mass.size(); ++i)
+      if (y(i) > 0.0 && !(std::fabs(mass(i) - 1.0) <= 1e-9))
+        throw AnalysisError("internal check failed: the mean-field round from class " + std::to_string(i) + " has total probability " +
+                            std::to_string(mass(i)) + " in round " + std::to_string(t + 1) + "; please report this");
     y = A * y;
+    y /= y.sum();
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
