@@ -53,6 +53,7 @@ bench: build
 	./$(BUILD)/bin/mrsc-bench-mc
 	./$(BUILD)/bin/mrsc-bench-chain
 	./$(BUILD)/bin/mrsc-bench-solver
+	./$(BUILD)/bin/mrsc-bench-foraging
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

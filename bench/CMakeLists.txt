@@ -9,3 +9,7 @@ target_link_libraries(mrsc-bench-solver PRIVATE mrsc_solver benchmark::benchmark
 add_executable(mrsc-bench-chain bench_chain.cpp)
 target_link_libraries(mrsc-bench-chain PRIVATE mrsc_analysis mrsc_parse benchmark::benchmark)
 target_compile_definitions(mrsc-bench-chain PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mrsc-bench-foraging bench_foraging.cpp)
+target_link_libraries(mrsc-bench-foraging PRIVATE mrsc_analysis mrsc_montecarlo mrsc_parse benchmark::benchmark)
+target_compile_definitions(mrsc-bench-foraging PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

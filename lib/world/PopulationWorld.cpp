@@ -166,6 +166,46 @@ PopulationWorld::PopulationWorld(const Model& model)
   }
   for (std::size_t a = 0; a < p.switches.size(); ++a)
     if (p.switches[a]) switch_actions_.push_back(static_cast<ActionId>(a));
+
+  // Tables for the Monte Carlo engine's observe(double): a dense index of the views (the last role's
+  // count follows from the others'), when it stays small.
+  const auto k = static_cast<std::uint32_t>(p.view_others);
+  double dense = 1.0;
+  for (std::size_t i = 1; i < roles_; ++i) dense *= k + 1.0;
+  if (p.misperceive.empty() && dense * static_cast<double>(roles_) <= 4e6 && static_cast<double>(N + 1) * (k + 1) <= 4e6) {
+    view_stride_ = static_cast<std::size_t>(dense);
+    view_obs_.assign(view_stride_ * roles_, -1);
+    for_each_composition(std::vector<std::uint32_t>(roles_, k), k, [&](const std::vector<std::uint32_t>& v) {
+      std::size_t index = 0, scale = 1;
+      for (std::size_t r = 0; r + 1 < roles_; ++r, scale *= k + 1) index += v[r] * scale;
+      for (std::size_t own = 0; own < roles_; ++own) view_obs_[own * view_stride_ + index] = observation_of_reading(static_cast<RoleId>(own), v);
+    });
+    binomial_.assign(static_cast<std::size_t>(N + 1) * (k + 1), 0.0);
+    for (std::uint32_t n = 0; n <= N; ++n)
+      for (std::uint32_t j = 0; j <= k && j <= n; ++j) binomial_[static_cast<std::size_t>(n) * (k + 1) + j] = binom_d(n, j);
+  }
+}
+
+void PopulationWorld::observe_fast(const std::uint32_t* roles, RoleId own, std::vector<ObservationChance<double>>& out) const {
+  const auto k = static_cast<std::uint32_t>(spec_.view_others);
+  std::vector<std::uint32_t> others(roles, roles + roles_);
+  --others[static_cast<std::size_t>(own)];
+  std::vector<double> by_obs(static_cast<std::size_t>(model_.world.observations.size()), 0.0);
+  const std::int32_t* table = view_obs_.data() + static_cast<std::size_t>(own) * view_stride_;
+  const double views = binomial_[static_cast<std::size_t>(robots_ - 1) * (k + 1) + k];
+  for_each_composition(others, k, [&](const std::vector<std::uint32_t>& v) {
+    std::size_t index = 0, scale = 1;
+    double w = 1.0;
+    for (std::size_t r = 0; r < roles_; ++r) {
+      if (r + 1 < roles_) index += v[r] * scale, scale *= k + 1;
+      w *= binomial_[static_cast<std::size_t>(others[r]) * (k + 1) + v[r]];
+    }
+    const int x = table[index];
+    if (x >= 0) by_obs[static_cast<std::size_t>(x)] += w / views;
+  });
+  out.clear();
+  for (ObsId x : observations_)
+    if (by_obs[static_cast<std::size_t>(x)] > 0.0) out.push_back({x, by_obs[static_cast<std::size_t>(x)]});
 }
 
 const std::string& PopulationWorld::role_name(RoleId r) const { return spec_.roles.name(r); }
@@ -322,7 +362,8 @@ void PopulationWorld::observe(StateId, const std::uint32_t* roles, RoleId own, s
 }
 
 void PopulationWorld::observe(StateId, const std::uint32_t* roles, RoleId own, std::vector<ObservationChance<double>>& out) const {
-  observe_as<double>(roles, own, out);
+  if (fast_tables()) observe_fast(roles, own, out);
+  else observe_as<double>(roles, own, out);
 }
 
 ActionOutcome<Probability>::Kind PopulationWorld::verdict(StateId s, const std::uint32_t* roles, StateId* entered) const {

@@ -47,6 +47,11 @@ public:
 private:
   template <class Number, class Chance>
   void observe_as(const std::uint32_t* roles, RoleId own, std::vector<Chance>& out) const;
+  // The double form without misperception from tables built once: what each role observes on each
+  // view (the predicates do not change) and the binomials of the hypergeometric weights. The exact
+  // form stays the literal sum, which the tests compare it with.
+  bool fast_tables() const { return !view_obs_.empty(); }
+  void observe_fast(const std::uint32_t* roles, RoleId own, std::vector<ObservationChance<double>>& out) const;
   int observation_of(RoleId own, const std::vector<std::uint32_t>& perceived, std::uint32_t seen) const;
 
   // A predicate's share conditions as integers: count * den OP num * seen, exact and fast.
@@ -70,6 +75,10 @@ private:
   std::vector<std::vector<std::uint32_t>> lo_, hi_, nominal_;  // by state: the target box and its point
   std::vector<ObsId> observations_;   // every predicate's observation, once, in file order
   std::vector<ActionId> switch_actions_;
+  // [own * stride + index(view)]: the observation, or -1; index(view) = sum_{r < R-1} v_r (k+1)^r.
+  std::vector<std::int32_t> view_obs_;
+  std::size_t view_stride_ = 0;
+  std::vector<double> binomial_;                                  // C(n, j) at n * (view.others + 1) + j
   // Scratch for apply(double). The Monte Carlo engine calls it from one thread per TrialRunner, but
   // runners share the world: thread_local keeps them apart.
   static thread_local std::vector<std::uint32_t> next_roles_;
