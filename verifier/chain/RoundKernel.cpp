@@ -265,116 +265,179 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
 // Several active classes: each class's robots fall into outcome types by a multinomial law; the
 // classes are combined by convolution keyed by (messages sent, new counts, multiset of acts), and the
 // apply stage is evaluated once per multiset of acts.
+//
+// In two passes, because most rounds with acting robots end the trial (a success or failure before
+// the round is over) and then the robots' new counts do not matter: the first pass convolves without
+// counts, keyed by (messages sent, acts) only, and settles every multiset of acts whose apply stage
+// cannot let the round continue; the second builds the full keys only for the multisets that can,
+// and for partial multisets of acts contained in one of them (issue 10: the 1000-robot internal-state
+// example built ~1.7e8 keys of rounds that could not continue).
 template <class Scalar>
 void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& active, const std::vector<int>& contexts,
                                            const std::uint32_t* n, std::uint32_t S, RoundDistribution<Scalar>& out) {
   const int q = __builtin_popcount(S);
   const std::uint32_t full = (1u << q) - 1u;
   const std::size_t M = static_cast<std::size_t>(classes());
-  // Key layout: [Q, n'_0 .. n'_{M-1}, act_1, count_1, act_2, count_2, ...] with acts ascending; n'
-  // counts every robot by (its role at the start of the round, its new internal state).
-  std::vector<std::uint32_t> k;
-  auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
-    k.clear();
-    k.push_back(a[0] | b[0]);
-    for (std::size_t i = 0; i < M; ++i) k.push_back(a[1 + i] + b[1 + i]);
-    std::size_t i = 1 + M, j = 1 + M;
-    while (i < a.size() || j < b.size()) {
-      if (j >= b.size() || (i < a.size() && a[i] < b[j])) {
-        k.push_back(a[i]);
-        k.push_back(a[i + 1]);
-        i += 2;
-      } else if (i >= a.size() || b[j] < a[i]) {
-        k.push_back(b[j]);
-        k.push_back(b[j + 1]);
-        j += 2;
-      } else {
-        k.push_back(a[i]);
-        k.push_back(a[i + 1] + b[j + 1]);
-        i += 2;
-        j += 2;
+  using Acts = std::vector<std::pair<int, std::uint32_t>>;  // (act type, count), ascending
+
+  // The multisets of acts whose round can continue (second pass), sorted for lookups.
+  std::vector<Acts> continuing;
+  // P ⊆ K for some continuing K, P given as the (act, count) pairs of a key from position `from`.
+  auto admissible = [&](std::span<const std::uint32_t> key, std::size_t from) {
+    for (const Acts& K : continuing) {
+      bool inside = true;
+      for (std::size_t i = from; inside && i < key.size(); i += 2) {
+        auto it = std::lower_bound(K.begin(), K.end(), std::pair<int, std::uint32_t>{static_cast<int>(key[i]), 0u});
+        inside = it != K.end() && it->first == static_cast<int>(key[i]) && it->second >= key[i + 1];
       }
+      if (inside) return true;
     }
-    return k;
+    return false;
   };
 
-  KeyMap conv;
-  {
-    std::vector<std::uint32_t> zero(1 + M, 0u);
-    conv[zero] = Scalar(1);
-  }
-  for (std::size_t a = 0; a < active.size(); ++a) {
-    const int klass = active[a];
-    const std::size_t role_base = static_cast<std::size_t>(klass / istates_) * static_cast<std::size_t>(istates_);
-    const auto& types = outcomes_.outcomes(contexts[a], klass % istates_, S);
-    const std::uint32_t robots = n[klass];
-    if (types.empty()) return;  // no outcome of this class is consistent with Cr = S
-    const std::size_t T = types.size();
-    // Powers p_t^k for k = 0..robots.
-    std::vector<std::vector<Scalar>> power(T);
-    for (std::size_t t = 0; t < T; ++t) {
-      power[t].assign(robots + 1, Scalar(1));
-      for (std::uint32_t k = 1; k <= robots; ++k) power[t][k] = power[t][k - 1] * types[t].p;
-    }
-    KeyMap cls;
-    std::vector<std::uint32_t> c(T, 0);
-    std::uint64_t enumerated = 0;
-    // Compositions c_0 + ... + c_{T-1} = robots, with weight robots! / prod c_t! * prod p_t^c_t.
-    std::function<void(std::size_t, std::uint32_t, Scalar)> rec = [&](std::size_t t, std::uint32_t left, Scalar weight) {
-      if (t + 1 == T) {
-        c[t] = left;
-        weight *= power[t][left];
-        if (is_zero(weight)) return;
-        if (++enumerated > kMaxCompositions)
-          throw LimitError("one round from task state '" + model_.state_name(s) + "' combines more than " +
-                           std::to_string(kMaxCompositions) + " outcome compositions of one internal state; the exact engine cannot handle this many robots with this controller (use mrsc simulate, or fewer --robots)");
-        std::vector<std::uint32_t> key(1 + M, 0u);
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> acts;
-        for (std::size_t i = 0; i < T; ++i) {
-          if (c[i] == 0) continue;
-          key[0] |= compressed_bit(S, types[i].message);
-          key[1 + role_base + static_cast<std::size_t>(types[i].next)] += c[i];
-          if (types[i].act != kNoAct) {
-            auto a = static_cast<std::uint32_t>(types[i].act);
-            auto it = std::find_if(acts.begin(), acts.end(), [&](const auto& x) { return x.first == a; });
-            if (it == acts.end()) acts.emplace_back(a, c[i]);
-            else it->second += c[i];
-          }
+  // One pass: the convolution of the active classes. Key layout: [Q, (n'_0 .. n'_{M-1} when
+  // with_counts), act_1, count_1, act_2, count_2, ...] with acts ascending; n' counts every robot by
+  // (its role at the start of the round, its new internal state).
+  auto convolve = [&](bool with_counts, bool filtered, KeyMap& conv) -> bool {
+    const std::size_t H = with_counts ? 1 + M : 1;  // where the acts start
+    std::vector<std::uint32_t> k;
+    auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
+      k.clear();
+      k.push_back(a[0] | b[0]);
+      for (std::size_t i = 1; i < H; ++i) k.push_back(a[i] + b[i]);
+      std::size_t i = H, j = H;
+      while (i < a.size() || j < b.size()) {
+        if (j >= b.size() || (i < a.size() && a[i] < b[j])) {
+          k.push_back(a[i]);
+          k.push_back(a[i + 1]);
+          i += 2;
+        } else if (i >= a.size() || b[j] < a[i]) {
+          k.push_back(b[j]);
+          k.push_back(b[j + 1]);
+          j += 2;
+        } else {
+          k.push_back(a[i]);
+          k.push_back(a[i + 1] + b[j + 1]);
+          i += 2;
+          j += 2;
         }
-        std::sort(acts.begin(), acts.end());
-        for (const auto& [a, k] : acts) {
-          key.push_back(a);
-          key.push_back(k);
-        }
-        cls[key] += weight;
-        return;
       }
-      for (std::uint32_t k = 0; k <= left; ++k) {
-        c[t] = k;
-        Scalar w = weight * binomial<Scalar>(left, k) * power[t][k];
-        if (!is_zero(w)) rec(t + 1, left - k, w);
-      }
+      return k;
     };
-    rec(0, robots, Scalar(1));
-    stats_.compositions += enumerated;
-    KeyMap next;
-    for (const auto& ea : conv.entries())
-      for (const auto& eb : cls.entries()) next[merge(conv.key(ea), cls.key(eb))] += ea.value * eb.value;
-    conv.swap(next);
-  }
+    conv.clear();
+    conv[std::vector<std::uint32_t>(H, 0u)] = Scalar(1);
+    std::vector<std::uint32_t> key;
+    Acts acts;
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const int klass = active[a];
+      const std::size_t role_base = static_cast<std::size_t>(klass / istates_) * static_cast<std::size_t>(istates_);
+      const auto& types = outcomes_.outcomes(contexts[a], klass % istates_, S);
+      const std::uint32_t robots = n[klass];
+      if (types.empty()) return false;  // no outcome of this class is consistent with Cr = S
+      const std::size_t T = types.size();
+      // Powers p_t^k for k = 0..robots.
+      std::vector<std::vector<Scalar>> power(T);
+      for (std::size_t t = 0; t < T; ++t) {
+        power[t].assign(robots + 1, Scalar(1));
+        for (std::uint32_t e = 1; e <= robots; ++e) power[t][e] = power[t][e - 1] * types[t].p;
+      }
+      KeyMap cls;
+      std::vector<std::uint32_t> c(T, 0);
+      std::uint64_t enumerated = 0;
+      // Compositions c_0 + ... + c_{T-1} = robots, with weight robots! / prod c_t! * prod p_t^c_t.
+      std::function<void(std::size_t, std::uint32_t, Scalar)> rec = [&](std::size_t t, std::uint32_t left, Scalar weight) {
+        if (t + 1 == T) {
+          c[t] = left;
+          weight *= power[t][left];
+          if (is_zero(weight)) return;
+          if (++enumerated > kMaxCompositions)
+            throw LimitError("one round from task state '" + model_.state_name(s) + "' combines more than " +
+                             std::to_string(kMaxCompositions) + " outcome compositions of one internal state; the exact engine cannot handle this many robots with this controller (use mrsc simulate, or fewer --robots)");
+          key.assign(H, 0u);
+          acts.clear();
+          for (std::size_t i = 0; i < T; ++i) {
+            if (c[i] == 0) continue;
+            key[0] |= compressed_bit(S, types[i].message);
+            if (with_counts) key[1 + role_base + static_cast<std::size_t>(types[i].next)] += c[i];
+            if (types[i].act != kNoAct) {
+              auto it = std::find_if(acts.begin(), acts.end(), [&](const auto& x) { return x.first == types[i].act; });
+              if (it == acts.end()) acts.emplace_back(types[i].act, c[i]);
+              else it->second += c[i];
+            }
+          }
+          std::sort(acts.begin(), acts.end());
+          for (const auto& [act, count] : acts) {
+            key.push_back(static_cast<std::uint32_t>(act));
+            key.push_back(count);
+          }
+          if (filtered && !admissible(key, H)) return;
+          cls[key] += weight;
+          return;
+        }
+        // C(left, e) by its recurrence: the O(e) formula per term made this loop quadratic.
+        Scalar choose(1);
+        for (std::uint32_t e = 0; e <= left; ++e) {
+          if (e > 0) choose = choose * Scalar(left - e + 1) / Scalar(e);
+          c[t] = e;
+          Scalar w = weight * choose * power[t][e];
+          if (!is_zero(w)) rec(t + 1, left - e, w);
+        }
+      };
+      rec(0, robots, Scalar(1));
+      stats_.compositions += enumerated;
+      KeyMap next;
+      for (const auto& ea : conv.entries())
+        for (const auto& eb : cls.entries()) {
+          const auto& merged = merge(conv.key(ea), cls.key(eb));
+          if (filtered && !admissible(merged, H)) continue;
+          next[merged] += ea.value * eb.value;
+        }
+      conv.swap(next);
+    }
+    return true;
+  };
 
+  // The mid-round ends of a round whose acts are K, weighted P: success, failure, entries.
+  auto add_ends = [&](const ApplyResult<Scalar>& r, const Scalar& P) {
+    for (const auto& x : r.success) add_success(x.state, x.segment, Scalar(P * x.p), out);
+    for (const auto& [st, p] : r.entries) accumulate(out.entries, st, Scalar(P * p));
+    if (track_rules_) {
+      for (const auto& f : r.failures) add_failure(f.at, f.act, f.segment, Scalar(P * f.p), out);
+    } else {
+      out.failure += P * r.failure;
+    }
+  };
+
+  // Pass 1: (messages, acts) only.
+  KeyMap conv;
+  if (!convolve(false, false, conv)) return;
+  Acts K;
+  for (const auto& entry : conv.entries()) {
+    const auto key = conv.key(entry);
+    if (key[0] != full) continue;  // the messages sent were not exactly S
+    K.clear();
+    for (std::size_t i = 1; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
+    // A reference: the memo's elements stay in place when it grows (std::unordered_map).
+    const ApplyResult<Scalar>& r = apply_.apply(s, role_counts_.data(), K);
+    if (r.end.empty()) add_ends(r, entry.value);  // the round cannot continue: the counts do not matter
+    else continuing.push_back(K);
+  }
+  if (continuing.empty()) return;
+  std::sort(continuing.begin(), continuing.end());
+
+  // Pass 2: the full keys of the rounds that can continue.
+  convolve(true, true, conv);
   std::vector<std::uint32_t> counts(M), moved(M);
-  std::vector<std::pair<int, std::uint32_t>> K;
   for (const auto& entry : conv.entries()) {
     const auto key = conv.key(entry);
     const Scalar& P = entry.value;
-    if (key[0] != full) continue;  // the messages sent were not exactly S
+    if (key[0] != full) continue;
+    K.clear();
+    for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
+    if (!std::binary_search(continuing.begin(), continuing.end(), K)) continue;  // settled in pass 1
     for (std::size_t i = 0; i < M; ++i) counts[i] = key[1 + i];
     for (int c = 0; c < classes(); ++c)
       if (n[c] > 0 && std::find(active.begin(), active.end(), c) == active.end()) counts[static_cast<std::size_t>(c)] += n[c];
-    K.clear();
-    for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
-    // A reference: the memo's elements stay in place when it grows (std::unordered_map).
     const ApplyResult<Scalar>& r = apply_.apply(s, role_counts_.data(), K);
     for (const auto& x : r.end) {
       if (x.moves == 0) {
@@ -390,13 +453,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       }
       add_target(x.state, x.segment, moved, Scalar(P * x.p), out);
     }
-    for (const auto& x : r.success) add_success(x.state, x.segment, Scalar(P * x.p), out);
-    for (const auto& [st, p] : r.entries) accumulate(out.entries, st, Scalar(P * p));
-    if (track_rules_) {
-      for (const auto& f : r.failures) add_failure(f.at, f.act, f.segment, Scalar(P * f.p), out);
-    } else {
-      out.failure += P * r.failure;
-    }
+    add_ends(r, P);
   }
 }
 
