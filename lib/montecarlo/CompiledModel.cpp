@@ -73,6 +73,85 @@ std::int32_t outcome_code(const ActionOutcome<Probability>& o) {
   return kOutcomeFail;
 }
 
+// The folded round of CompiledModel::folded: for each (s, m), the distribution over (m', a) of one
+// robot's steps 1, 2 and 4, built from the same tables the unfolded loop draws from, so that one
+// uniform replaces the several draws (observation, each IState rule, each Act rule) of a robot.
+void fold_rounds(CompiledModel& c) {
+  const auto M = static_cast<std::size_t>(c.istate_count);
+  if (c.roles_matter || c.messages_matter || static_cast<double>(c.state_count) * static_cast<double>(M) > 1e6) return;
+  c.round_begin.assign(static_cast<std::size_t>(c.state_count) * M + 1, 0);
+  for (StateId s = 0; s < c.state_count; ++s) {
+    for (std::size_t m = 0; m < M; ++m) {
+      c.round_begin[static_cast<std::size_t>(s) * M + m] = static_cast<std::uint32_t>(c.round_alias.size());
+      if (c.terminal[static_cast<std::size_t>(s)]) continue;
+      // Observation weights from the state's alias cells: cell i keeps `own` with threshold/K and
+      // gives `alias` with (1 - threshold)/K.
+      const std::uint32_t b = c.alias_begin[static_cast<std::size_t>(s)], e = c.alias_begin[static_cast<std::size_t>(s) + 1];
+      const double K = static_cast<double>(e - b);
+      std::vector<std::pair<std::int32_t, double>> obs;
+      auto add_obs = [&](std::int32_t x, double w) {
+        if (w <= 0.0) return;
+        for (auto& o : obs)
+          if (o.first == x) {
+            o.second += w;
+            return;
+          }
+        obs.emplace_back(x, w);
+      };
+      for (std::uint32_t i = b; i < e; ++i) {
+        add_obs(c.alias[i].own, c.alias[i].threshold / K);
+        add_obs(c.alias[i].alias, (1.0 - c.alias[i].threshold) / K);
+      }
+      std::vector<CompiledModel::RoundOutcome> values;
+      std::vector<double> weights;
+      auto add = [&](std::int32_t next, std::int32_t action, double w) {
+        if (w <= 0.0) return;
+        for (std::size_t i = 0; i < values.size(); ++i)
+          if (values[i].next == next && values[i].action == action) {
+            weights[i] += w;
+            return;
+          }
+        values.push_back({next, action});
+        weights.push_back(w);
+      };
+      const auto mm = static_cast<std::int32_t>(m);
+      for (const auto& [x, px] : obs) {
+        if (x == kNoObservation) {
+          add(mm, -1, px);
+          continue;
+        }
+        // Step 2, ordered with fall-through on the rules filed under x.
+        double go_on = 1.0;
+        std::vector<std::pair<std::int32_t, double>> next;
+        for (std::uint32_t i = c.istate_begin[static_cast<std::size_t>(x)]; i < c.istate_begin[static_cast<std::size_t>(x) + 1]; ++i) {
+          const auto& r = c.istate[i];
+          if (r.in != kAnyIState && r.in != mm) continue;
+          next.emplace_back(r.to, go_on * r.p);
+          go_on *= 1.0 - r.p;
+        }
+        next.emplace_back(mm, go_on);
+        for (const auto& [m2, pm] : next) {
+          // Step 4 on the updated internal state, no message needed by any rule.
+          double idle = 1.0;
+          for (std::uint32_t i = c.act_begin[static_cast<std::size_t>(x)]; i < c.act_begin[static_cast<std::size_t>(x) + 1]; ++i) {
+            const auto& r = c.act[i];
+            if (r.in != kAnyIState && r.in != m2) continue;
+            add(m2, r.action, px * pm * idle * r.p);
+            idle *= 1.0 - r.p;
+          }
+          add(m2, -1, px * pm * idle);
+        }
+      }
+      std::vector<std::int32_t> index(values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) index[i] = static_cast<std::int32_t>(c.round_outcomes.size() + i);
+      c.round_outcomes.insert(c.round_outcomes.end(), values.begin(), values.end());
+      build_alias(weights, index, c.round_alias);
+    }
+  }
+  c.round_begin.back() = static_cast<std::uint32_t>(c.round_alias.size());
+  c.folded = true;
+}
+
 }  // namespace
 
 CompiledModel compile(const Model& model) {
@@ -175,6 +254,7 @@ CompiledModel compile(const Model& model) {
     return CompiledModel::ActStep{r.in, r.action, needs, r.p.value()};
   });
   c.messages_matter = std::any_of(c.act.begin(), c.act.end(), [](const auto& a) { return a.needs != 0; });
+  c.istate_count = istates;
 
   // P(s, a, .) of the listed actions as cumulative steps, each distribution divided by its total
   // (semantics.md: sums within 1e-9 of 1); the last step catches every draw so rounding cannot fall
@@ -263,6 +343,7 @@ CompiledModel compile(const Model& model) {
     }
     c.dead[static_cast<std::size_t>(s)] = can_change ? 0 : 1;
   }
+  fold_rounds(c);
   return c;
 }
 

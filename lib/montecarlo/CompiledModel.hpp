@@ -65,6 +65,19 @@ struct CompiledModel {
   // round (observe, update, act) can run in one pass without waiting for everyone's messages.
   bool messages_matter = false;
 
+  // A task-graph world where no Act rule needs a message: a robot's whole round (observe, IState,
+  // Act; Comm cannot matter) folded into one distribution over (new internal state, action) per
+  // (task state, internal state), drawn with one uniform (docs/semantics.md, "Monte Carlo draws").
+  struct RoundOutcome {
+    std::int32_t next;    // the internal state after step 2
+    std::int32_t action;  // the action of step 4, or -1 for the competency action
+  };
+  bool folded = false;
+  int istate_count = 1;
+  std::vector<AliasCell> round_alias;         // the cells of (s, m): round_alias[round_begin[s * M + m] ..]
+  std::vector<std::uint32_t> round_begin;     // size state_count * M + 1
+  std::vector<RoundOutcome> round_outcomes;   // what a cell's own/alias index stands for
+
   std::vector<char> terminal;  // by state
   // By state: 1 when no action any robot could ever take there changes the task state (every rule
   // that could fire there leads to `stay`). A trial there never ends: it times out, whatever happens.

@@ -114,7 +114,18 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
     const auto* cells = c.alias.data() + c.alias_begin[static_cast<std::size_t>(s)];
     const std::uint32_t cell_count = c.alias_begin[static_cast<std::size_t>(s) + 1] - c.alias_begin[static_cast<std::size_t>(s)];
     int acting = 0;
-    if (!c.messages_matter) {
+    if (c.folded) {
+      // No Act rule reads Cr: a robot's steps 1, 2 and 4 are one draw from its (s, m) table.
+      const std::size_t base = static_cast<std::size_t>(s) * static_cast<std::size_t>(c.istate_count);
+      for (int r = 0; r < n; ++r) {
+        const auto m = static_cast<std::size_t>(istate_[static_cast<std::size_t>(r)]);
+        const std::uint32_t b = c.round_begin[base + m];
+        const std::int32_t k = observe(rng, c.round_alias.data() + b, c.round_begin[base + m + 1] - b);
+        const CompiledModel::RoundOutcome& o = c.round_outcomes[static_cast<std::size_t>(k)];
+        istate_[static_cast<std::size_t>(r)] = o.next;
+        if (o.action >= 0) acts_[static_cast<std::size_t>(acting++)] = o.action;
+      }
+    } else if (!c.messages_matter) {
       // No Act rule reads Cr, so each robot's steps 1, 2 and 4 can run in one pass (step 3 has no effect).
       for (int r = 0; r < n; ++r) {
         const std::int32_t x = observe(rng, cells, cell_count);

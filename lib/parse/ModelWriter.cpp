@@ -2,6 +2,8 @@
 // in the dissertation's table notation (Tables 5.1-5.4).
 #include "parse/ModelWriter.hpp"
 
+#include "model/Errors.hpp"
+
 #include <cctype>
 #include <sstream>
 
@@ -66,6 +68,9 @@ std::string rule_text(const Model& model, const ActRule& r) {
 }
 
 std::string write_model_yaml(const Model& m) {
+  // Only task-graph worlds are written (mrsc synth and mrsc construction make them); writing a
+  // population world as one would silently drop it.
+  if (m.population) throw InputError(SourceLoc{m.file, 0, 0}, "writing a population world (world.kind: population) is not supported");
   std::ostringstream o;
   o << "format: mrsc/1\n";
   if (!m.name.empty()) o << "name: " << quoted(m.name) << "\n";
