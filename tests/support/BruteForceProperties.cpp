@@ -3,6 +3,7 @@
 #include "support/BruteForceProperties.hpp"
 
 #include "model/Errors.hpp"
+#include "support/RationalSystems.hpp"
 
 #include <algorithm>
 #include <deque>
@@ -161,70 +162,6 @@ std::optional<int> walk(const Explored& ex, std::size_t s, const Course& c, cons
   if (c.end == RoundEnd::Kind::Continue) return std::nullopt;
   Moment e{c.end == RoundEnd::Kind::Success ? Moment::Kind::Success : Moment::Kind::Failure, c.end_task, robots, false, false};
   return holds(right, e) ? 1 : 0;  // an end repeats for ever: right now or never
-}
-
-// Solves A x = rhs by Gaussian elimination in rationals.
-std::vector<mpq_class> solve_dense(std::vector<std::vector<mpq_class>> A, std::vector<mpq_class> rhs) {
-  const std::size_t n = rhs.size();
-  for (std::size_t j = 0; j < n; ++j) {
-    std::size_t pivot = j;
-    while (pivot < n && sgn(A[pivot][j]) == 0) ++pivot;
-    if (pivot == n) throw AnalysisError("brute force: singular linear system");
-    std::swap(A[pivot], A[j]);
-    std::swap(rhs[pivot], rhs[j]);
-    for (std::size_t i = j + 1; i < n; ++i) {
-      if (sgn(A[i][j]) == 0) continue;
-      const mpq_class f = A[i][j] / A[j][j];
-      for (std::size_t k = j; k < n; ++k)
-        if (sgn(A[j][k]) != 0) A[i][k] -= f * A[j][k];
-      rhs[i] -= f * rhs[j];
-    }
-  }
-  std::vector<mpq_class> x(n);
-  for (std::size_t j = n; j-- > 0;) {
-    mpq_class v = rhs[j];
-    for (std::size_t k = j + 1; k < n; ++k)
-      if (sgn(A[j][k]) != 0) v -= A[j][k] * x[k];
-    x[j] = v / A[j][j];
-  }
-  return x;
-}
-
-using Rows = std::vector<std::map<std::size_t, mpq_class>>;
-
-// The least non-negative solution of x = Q x + b: 0 where no state with b > 0 is reachable, the
-// solution of (I − Q) x = b on the others.
-std::vector<mpq_class> least_fixed_point(const Rows& Q, const std::vector<mpq_class>& b, std::size_t max_unknowns) {
-  const std::size_t n = b.size();
-  std::vector<char> in(n, 0);
-  for (std::size_t i = 0; i < n; ++i) in[i] = sgn(b[i]) > 0;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (in[i]) continue;
-      for (const auto& [j, p] : Q[i])
-        if (sgn(p) > 0 && in[j]) {
-          in[i] = 1, changed = true;
-          break;
-        }
-    }
-  }
-  std::vector<std::size_t> R, pos(n, n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (in[i]) pos[i] = R.size(), R.push_back(i);
-  if (R.size() > max_unknowns) throw LimitError("brute force: too many unknowns");
-  std::vector<std::vector<mpq_class>> A(R.size(), std::vector<mpq_class>(R.size()));
-  std::vector<mpq_class> rhs(R.size());
-  for (std::size_t a = 0; a < R.size(); ++a) {
-    A[a][a] = 1;
-    rhs[a] = b[R[a]];
-    for (const auto& [j, p] : Q[R[a]])
-      if (pos[j] != n) A[a][pos[j]] -= p;
-  }
-  std::vector<mpq_class> xR = solve_dense(std::move(A), std::move(rhs));
-  std::vector<mpq_class> x(n);
-  for (std::size_t a = 0; a < R.size(); ++a) x[R[a]] = xR[a];
-  return x;
 }
 
 // One round start's value for `left U right` given the values of the next round starts.

@@ -6,6 +6,7 @@ add_library(mrsc_test_support STATIC
   ModelBuilder.cpp
   RandomModel.cpp
   RandomPopulation.cpp
+  RationalSystems.cpp
   RunMrsc.cpp)
 target_include_directories(mrsc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(mrsc_test_support PUBLIC mrsc_model mrsc_world mrsc_gmp mrsc_parse)
