@@ -1,5 +1,6 @@
 // The error types every layer throws; the CLI maps each to one exit code (README, "Exit codes").
-// InputError = invalid input (exit 2); LimitError and AnalysisError = the job could not finish (exit 3).
+// InputError = invalid input (exit 2); LimitError, AnalysisError, ResourceError = the job could not
+// finish (exit 3); StoppedError = --time-limit (exit 3) or SIGINT/SIGTERM (exit 130).
 #pragma once
 
 #include "model/SourceLoc.hpp"
@@ -34,6 +35,24 @@ public:
 class AnalysisError : public std::runtime_error {
 public:
   explicit AnalysisError(const std::string& message) : std::runtime_error("error: " + message) {}
+};
+
+// The machine refused what the job needs: a thread, disk space for an output file (exit 3).
+class ResourceError : public std::runtime_error {
+public:
+  explicit ResourceError(const std::string& message) : std::runtime_error("error: " + message) {}
+};
+
+// The run was stopped from outside the computation (StopCondition.hpp). Not a LimitError: code that
+// turns a guard into a "skipped" note must not swallow a stop the user asked for.
+class StoppedError : public std::runtime_error {
+public:
+  enum class Why { TimeLimit, Signal };
+  StoppedError(Why why, const std::string& message) : std::runtime_error("error: " + message), why_(why) {}
+  Why why() const { return why_; }
+
+private:
+  Why why_;
 };
 
 }  // namespace mrsc

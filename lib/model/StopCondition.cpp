@@ -1,0 +1,103 @@
+// The cooperative stop (model/StopCondition.hpp): the signal flag is one lock-free counter, so the
+// handler only increments it; everything else runs on the threads that poll.
+#include "model/StopCondition.hpp"
+
+#include "model/Errors.hpp"
+
+#include <csignal>
+#include <cstdio>
+
+namespace mrsc {
+namespace {
+
+std::atomic<int> g_signals{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free counter");
+
+extern "C" void on_stop_signal(int) { g_signals.fetch_add(1, std::memory_order_relaxed); }
+
+std::string number(double x, const char* format) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+}  // namespace
+
+std::string describe(const Progress& p, double seconds) {
+  std::string out = p.stage;
+  if (*p.unit) {
+    out += ": " + std::to_string(p.done);
+    if (p.total) out += "/" + std::to_string(p.total);
+    out += std::string(" ") + p.unit;
+    if (p.waiting) out += ", " + std::to_string(p.waiting) + " waiting";
+    if (seconds >= 0.5 && p.done > 0) out += ", " + number(static_cast<double>(p.done) / seconds, "%.3g") + " " + p.unit + "/s";
+  }
+  if (p.best) out += std::string(", best ") + (*p.best_name ? p.best_name : "score") + " so far " + number(*p.best, "%.6g");
+  return out;
+}
+
+StopCondition::StopCondition() : start_(Clock::now()), last_sink_(start_) {}
+
+void StopCondition::set_time_limit(double seconds) {
+  limit_ = seconds;
+  deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+void StopCondition::set_progress(ProgressSink sink, double interval) {
+  sink_ = std::move(sink);
+  interval_ = interval;
+}
+
+void StopCondition::install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // a blocking read goes on; the run stops at its next poll
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int StopCondition::signals_received() { return g_signals.load(std::memory_order_relaxed); }
+void StopCondition::request_stop() { g_signals.fetch_add(1, std::memory_order_relaxed); }
+void StopCondition::reset_signals() { g_signals.store(0, std::memory_order_relaxed); }
+
+std::string StopCondition::last_progress() const {
+  std::lock_guard lock(mutex_);
+  return last_ ? describe(*last_) : std::string();
+}
+
+std::string StopCondition::stop_message(const char* where) const {
+  std::string why = interrupted() ? std::string("interrupted")
+                                  : "the time limit of " + number(limit_.value_or(0.0), "%g") + " s (--time-limit) was reached";
+  std::string stage = where ? where : "running";
+  {
+    std::lock_guard lock(mutex_);
+    if (!where && last_) stage = last_->stage;
+  }
+  std::string msg = why + " while " + stage + ", after " + number(elapsed_seconds(), "%.3g") + " s";
+  const std::string done = last_progress();
+  if (!done.empty()) msg += "; done so far: " + done;
+  return msg;
+}
+
+void StopCondition::check(const char* where) const {
+  if (!stop_requested()) return;
+  throw StoppedError(interrupted() ? StoppedError::Why::Signal : StoppedError::Why::TimeLimit, stop_message(where));
+}
+
+void StopCondition::report(const Progress& p) const {
+  const auto now = Clock::now();
+  bool due = false;
+  {
+    std::lock_guard lock(mutex_);
+    last_ = p;
+    if (sink_ && std::chrono::duration<double>(now - last_sink_).count() >= interval_) {
+      last_sink_ = now;
+      due = true;
+    }
+  }
+  if (due) sink_(p, std::chrono::duration<double>(now - start_).count());
+  check(p.stage);
+}
+
+}  // namespace mrsc
