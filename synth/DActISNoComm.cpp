@@ -162,13 +162,20 @@ public:
   }
 
 private:
+  // Appends a copy of c's subtree under `parent`, in depth-first preorder, with an explicit stack (the
+  // tree is as deep as --max-istates allows).
   static void copy_subtree(std::vector<Node>& nodes, int c, int parent) {
-    const int copy = static_cast<int>(nodes.size());
-    nodes.push_back({parent, nodes[z(c)].trigger, nodes[z(c)].origin});
-    std::vector<int> children;
-    for (std::size_t d = 0; d < z(copy); ++d)
-      if (nodes[d].parent == c) children.push_back(static_cast<int>(d));
-    for (int d : children) copy_subtree(nodes, d, copy);
+    std::vector<std::pair<int, int>> stack{{c, parent}};  // (original node, parent of its copy)
+    while (!stack.empty()) {
+      const auto [node, under] = stack.back();
+      stack.pop_back();
+      const int copy = static_cast<int>(nodes.size());
+      nodes.push_back({under, nodes[z(node)].trigger, nodes[z(node)].origin});
+      std::vector<int> children;
+      for (std::size_t d = 0; d < z(copy); ++d)
+        if (nodes[d].parent == node) children.push_back(static_cast<int>(d));
+      for (auto it = children.rbegin(); it != children.rend(); ++it) stack.emplace_back(*it, copy);
+    }
   }
 
   const Model& model_;

@@ -5,7 +5,6 @@
 #include "model/Errors.hpp"
 #include "verifier/checks/ControllerReach.hpp"
 
-#include <functional>
 
 namespace mrsc::synth {
 namespace {
@@ -32,21 +31,31 @@ bool rule_correct(const Model& model, const TaskStructure& st, ObsId x, ActionId
 
 std::vector<std::vector<StateId>> task_paths(const Model& model, std::size_t max_paths) {
   std::vector<std::vector<StateId>> paths;
+  // Depth first with an explicit stack of (state, next child): a task of many thousand states in a
+  // line must not exhaust the call stack. `current` is the path of the states on the stack.
   std::vector<StateId> current;
-  // The task graph is a DAG (the reader checks it), so the recursion depth is at most the state count.
-  std::function<void(StateId)> walk = [&](StateId s) {
+  std::vector<std::size_t> next_child;
+  auto enter = [&](StateId s) {
     current.push_back(s);
+    next_child.push_back(0);
     if (model.task.is_terminal(s)) {
       if (paths.size() >= max_paths)
         throw LimitError("the task has more than " + std::to_string(max_paths) +
                          " paths from the start to a terminal state (--max-paths)");
       paths.push_back(current);
-    } else {
-      for (StateId v : model.task.children[z(s)]) walk(v);
     }
-    current.pop_back();
   };
-  walk(model.task.start);
+  enter(model.task.start);
+  while (!current.empty()) {
+    const StateId s = current.back();
+    const auto& children = model.task.children[z(s)];
+    if (model.task.is_terminal(s) || next_child.back() == children.size()) {
+      current.pop_back();
+      next_child.pop_back();
+      continue;
+    }
+    enter(children[next_child.back()++]);
+  }
   return paths;
 }
 

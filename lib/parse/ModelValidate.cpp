@@ -6,7 +6,6 @@
 #include "parse/ModelWriter.hpp"
 
 #include <algorithm>
-#include <functional>
 
 namespace mrsc {
 namespace {
@@ -22,32 +21,59 @@ std::string sum_text(const mpq_class& s) {
   return exact.size() <= 24 ? exact : approx;
 }
 
+// "S0 -> S1 -> S0", with the middle of a long cycle elided so the message stays a line.
+std::string cycle_text(const Model& m, const std::vector<StateId>& cycle) {
+  std::string out;
+  const std::size_t n = cycle.size(), keep = 10;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n > 2 * keep && i == keep) {
+      out += "... (" + std::to_string(n - 2 * keep) + " more) -> ";
+      i = n - keep - 1;
+      continue;
+    }
+    out += m.state_name(cycle[i]) + " -> ";
+  }
+  return out + m.state_name(cycle.front());
+}
+
+// Depth-first search with an explicit stack (a task of 100 000 states in a line must not exhaust the
+// call stack): each frame is a state and the index of its next child.
 void check_cycle(const Model& m) {
   const TaskDag& t = m.task;
-  int n = m.state_count();
-  std::vector<int> color(static_cast<std::size_t>(n), 0);  // 0 new, 1 on the stack, 2 done
-  std::vector<StateId> stack;
-  std::function<void(StateId)> visit = [&](StateId u) {
-    color[static_cast<std::size_t>(u)] = 1;
-    stack.push_back(u);
-    for (StateId v : t.children[static_cast<std::size_t>(u)]) {
+  const int n = m.state_count();
+  std::vector<char> color(static_cast<std::size_t>(n), 0);  // 0 new, 1 on the stack, 2 done
+  std::vector<std::pair<StateId, std::size_t>> stack;
+  for (StateId root = 0; root < n; ++root) {
+    if (color[static_cast<std::size_t>(root)] != 0) continue;
+    color[static_cast<std::size_t>(root)] = 1;
+    stack.emplace_back(root, 0);
+    while (!stack.empty()) {
+      const StateId u = stack.back().first;
+      const auto& children = t.children[static_cast<std::size_t>(u)];
+      if (stack.back().second == children.size()) {
+        color[static_cast<std::size_t>(u)] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const StateId v = children[stack.back().second++];
       if (color[static_cast<std::size_t>(v)] == 1) {
-        auto from = std::find(stack.begin(), stack.end(), v);
-        std::string cycle;
-        for (auto it = from; it != stack.end(); ++it) cycle += m.state_name(*it) + " -> ";
-        cycle += m.state_name(v);
+        std::vector<StateId> cycle;
+        bool in = false;
+        for (const auto& frame : stack) {
+          in = in || frame.first == v;
+          if (in) cycle.push_back(frame.first);
+        }
         SourceLoc loc;
         for (const auto& e : t.edges)
           if (e.from == u && e.to == v) loc = e.loc;
-        throw InputError(loc, "the task graph has a cycle: " + cycle + " (the task must be a DAG, Section 3.3)");
+        throw InputError(loc, "the task graph has a cycle: " + cycle_text(m, cycle) + " (the task must be a DAG, Section 3.3)");
       }
-      if (color[static_cast<std::size_t>(v)] == 0) visit(v);
+      if (color[static_cast<std::size_t>(v)] == 0) {
+        color[static_cast<std::size_t>(v)] = 1;
+        stack.emplace_back(v, 0);
+      }
     }
-    stack.pop_back();
-    color[static_cast<std::size_t>(u)] = 2;
-  };
-  for (StateId s = 0; s < n; ++s)
-    if (color[static_cast<std::size_t>(s)] == 0) visit(s);
+  }
 }
 
 void check_terminal_edges(const Model& m) {
@@ -58,7 +84,9 @@ void check_terminal_edges(const Model& m) {
 }
 
 void check_paths_to_terminal(const Model& m) {
-  int n = m.state_count();
+  const int n = m.state_count();
+  std::vector<std::vector<StateId>> parents(static_cast<std::size_t>(n));
+  for (const auto& e : m.task.edges) parents[static_cast<std::size_t>(e.to)].push_back(e.from);
   // Backward search from the terminals over the edges.
   std::vector<char> ok(static_cast<std::size_t>(n), 0);
   std::vector<StateId> work(m.task.terminals.begin(), m.task.terminals.end());
@@ -66,10 +94,10 @@ void check_paths_to_terminal(const Model& m) {
   while (!work.empty()) {
     StateId v = work.back();
     work.pop_back();
-    for (const auto& e : m.task.edges)
-      if (e.to == v && !ok[static_cast<std::size_t>(e.from)]) {
-        ok[static_cast<std::size_t>(e.from)] = 1;
-        work.push_back(e.from);
+    for (StateId u : parents[static_cast<std::size_t>(v)])
+      if (!ok[static_cast<std::size_t>(u)]) {
+        ok[static_cast<std::size_t>(u)] = 1;
+        work.push_back(u);
       }
   }
   for (StateId s = 0; s < n; ++s)

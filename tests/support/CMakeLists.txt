@@ -3,11 +3,12 @@
 add_library(mrsc_test_support STATIC
   AliasingModels.cpp
   BruteForce.cpp
+  LargeModels.cpp
   ModelBuilder.cpp
   RandomModel.cpp
   RunMrsc.cpp)
 target_include_directories(mrsc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(mrsc_test_support PUBLIC mrsc_model mrsc_gmp mrsc_parse)
+target_link_libraries(mrsc_test_support PUBLIC mrsc_model mrsc_gmp mrsc_parse Threads::Threads)
 target_compile_definitions(mrsc_test_support PRIVATE
   MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRSC_BINARY="$<TARGET_FILE:mrsc>")
 

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "parse/ModelWriter.hpp"
+#include "support/LargeModels.hpp"
 #include "synth/Fixtures.hpp"
+#include "synth/Structure.hpp"
 #include "synth/Synthesize.hpp"
 #include "verifier/analysis/Analysis.hpp"
 #include "verifier/checks/ControllerChecks.hpp"
@@ -114,4 +116,13 @@ TEST_CASE("method 2 on Construction Task 2 marks both branches and is determinis
   for (const Finding& f : report.findings) CHECK(f.code != "unreachable-rule");
   for (const Decision& d : a.decisions)
     if (d.kind == "aliasing" || d.kind == "branch") CHECK_FALSE(d.rules.empty());  // none superseded
+}
+
+TEST_CASE("the task paths of a 20 000-state line are found on a small stack (issue 12, defect 1)", "[synth][scale]") {
+  const Model m = mrsc::test::linear_task(20000, false);
+  std::vector<std::vector<StateId>> paths;
+  mrsc::test::run_with_small_stack([&] { paths = task_paths(m, 10); });
+  REQUIRE(paths.size() == 1);
+  CHECK(paths[0].size() == 20001);
+  CHECK(paths[0].back() == 20000);
 }

@@ -3,8 +3,9 @@
 #include "verifier/checks/Aliasing.hpp"
 
 #include <algorithm>
-#include <set>
-#include <tuple>
+#include <cstdint>
+#include <limits>
+#include <unordered_set>
 
 namespace mrsc {
 
@@ -81,7 +82,6 @@ AliasingReport find_aliasing(const Model& model, const ControllerReach& reach, c
     return false;
   };
 
-  std::set<std::tuple<ObsId, StateId, StateId>> involved;  // (x, min state, max state)
   for (std::size_t k = 0; k < c.act.size(); ++k) {
     const ActRule& r = c.act[k];
     // A rule that never fires anywhere is reported as unreachable-rule, not as aliasing.
@@ -118,15 +118,35 @@ AliasingReport find_aliasing(const Model& model, const ControllerReach& reach, c
       a.messages_hold = !r.needs.empty() && !messages_receivable(model, reach, si, r.on, r.needs);
       // A rule that is wrong everywhere and guarded off here says nothing about this state.
       if (correct.empty() && a.guarded()) continue;
-      for (StateId sj : correct) involved.insert({r.on, std::min(si, sj), std::max(si, sj)});
       out.cases.push_back(std::move(a));
     }
   }
 
-  for (ObsId x = 0; x < model.world.observations.size(); ++x)
-    for (StateId s = 0; s < S; ++s)
-      for (StateId t = s + 1; t < S; ++t)
-        if (observes(s, x) && observes(t, x) && !involved.count({x, s, t})) ++out.harmless;
+  // Harmless: the pairs of states sharing x, less those a case above involves. Counted per observation
+  // (pairs of states are never listed: that is quadratic in the states).
+  std::vector<std::uint64_t> sharing(z(model.world.observations.size()), 0);
+  for (StateId s = 0; s < S; ++s) {
+    if (!reach.task_reachable[z(s)] || model.task.is_terminal(s)) continue;
+    std::vector<ObsId> xs;
+    for (const auto& w : model.world.O.of(s))
+      if (!w.p.is_zero()) xs.push_back(w.obs);
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    for (ObsId x : xs) ++sharing[z(x)];
+  }
+  std::vector<std::vector<const AliasingCase*>> by_obs(sharing.size());
+  for (const AliasingCase& a : out.cases) by_obs[z(a.obs)].push_back(&a);
+  std::uint64_t harmless = 0;
+  for (std::size_t x = 0; x < sharing.size(); ++x) {
+    std::unordered_set<std::uint64_t> involved;  // {s_i, s_j} as (min << 32 | max)
+    for (const AliasingCase* a : by_obs[x])
+      for (StateId sj : a->correct_states) {
+        const auto lo = static_cast<std::uint64_t>(std::min(a->wrong_state, sj)), hi = static_cast<std::uint64_t>(std::max(a->wrong_state, sj));
+        involved.insert(lo << 32 | hi);
+      }
+    harmless += sharing[x] * (sharing[x] - (sharing[x] > 0 ? 1 : 0)) / 2 - involved.size();
+  }
+  out.harmless = static_cast<int>(std::min<std::uint64_t>(harmless, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
   return out;
 }
 

@@ -122,25 +122,10 @@ ControllerReach controller_reach(const Model& model) {
   ControllerReach r;
   r.task_reachable = reachable_states(model);
 
-  // Proper ancestors among reachable states, by a backward search from each state.
   std::vector<std::vector<StateId>> parents(z(S));
   for (const auto& e : model.task.edges)
     if (r.task_reachable[z(e.from)]) parents[z(e.to)].push_back(e.from);
-  r.ancestors.assign(z(S), {});
-  for (StateId s = 0; s < S; ++s) {
-    if (!r.task_reachable[z(s)]) continue;
-    std::vector<char> seen(z(S), 0);
-    std::vector<StateId> stack = parents[z(s)];
-    while (!stack.empty()) {
-      StateId u = stack.back();
-      stack.pop_back();
-      if (seen[z(u)]) continue;
-      seen[z(u)] = 1;
-      for (StateId p : parents[z(u)]) stack.push_back(p);
-    }
-    for (StateId u = 0; u < S; ++u)
-      if (seen[z(u)]) r.ancestors[z(s)].push_back(u);
-  }
+  const std::vector<StateId> order = topological_order(model, r.task_reachable);
 
   auto occurs = [&](StateId s, ObsId x) { return r.task_reachable[z(s)] && observes(model, s, x); };
 
@@ -167,11 +152,10 @@ ControllerReach controller_reach(const Model& model) {
     istate_live[k] = !c.istate[k].p.is_zero() && r.istate.shadowed_by[k] < 0;
   }
   r.held.assign(z(S), std::vector<char>(z(M), 0));
-  for (StateId s : topological_order(model, r.task_reachable)) {
+  for (StateId s : order) {
     auto& h = r.held[z(s)];
     if (s == model.task.start) h[z(c.initial)] = 1;
-    const auto& before = model.robots == 1 ? parents[z(s)] : r.ancestors[z(s)];
-    for (StateId u : before)
+    for (StateId u : parents[z(s)])
       for (int m = 0; m < M; ++m)
         if (r.held[z(u)][z(m)]) h[z(m)] = 1;
     if (model.task.is_terminal(s)) continue;
@@ -216,6 +200,12 @@ ControllerReach controller_reach(const Model& model) {
       r.choosable[z(s)][z(rule.action)] = 1;
     }
   }
+
+  r.ancestor_choosable.assign(z(S), std::vector<char>(z(model.world.actions.size()), 0));
+  for (StateId s : order)
+    for (StateId p : parents[z(s)])
+      for (std::size_t a = 0; a < r.ancestor_choosable[z(s)].size(); ++a)
+        if (r.choosable[z(p)][a] || r.ancestor_choosable[z(p)][a]) r.ancestor_choosable[z(s)][a] = 1;
 
   // Why a rule never fires: the first condition that fails everywhere.
   auto reason = [&](const std::vector<char>& fires, bool zero, int shadow, ObsId x, IStateId in, const std::vector<MessageId>* needs) {

@@ -30,17 +30,20 @@ struct RuleReach {
 //  - task_reachable follows task edges from the start;
 //  - held[s] is the internal states a robot can be in when it acts in s: at the start of a round in s
 //    it can hold the initial state (s = start) or anything held in a state the task came from (the
-//    parents of s with one robot; any ancestor with several, since one round can cross several edges),
-//    closed under the IState rules that can fire on an observation of s;
+//    parents of s with one robot; any ancestor with several, since one round can cross several edges,
+//    which is the same set: what a parent holds includes what its own ancestors hold), closed under
+//    the IState rules that can fire on an observation of s;
 //  - sendable[s] is the messages of Comm rules that can fire on an observation of s.
 struct ControllerReach {
   std::vector<char> task_reachable;          // [s]
-  std::vector<std::vector<StateId>> ancestors;  // [s]: reachable proper ancestors along task edges
   std::vector<std::vector<char>> held;       // [s][m]
   std::vector<char> istate_held;             // [m]: held in some reachable state
   std::vector<std::vector<char>> sendable;   // [s][c]
   RuleReach istate, comm, act;
   std::vector<std::vector<char>> choosable;  // [s][a]: some Act rule that can fire in s does a
+  // [s][a]: a is choosable in some reachable proper ancestor of s (an action chosen there can be applied
+  // in s in the middle of a round). One pass in topological order: ancestor lists would be quadratic.
+  std::vector<std::vector<char>> ancestor_choosable;
 };
 
 // Requires model.controller. Uses model.robots for the message-count condition of Act rules.

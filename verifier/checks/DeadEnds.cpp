@@ -34,9 +34,7 @@ TaskProgress task_progress(const Model& model, const ControllerReach& reach) {
     for (ActionId a = 0; a < A; ++a) {
       if (!reaches(model, u, a, v)) continue;
       if (reach.choosable[z(u)][z(a)]) p.edge_at_start[k] = 1;
-      if (model.robots >= 2)
-        for (StateId w : reach.ancestors[z(u)])
-          if (reach.choosable[z(w)][z(a)]) p.edge_mid_round[k] = 1;
+      if (model.robots >= 2 && reach.ancestor_choosable[z(u)][z(a)]) p.edge_mid_round[k] = 1;
     }
   }
   std::vector<char> forward(z(model.state_count()), 0);
@@ -45,6 +43,8 @@ TaskProgress task_progress(const Model& model, const ControllerReach& reach) {
   for (StateId s = 0; s < model.state_count(); ++s)
     if (reach.task_reachable[z(s)] && !model.task.is_terminal(s) && !forward[z(s)]) p.dead_ends.push_back(s);
 
+  std::vector<std::vector<std::size_t>> out_edges(z(model.state_count()));
+  for (std::size_t k = 0; k < edges.size(); ++k) out_edges[z(edges[k].from)].push_back(k);
   std::vector<char> seen(z(model.state_count()), 0);
   std::deque<StateId> queue{model.task.start};
   seen[z(model.task.start)] = 1;
@@ -52,8 +52,8 @@ TaskProgress task_progress(const Model& model, const ControllerReach& reach) {
     StateId u = queue.front();
     queue.pop_front();
     if (model.task.is_terminal(u)) p.success_possible = true;
-    for (std::size_t k = 0; k < edges.size(); ++k)
-      if (edges[k].from == u && (p.edge_at_start[k] || p.edge_mid_round[k]) && !seen[z(edges[k].to)]) {
+    for (std::size_t k : out_edges[z(u)])
+      if ((p.edge_at_start[k] || p.edge_mid_round[k]) && !seen[z(edges[k].to)]) {
         seen[z(edges[k].to)] = 1;
         queue.push_back(edges[k].to);
       }

@@ -79,32 +79,59 @@ public:
   long long nodes() const { return nodes_; }
 
 private:
-  void dfs(int colored, int used) {
-    if (done_ || timed_out_) return;
+  // One level of the search per vertex: the vertex branched on, the colour it holds now (-1 before the
+  // first), and the colours used and vertices coloured above it. An explicit stack, not recursion: a
+  // graph of many thousand vertices must not exhaust the call stack.
+  struct Frame {
+    int v, c, used, colored;
+  };
+
+  // Starts the level below a node with `colored` vertices coloured using `used` colours; false when
+  // that node is a leaf (all coloured, or the search is over).
+  bool enter(std::vector<Frame>& stack, int colored, int used) {
+    if (done_ || timed_out_) return false;
     if ((++nodes_ & 255) == 0) {
       std::chrono::duration<double> t = std::chrono::steady_clock::now() - start_;
       if (t.count() > limit_) {
         timed_out_ = true;
-        return;
+        return false;
       }
     }
     if (colored == g_.n) {
       best_.color = d_.colors();
       best_.colors = used;
       if (used <= best_.lower_bound) done_ = true;
-      return;
+      return false;
     }
-    int v = d_.pick();
-    // Colours 0..used-1, or one new colour while that still beats the best.
-    int top = used + 1 < best_.colors ? used : used - 1;
-    for (int c = 0; c <= top; ++c) {
-      if (!d_.allowed(v, c)) continue;
-      d_.assign(v, c);
-      dfs(colored + 1, c == used ? used + 1 : used);
-      d_.unassign(v);
-      if (done_ || timed_out_) return;
-      if (used >= best_.colors) return;  // the best improved past this branch's colours
-      top = used + 1 < best_.colors ? used : used - 1;
+    stack.push_back(Frame{d_.pick(), -1, used, colored});
+    return true;
+  }
+
+  void dfs(int colored, int used) {
+    std::vector<Frame> stack;
+    enter(stack, colored, used);
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.c >= 0) {
+        // Back from the branch that gave f.v colour f.c.
+        d_.unassign(f.v);
+        if (done_ || timed_out_ || f.used >= best_.colors) {  // over, or the best improved past this branch
+          stack.pop_back();
+          continue;
+        }
+      }
+      // Colours 0..used-1, or one new colour while that still beats the best.
+      const int top = f.used + 1 < best_.colors ? f.used : f.used - 1;
+      int c = f.c + 1;
+      while (c <= top && !d_.allowed(f.v, c)) ++c;
+      if (c > top) {
+        stack.pop_back();
+        continue;
+      }
+      f.c = c;
+      d_.assign(f.v, c);
+      const int next_colored = f.colored + 1, next_used = c == f.used ? f.used + 1 : f.used;
+      enter(stack, next_colored, next_used);  // may reallocate the stack: f is not used after this
     }
   }
 

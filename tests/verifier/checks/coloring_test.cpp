@@ -1,5 +1,6 @@
 // The greedy and exact colourings against an independent brute force (every partition of the
 // vertices) on random small graphs, on graphs with known chromatic numbers, and under a time limit.
+#include "support/LargeModels.hpp"
 #include "verifier/checks/Coloring.hpp"
 
 #include <catch2/catch.hpp>
@@ -173,4 +174,15 @@ TEST_CASE("colours are numbered by first appearance and trivial graphs are handl
   g.add_edge(0, 1);
   g.add_edge(1, 0);
   CHECK(g.edge_count() == 1);
+}
+
+TEST_CASE("the exact colouring of a 20 001-vertex odd cycle runs on a small stack (issue 12, defect 1)", "[coloring][scale]") {
+  // Greedy gives 3 colours, the clique bound is 2: the search goes one level per vertex trying 2.
+  const int n = 20001;
+  UndirectedGraph g(n);
+  for (int v = 0; v < n; ++v) g.add_edge(v, (v + 1) % n);
+  Coloring c;
+  mrsc::test::run_with_small_stack([&] { c = color_exact(g, 60.0); });
+  CHECK(c.colors == 3);
+  CHECK(c.proved_optimal);
 }
