@@ -1,15 +1,34 @@
 // Implementation of the helpers every subcommand shares (cli/Output.hpp).
+// Integer options are read as text so that "1e3" and an out-of-range value get the same treatment.
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
 
 namespace mrsc::cli {
+namespace {
 
-ReadResult load_model(const std::string& path, bool quiet) {
-  ReadResult r = read_model_file(path);
+[[noreturn]] void bad(const std::string& option, const std::string& expected, const std::string& text) {
+  throw InputError(option + " must be " + expected + ", got '" + text + "'");
+}
+
+std::string range_text(long long min, long long max) {
+  return "an integer between " + std::to_string(min) + " and " + std::to_string(max);
+}
+
+}  // namespace
+
+ReadResult load_model(const std::string& path, bool quiet, std::uint64_t max_bytes) {
+  ReadResult r = read_model_file(path, max_bytes);
   if (!quiet)
     for (const auto& w : r.warnings) std::cerr << w.str() << "\n";
   return r;
@@ -17,8 +36,8 @@ ReadResult load_model(const std::string& path, bool quiet) {
 
 void apply_robots(Model& model, std::optional<long long> robots) {
   if (!robots) return;
-  if (*robots < 1 || *robots > 1000000)
-    throw InputError("--robots must be an integer between 1 and 1000000, got " + std::to_string(*robots));
+  if (*robots < 1 || *robots > kMaxRobots)
+    throw InputError("--robots must be " + range_text(1, kMaxRobots) + ", got " + std::to_string(*robots));
   model.robots = static_cast<int>(*robots);
 }
 
@@ -26,6 +45,102 @@ const Controller& require_controller(const Model& model) {
   if (!model.controller)
     throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller (add a `controller:` section, or use `mrsc synth`)");
   return *model.controller;
+}
+
+std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                            const std::string& expected) {
+  std::size_t i = 0;
+  std::uint64_t value = 0;
+  bool overflow = false;
+  while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
+    const std::uint64_t digit = static_cast<std::uint64_t>(text[i] - '0');
+    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) overflow = true;
+    value = value * 10 + digit;
+    ++i;
+  }
+  if (i == 0) bad(option, expected, text);
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::size_t j = i + 1;
+    int exponent = 0;
+    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
+    if (j == i + 1 || j != text.size()) bad(option, expected, text);
+    for (int e = 0; e < exponent && value != 0; ++e) {
+      if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
+      value *= 10;
+    }
+    i = j;
+  }
+  if (i != text.size()) bad(option, expected, text);
+  if (overflow || value < min || value > max) bad(option, expected, text);
+  return value;
+}
+
+double parse_real(const std::string& option, const std::string& text, const std::string& expected) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad(option, expected, text);
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad(option, expected, text);
+  return v;
+}
+
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, std::optional<long long>& value, long long min, long long max,
+                         const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          name,
+          [&value, name, min, max](const std::string& text) {
+            value = static_cast<long long>(parse_integer(name, text, static_cast<std::uint64_t>(min),
+                                                         static_cast<std::uint64_t>(max), range_text(min, max)));
+          },
+          help)
+      ->type_name("INT");
+}
+
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, long long& value, long long min, long long max,
+                         const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          name,
+          [&value, name, min, max](const std::string& text) {
+            value = static_cast<long long>(parse_integer(name, text, static_cast<std::uint64_t>(min),
+                                                         static_cast<std::uint64_t>(max), range_text(min, max)));
+          },
+          help + " (default " + std::to_string(value) + ")")
+      ->type_name("INT");
+}
+
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int min, int max, const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          name,
+          [&value, name, min, max](const std::string& text) {
+            value = static_cast<int>(parse_integer(name, text, static_cast<std::uint64_t>(min), static_cast<std::uint64_t>(max),
+                                                   range_text(min, max)));
+          },
+          help + " (default " + std::to_string(value) + ")")
+      ->type_name("INT");
+}
+
+void add_exit_codes(CLI::App* cmd) {
+  cmd->footer(
+      "Exit codes: 0 success; 1 a finding (an error-level check, a crosscheck disagreement); 2 invalid input "
+      "(file:line:column and what was expected); 3 could not complete (a guard such as --max-states or "
+      "--time-limit, memory, threads, disk); 130 interrupted (SIGINT/SIGTERM). With --json an error is "
+      "{\"error\": {\"code\", \"file\", \"line\", \"column\", \"message\"}} on stdout. Integer options take "
+      "digits, optionally with an exponent: 100000 or 1e5.");
+}
+
+std::string error_json(int code, const SourceLoc* loc, const std::string& message) {
+  nlohmann::json e;
+  e["code"] = code;
+  const bool known = loc && !loc->file.empty();
+  e["file"] = known ? nlohmann::json(loc->file) : nlohmann::json(nullptr);
+  e["line"] = loc && loc->known() ? nlohmann::json(loc->line) : nlohmann::json(nullptr);
+  e["column"] = loc && loc->known() ? nlohmann::json(loc->column) : nlohmann::json(nullptr);
+  e["message"] = message;
+  // The message may quote bytes of the input that are not UTF-8: replace them rather than fail.
+  return nlohmann::json{{"error", e}}.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string fixed(double x, int digits) {

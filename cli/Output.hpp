@@ -1,22 +1,53 @@
-// Shared by the subcommands: loading a model (warnings to stderr), the --robots override, number text.
-// Keeps every command's treatment of these identical.
+// Shared by the subcommands: loading a model (warnings to stderr), the --robots override, the one rule
+// for integer options, number text, the exit codes of --help and the JSON shape of an error.
 #pragma once
 
+#include "model/Files.hpp"
+#include "model/SourceLoc.hpp"
 #include "parse/ModelReader.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
 #include <optional>
 #include <string>
 
 namespace mrsc::cli {
 
-// Reads and validates the model; prints its warnings to stderr unless quiet. Throws InputError.
-ReadResult load_model(const std::string& path, bool quiet = false);
+// Reads and validates the model (at most max_bytes, --max-input-bytes); prints its warnings to stderr
+// unless quiet. Throws InputError.
+ReadResult load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes);
 
-// Applies --robots N (N >= 1) over the file's `robots`; throws InputError otherwise.
+// The largest --robots (and `robots:` of a model file).
+inline constexpr long long kMaxRobots = 1000000;
+
+// Applies --robots N (N >= 1) over the file's `robots`.
 void apply_robots(Model& model, std::optional<long long> robots);
 
 // A model given to simulate/analyze must have a controller; throws InputError naming the file.
 const Controller& require_controller(const Model& model);
+
+// Every integer option follows one rule: digits, optionally with an exponent that keeps it a whole
+// number ("100000", "1e6"); no sign, no decimal point. Out of range or malformed: InputError naming the
+// option, the accepted range and the text as given.
+std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                            const std::string& expected);
+// A finite real number (strtod syntax, no leading blank); InputError naming the option otherwise.
+double parse_real(const std::string& option, const std::string& text, const std::string& expected);
+
+// An integer option under that rule, checked while the command line is parsed (exit 2 when wrong).
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, std::optional<long long>& value, long long min, long long max,
+                         const std::string& help);
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, long long& value, long long min, long long max,
+                         const std::string& help);
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int min, int max, const std::string& help);
+
+// The exit codes, as the footer of a command's --help (README, "Exit codes").
+void add_exit_codes(CLI::App* cmd);
+
+// {"error": {"code": 2, "file": ..., "line": ..., "column": ..., "message": ...}}: what --json prints
+// on stdout instead of a result (file, line and column null when unknown).
+std::string error_json(int code, const SourceLoc* loc, const std::string& message);
 
 // Fixed-point text of a probability for tables ("0.250000").
 std::string fixed(double x, int digits = 6);

@@ -2,12 +2,10 @@
 // simulate and crosscheck; every bad value is an InputError naming the option (exit 2).
 #include "SimulationArgs.hpp"
 
+#include "Output.hpp"
+
 #include "model/Errors.hpp"
 
-#include <cerrno>
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace mrsc::cli {
@@ -18,43 +16,6 @@ namespace {
 }
 
 }  // namespace
-
-std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
-                            const std::string& expected) {
-  std::size_t i = 0;
-  std::uint64_t value = 0;
-  bool overflow = false;
-  while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
-    const std::uint64_t digit = static_cast<std::uint64_t>(text[i] - '0');
-    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) overflow = true;
-    value = value * 10 + digit;
-    ++i;
-  }
-  if (i == 0) bad(option, expected, text);
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    std::size_t j = i + 1;
-    int exponent = 0;
-    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
-    if (j == i + 1 || j != text.size()) bad(option, expected, text);
-    for (int e = 0; e < exponent; ++e) {
-      if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
-      value *= 10;
-    }
-    i = j;
-  }
-  if (i != text.size()) bad(option, expected, text);
-  if (overflow || value < min || value > max) bad(option, expected, text);
-  return value;
-}
-
-double parse_real(const std::string& option, const std::string& text, const std::string& expected) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad(option, expected, text);
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad(option, expected, text);
-  return v;
-}
 
 mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
   mc::SimulationOptions o;
@@ -100,7 +61,7 @@ mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
 
 std::optional<long long> robots_option(const SimulationArgs& a) {
   if (!a.robots) return std::nullopt;
-  return static_cast<long long>(parse_integer("--robots", *a.robots, 1, 1000000, "an integer between 1 and 1000000"));
+  return static_cast<long long>(parse_integer("--robots", *a.robots, 1, kMaxRobots, "an integer between 1 and 1000000"));
 }
 
 void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>& args) {

@@ -27,9 +27,4 @@ mc::SimulationOptions to_simulation_options(const SimulationArgs& args);
 // --robots, checked, or nullopt.
 std::optional<long long> robots_option(const SimulationArgs& args);
 
-// A non-negative integer: digits, optionally with an exponent ("100000", "1e6").
-std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
-                            const std::string& expected);
-double parse_real(const std::string& option, const std::string& text, const std::string& expected);
-
 }  // namespace mrsc::cli

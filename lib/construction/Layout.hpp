@@ -4,6 +4,7 @@
 
 #include "construction/Grid.hpp"
 #include "construction/Vocabulary.hpp"
+#include "model/Files.hpp"
 #include "model/SourceLoc.hpp"
 
 #include <gmpxx.h>
@@ -69,7 +70,7 @@ inline constexpr long long kMaxLayoutCells = 250000;  // states x rows x columns
 
 // Read and validate a layout (syntax, fields, grids, and the geometry of every edge: see
 // check_layout). Throws InputError naming file:line:column.
-Layout read_layout_file(const std::string& path);
+Layout read_layout_file(const std::string& path, std::uint64_t max_bytes = kDefaultMaxInputBytes);
 Layout read_layout_string(const std::string& text, const std::string& file = "<string>");
 
 // The geometric checks on a layout built in memory or read from a file: equal frames, distinct

@@ -3,12 +3,13 @@
 #include "construction/Layout.hpp"
 
 #include "model/Errors.hpp"
+#include "model/Files.hpp"
 #include "model/Probability.hpp"
+#include "parse/YamlNodes.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -18,7 +19,6 @@ namespace {
 
 constexpr int kMaxEdges = 20000;
 constexpr int kMaxRobots = 1000000;  // as mrsc's --robots
-constexpr std::size_t kMaxFileBytes = 16u << 20;
 
 // The file text split in lines, to find the column of a grid cell inside a block scalar.
 class Source {
@@ -254,6 +254,10 @@ Layout read_document(const Source& src, const YAML::Node& root) {
                           "a layout file must be a mapping with `format: mrsc-construction/1` first");
   const auto f = fields(src, root, {"format", "name", "robots", "states", "start", "terminal", "edges", "noise"},
                         "the layout");
+  // docs/construction.md: `format` comes first, so a reader can tell the kind of file from its top.
+  if (root.size() > 0 && root.begin()->first.IsScalar() && root.begin()->first.Scalar() != "format")
+    fail(src.at(root.begin()->first), "the first field of a layout file must be `format: mrsc-construction/1`, found `" +
+                                           root.begin()->first.Scalar() + "`");
   const SourceLoc top{src.file(), 1, 1};
   auto need = [&](const char* k) -> const YAML::Node& {
     if (!f.count(k)) fail(top, std::string("the layout has no `") + k + "` field");
@@ -352,15 +356,9 @@ Layout read_document(const Source& src, const YAML::Node& root) {
 }  // namespace
 
 Layout read_layout_string(const std::string& text, const std::string& file) {
-  if (text.size() > kMaxFileBytes) throw InputError(SourceLoc{file, 0, 0}, "the layout file is larger than 16 MB");
   const Source src(file, text);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(src.at_line(e.mark.line < 0 ? 0 : e.mark.line, e.mark.column < 0 ? 0 : e.mark.column),
-                     "YAML syntax: " + e.msg);
-  }
+  // The model reader's loader: NUL bytes, invalid UTF-8, a second document and YAML errors alike.
+  YAML::Node root = yaml::load(text, file);
   Layout layout;
   try {
     layout = read_document(src, root);
@@ -372,13 +370,8 @@ Layout read_layout_string(const std::string& text, const std::string& file) {
   return layout;
 }
 
-Layout read_layout_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read layout file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read layout file '" + path + "'");
-  return read_layout_string(text.str(), path);
+Layout read_layout_file(const std::string& path, std::uint64_t max_bytes) {
+  return read_layout_string(read_input_file(path, max_bytes), path);
 }
 
 }  // namespace mrsc::construction

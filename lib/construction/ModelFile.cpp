@@ -4,12 +4,11 @@
 
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
+#include "parse/YamlNodes.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 namespace mrsc::construction {
 namespace {
@@ -32,12 +31,7 @@ SourceLoc relocate(const SourceLoc& loc, int controller_first_line, const std::o
 }  // namespace
 
 ControllerText controller_from_string(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-  }
+  const YAML::Node root = yaml::load(text, file);
   if (!root.IsMap())
     throw InputError(SourceLoc{file, 1, 1}, "a controller file must be a mapping with the single key `controller`");
   for (auto it = root.begin(); it != root.end(); ++it) {
@@ -53,12 +47,8 @@ ControllerText controller_from_string(const std::string& text, const std::string
   return c;
 }
 
-ControllerText read_controller_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read controller file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return controller_from_string(text.str(), path);
+ControllerText read_controller_file(const std::string& path, std::uint64_t max_bytes) {
+  return controller_from_string(read_input_file(path, max_bytes), path);
 }
 
 ModelFile model_file(const Layout& layout, const BuildOptions& options, const std::string& layout_name,

@@ -20,7 +20,7 @@ struct ControllerText {
 };
 
 // Reads it and checks it is a mapping with the single key `controller`. Throws InputError.
-ControllerText read_controller_file(const std::string& path);
+ControllerText read_controller_file(const std::string& path, std::uint64_t max_bytes = kDefaultMaxInputBytes);
 ControllerText controller_from_string(const std::string& text, const std::string& file = "<string>");
 
 struct ModelFile {

@@ -6,9 +6,9 @@
 #include "parse/RuleText.hpp"
 #include "parse/YamlNodes.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
+#include <unordered_map>
+
 
 namespace mrsc {
 
@@ -32,7 +32,7 @@ public:
     model_.file = y_.file();
 
     YAML::Node format = root["format"];
-    if (!format) y_.fail(root, "missing 'format: mrsc/1' (the first line of every model file)");
+    if (!format) y_.fail(root, "missing 'format: mrsc/1' (every model file has it, by convention as its first line)");
     std::string f = y_.scalar(format, "format");
     if (f != kFormat) y_.fail(format, "unknown format '" + f + "'; expected '" + kFormat + "'");
 
@@ -195,6 +195,7 @@ private:
     if (t.start >= first_terminal_) y_.fail(start, "task.start '" + model_.state_name(t.start) + "' is a terminal state: the task would be complete before it starts");
     start_loc_ = y_.loc(start);
     YAML::Node edges = y_.required(task, "edges", "task");
+    std::unordered_map<std::uint64_t, std::size_t> seen;  // (from, to) -> index in t.edges
     for (const auto& e : y_.items(edges, "task.edges")) {
       auto pair = y_.items(e, "an edge of task.edges");
       if (pair.size() != 2) y_.fail(e, "an edge of task.edges must be a pair [from, to], got " + std::to_string(pair.size()) + " items");
@@ -202,9 +203,12 @@ private:
       edge.from = known_state(pair[0], "task.edges");
       edge.to = known_state(pair[1], "task.edges");
       edge.loc = y_.loc(e);
-      for (const auto& other : t.edges)
-        if (other.from == edge.from && other.to == edge.to)
-          y_.fail(e, "duplicate task edge [" + model_.state_name(edge.from) + ", " + model_.state_name(edge.to) + "] (first at line " + std::to_string(other.loc.line) + ")");
+      // A hash of the pairs seen, not a scan of every earlier edge: tasks may have many thousands.
+      const auto key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(edge.from)) << 32) | static_cast<std::uint32_t>(edge.to);
+      auto [first, fresh] = seen.emplace(key, t.edges.size());
+      if (!fresh)
+        y_.fail(e, "duplicate task edge [" + model_.state_name(edge.from) + ", " + model_.state_name(edge.to) + "] (first at line " +
+                       std::to_string(t.edges[first->second].loc.line) + ")");
       t.edges.push_back(edge);
     }
     t.finalize(model_.world.states.size());
@@ -416,17 +420,8 @@ ReadResult read_model_string(const std::string& yaml_text, const std::string& fi
   }
 }
 
-ReadResult read_model_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(SourceLoc{path, 0, 0}, "is a directory, not a model file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLoc{path, 0, 0}, "cannot open the model file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(SourceLoc{path, 0, 0}, "cannot read the model file");
-  std::string text = buf.str();
-  if (text.size() > (64u << 20)) throw InputError(SourceLoc{path, 0, 0}, "the model file is larger than 64 MiB");
-  return read_model_string(text, path);
+ReadResult read_model_file(const std::string& path, std::uint64_t max_bytes) {
+  return read_model_string(read_input_file(path, max_bytes), path);
 }
 
 }  // namespace mrsc

@@ -2,6 +2,7 @@
 // Every problem is an InputError naming file:line:column; warnings are returned, not printed.
 #pragma once
 
+#include "model/Files.hpp"
 #include "model/Model.hpp"
 
 #include <string>
@@ -22,8 +23,9 @@ struct ReadResult {
   std::vector<Diagnostic> warnings;  // valid but suspicious (docs/model-format.md, "Warnings")
 };
 
-// Throws InputError on the first error. `file` names the source in messages.
-ReadResult read_model_file(const std::string& path);
+// Throws InputError on the first error. `file` names the source in messages. A file larger than
+// max_bytes (--max-input-bytes) is refused, a device or pipe as soon as it passes that.
+ReadResult read_model_file(const std::string& path, std::uint64_t max_bytes = kDefaultMaxInputBytes);
 ReadResult read_model_string(const std::string& yaml_text, const std::string& file = "<string>");
 
 }  // namespace mrsc

@@ -114,6 +114,9 @@ std::optional<std::string> normalize_name(std::string_view text, NameKind kind, 
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
   while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
   if (text.empty()) return fail("empty name");
+  if (text.size() > kMaxNameLength)
+    return fail("it is " + std::to_string(text.size()) + " characters long; a name may have at most " +
+                std::to_string(kMaxNameLength));
   if (text.front() == '<') {
     if (kind == NameKind::Bare) return fail("a bare name was expected here, not <...>");
     if (text.size() < 2 || text.back() != '>') return fail("a name that starts with '<' must end with '>'");

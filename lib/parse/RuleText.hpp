@@ -13,7 +13,9 @@ namespace mrsc {
 // A name for an observation or action: "<...>" (whitespace runs inside collapse to one space) or a
 // bare token. For internal states and messages only bare tokens are allowed. A bare token is
 // non-empty and has no whitespace and none of , ( ) { } = < > * (`*` is the wildcard).
+// Names longer than kMaxNameLength characters are refused (YAML cannot key a map by more than 1024).
 enum class NameKind { ObservationOrAction, Bare };
+inline constexpr std::size_t kMaxNameLength = 1000;
 std::optional<std::string> normalize_name(std::string_view text, NameKind kind, std::string* why = nullptr);
 
 struct RuleSyntaxError {

@@ -2,26 +2,120 @@
 // file:line:column, never a yaml-cpp exception escaping or a silent conversion.
 #include "parse/YamlNodes.hpp"
 
+#include "parse/RuleText.hpp"
+
 #include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <optional>
 #include <set>
 
 namespace mrsc::yaml {
 
+namespace {
+
+// 1-based line and column (in characters) of a byte offset.
+SourceLoc loc_of_offset(const std::string& text, std::size_t offset, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else if ((c & 0xC0) != 0x80) {
+      ++column;  // continuation bytes belong to the character before
+    }
+  }
+  return SourceLoc{file, line, column};
+}
+
+// The offset of the first byte that is not part of well-formed UTF-8 (RFC 3629: no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos. yaml-cpp would pass such bytes on into names, where the
+// JSON output cannot hold them.
+std::size_t invalid_utf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) len = 3;
+    else if (c == 0xED) len = 3, hi = 0x9F;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else return i;
+    if (i + static_cast<std::size_t>(len) > n) return i;
+    if (s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (int k = 2; k < len; ++k)
+      if ((s[i + static_cast<std::size_t>(k)] & 0xC0) != 0x80) return i;
+    i += static_cast<std::size_t>(len);
+  }
+  return std::string::npos;
+}
+
+// yaml-cpp cannot read an implicit key longer than 1024 characters and reports a syntax error far from
+// it ("end of map flow not found"). After such an error: the first scalar from the error's line on
+// that is longer than kMaxNameLength, if any, so the message can say what is wrong.
+std::optional<std::pair<std::size_t, std::size_t>> long_token_after(const std::string& text, std::size_t from) {
+  std::size_t i = from;
+  while (i > 0 && text[i - 1] != '\n') --i;  // from the start of the error's line
+  const std::string stops = " \t\r\n,:{}[]#";
+  while (i < text.size()) {
+    std::size_t begin = i, end = i;
+    if (text[i] == '"' || text[i] == '\'') {
+      const char q = text[i];
+      end = i + 1;
+      while (end < text.size() && text[end] != q) end += (text[end] == '\\' && q == '"') ? 2 : 1;
+      end = std::min(end + 1, text.size());
+    } else if (stops.find(text[i]) == std::string::npos) {
+      while (end < text.size() && stops.find(text[end]) == std::string::npos) ++end;
+    } else {
+      ++i;
+      continue;
+    }
+    // The name's own length: quotes do not count.
+    const std::size_t length = end - begin - ((text[begin] == '"' || text[begin] == '\'') ? std::min<std::size_t>(2, end - begin) : 0);
+    if (length > kMaxNameLength) return std::make_pair(begin, length);
+    i = end;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 YAML::Node load(const std::string& text, const std::string& file) {
   // yaml-cpp stops silently at a NUL byte; refuse such files instead of reading half of them.
   auto nul = text.find('\0');
-  if (nul != std::string::npos) {
-    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
-    throw InputError(SourceLoc{file, line, 1}, "the file contains a NUL byte (is it a text file?)");
+  if (nul != std::string::npos)
+    throw InputError(SourceLoc{file, loc_of_offset(text, nul, file).line, 1}, "the file contains a NUL byte (is it a text file?)");
+  if (auto bad = invalid_utf8(text); bad != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[bad]));
+    throw InputError(loc_of_offset(text, bad, file),
+                     std::string("the file is not valid UTF-8: byte ") + byte + " does not start a well-formed character here");
   }
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
-                     "YAML nesting is deeper than " + std::to_string(e.depth()) + " levels");
+                     "YAML nesting is deeper than " + std::to_string(e.depth()) + " levels (the reader's limit)");
   } catch (const YAML::Exception& e) {
+    const std::size_t pos = e.mark.pos >= 0 ? static_cast<std::size_t>(e.mark.pos) : 0;
+    if (auto tok = long_token_after(text, pos))
+      throw InputError(loc_of_offset(text, tok->first, file),
+                       "a value of " + std::to_string(tok->second) + " characters: names may be at most " +
+                           std::to_string(kMaxNameLength) + " characters long (and YAML keys at most 1024)");
     std::string msg = e.msg;
     if (msg.find("alias") != std::string::npos)
       msg += " (write the wildcard as \"*\" in quotes: a bare * starts a YAML alias)";
@@ -29,6 +123,31 @@ YAML::Node load(const std::string& text, const std::string& file) {
     int col = e.mark.column >= 0 ? e.mark.column + 1 : 1;
     throw InputError(SourceLoc{file, line, col}, "YAML syntax: " + msg);
   }
+  if (documents.size() > 1) {
+    // The second document starts at its "---" line; its node's mark is the fallback.
+    SourceLoc at{file, 1, 1};
+    std::size_t line_start = 0, seen = 0;
+    bool found = false;
+    bool content = false;  // a document before the first marker counts as the first one
+    for (std::size_t i = 0; i <= text.size() && !found; ++i) {
+      if (i == text.size() || text[i] == '\n') {
+        const std::string line = text.substr(line_start, i - line_start);
+        if (line.rfind("---", 0) == 0 && (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])))) {
+          if (content || seen > 0) {
+            at = loc_of_offset(text, line_start, file);
+            found = true;
+          }
+          ++seen;
+        } else if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos) {
+          content = true;
+        }
+        line_start = i + 1;
+      }
+    }
+    if (!found && documents[1].Mark().line >= 0) at = SourceLoc{file, documents[1].Mark().line + 1, documents[1].Mark().column + 1};
+    throw InputError(at, "a second YAML document ('---'): a model file holds exactly one document");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
 }
 
 SourceLoc Context::loc(const YAML::Node& n) const {

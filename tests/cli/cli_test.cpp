@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 
 using mrsc::test::example;
@@ -98,4 +99,12 @@ TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval miss
   auto r = run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 1000000 --confidence 0.01 --quiet --json");
   CHECK(r.code == 1);
   CHECK(nlohmann::json::parse(r.out)["agree"] == false);
+}
+
+TEST_CASE("mrsc check /dev/zero stops at the input limit with exit 2, quickly (issue 12, defect 6)", "[cli][input]") {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = run_mrsc("check /dev/zero");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::StartsWith("/dev/zero: error: the file is larger than the input limit of 64 MiB (--max-input-bytes raises it)"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
 }

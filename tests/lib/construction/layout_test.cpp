@@ -215,3 +215,14 @@ TEST_CASE("Damaged layouts never crash the reader: each reads or is an InputErro
   CHECK(read + rejected == 400);
   CHECK(rejected > 0);
 }
+
+TEST_CASE("a layout whose first field is not `format` is refused, as docs/construction.md says (issue 12, 9)") {
+  const std::string moved = replace_line(replace_line(kTiny, 1, "name: tiny"), 2, "format: mrsc-construction/1");
+  CHECK_THAT(error_of(moved), Catch::StartsWith("tiny.yaml:1:1: error: the first field of a layout file must be `format: mrsc-construction/1`, found `name`"));
+}
+
+TEST_CASE("a layout file is read with the model reader's checks: one document, UTF-8, the input limit (issue 12)") {
+  CHECK_THAT(error_of(kTiny + "---\nname: again\n"), Catch::StartsWith("tiny.yaml:15:1: error: a second YAML document"));
+  CHECK_THAT(error_of(replace_line(kTiny, 2, "name: t\xffny")), Catch::StartsWith("tiny.yaml:2:8: error: the file is not valid UTF-8"));
+  CHECK_THROWS_WITH(read_layout_file("/dev/zero", 1000), Catch::Contains("larger than the input limit of 1000 bytes"));
+}

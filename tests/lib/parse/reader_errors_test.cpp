@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <string>
 
 using namespace mrsc;
@@ -150,4 +151,64 @@ TEST_CASE("pathological inputs give an error, not a crash", "[reader]") {
   for (const auto& text : cases) {
     CHECK_THROWS_AS(read_model_string(text, "x.yaml"), InputError);
   }
+}
+
+// Issue 12, defects 2 and 9: what the YAML layer let through or misreported.
+TEST_CASE("bytes that are not UTF-8 are refused at their line and column, not passed on into names", "[reader][utf8]") {
+  for (const char* bad : {"\xff", "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    INFO("bytes " << bad);
+    const std::string text = mutate("\"<y>\": 0.5,", std::string("\"<y") + bad + ">\": 0.5,");
+    try {
+      read_model_string(text, "m.yaml");
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith("m.yaml:8:20: error: the file is not valid UTF-8: byte 0x"));
+    }
+  }
+  // Well-formed UTF-8 stays a name like any other.
+  CHECK_NOTHROW(read_model_string(mutate("\"<y>\": 0.5,", "\"<y\xc3\xa9\xe2\x82\xac>\": 0.5,"), "m.yaml"));
+}
+
+TEST_CASE("a second YAML document in a model file is refused at its marker", "[reader][document]") {
+  const std::string tail = "    - {on: \"<x>\", in: \"*\", needs: [c0], do: \"<b>\", p: 1}\n";
+  try {
+    read_model_string(mutate(tail, tail + "---\nname: other\n"), "m.yaml");
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("m.yaml:32:1: error: a second YAML document"));
+  }
+  // One document, with or without the explicit start marker, is fine.
+  CHECK_NOTHROW(read_model_string("---\n" + kValid, "m.yaml"));
+}
+
+TEST_CASE("a name over the length limit gets a length message, as a key and as a value", "[reader][names]") {
+  const std::string key(1030, 'S');
+  try {
+    read_model_string(mutate("{\"<y>\": 0.5, \"<x>\": 0.5}", "{\"<" + key + ">\": 0.5, \"<x>\": 0.5}"), "m.yaml");
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("m.yaml:8:17: error: a value of 1032 characters: names may be at most 1000 characters"));
+  }
+  const std::string value(1001, 'S');
+  try {
+    read_model_string(mutate("start: S0", "start: " + value), "m.yaml");
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("m.yaml:17:10: error: task.start"));
+    CHECK_THAT(e.what(), Catch::Contains("is not a valid name: it is 1001 characters long; a name may have at most 1000"));
+  }
+}
+
+TEST_CASE("YAML nesting up to the documented depth reads and beyond it is refused", "[reader][depth]") {
+  // docs/model-format.md: nesting deeper than 500 levels is refused (yaml-cpp's guard, and the reader
+  // never recurses itself). 400 levels get as far as the model's own checks.
+  auto nested = [](int depth) { return "format: mrsc/1\nname: " + std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']') + "\n"; };
+  CHECK_THROWS_WITH(read_model_string(nested(400), "m.yaml"), Catch::Contains("name must be a single value"));
+  CHECK_THROWS_WITH(read_model_string(nested(600), "m.yaml"), Catch::Contains("YAML nesting is deeper than 500 levels"));
+}
+
+TEST_CASE("a model file read from a device stops at the input limit, quickly", "[reader][size]") {
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(read_model_file("/dev/zero", 1 << 20), Catch::Contains("larger than the input limit of 1 MiB"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 5.0);
 }

@@ -113,6 +113,6 @@ TEST_CASE("the reader warns about rules that can never fire and a declared class
 }
 
 TEST_CASE("a missing file and a directory are input errors", "[reader]") {
-  CHECK_THROWS_WITH(read_model_file("/nonexistent/model.yaml"), Catch::Contains("cannot open the model file"));
+  CHECK_THROWS_WITH(read_model_file("/nonexistent/model.yaml"), Catch::Contains("cannot open the file: No such file or directory"));
   CHECK_THROWS_WITH(read_model_file(std::filesystem::temp_directory_path().string()), Catch::Contains("is a directory"));
 }
