@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <map>
 
 namespace mrsc::cli {
 namespace {
@@ -27,6 +28,9 @@ struct CheckOptions {
 };
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
+
+// What the text report lists of a long list (states, findings of one code) before it counts the rest.
+constexpr std::size_t kMaxListed = 20;
 
 nlohmann::json names_of(const Model& m, const std::vector<ObsId>& xs) {
   nlohmann::json a = nlohmann::json::array();
@@ -140,6 +144,7 @@ int run_check(const CheckOptions& opt) {
                       {"distance_exact", exact_text(obs.closest->exact)}};
     else
       o["closest"] = nullptr;
+    o["closest_skipped"] = obs.closest_skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(obs.closest_skipped);
     j["observability"] = o;
     if (ctl) {
       nlohmann::json c;
@@ -185,13 +190,17 @@ int run_check(const CheckOptions& opt) {
   if (!r.warnings.empty()) std::cout << "  warnings      " << r.warnings.size() << " (on stderr)\n";
 
   std::cout << "\nObservability (Section 4.2.4.2)\n";
+  // A person reads a screenful: the first kMaxListed states, then a count (--json lists them all).
+  const std::vector<StateId> listed(obs.states.begin(), obs.states.begin() + static_cast<long>(std::min(obs.states.size(), kMaxListed)));
   std::size_t width = 5;
-  for (StateId s : obs.states) width = std::max(width, m.state_name(s).size());
-  for (StateId s : obs.states) {
+  for (StateId s : listed) width = std::max(width, m.state_name(s).size());
+  for (StateId s : listed) {
     std::string name = m.state_name(s);
     std::cout << "  " << name << std::string(width - name.size() + 2, ' ') << "observes " << set_text(m, obs.observation_set[z(s)])
               << "\n" << std::string(width + 4, ' ') << "unique   " << set_text(m, obs.unique[z(s)]) << "  (X_c)\n";
   }
+  if (obs.states.size() > listed.size())
+    std::cout << "  ... and " << obs.states.size() - listed.size() << " more states (--json lists them all)\n";
   if (obs.closest)
     std::cout << "  least observable pair: " << m.state_name(obs.closest->a) << " and " << m.state_name(obs.closest->b)
               << ", total-variation distance " << exact_text(obs.closest->exact) << "\n";
@@ -216,12 +225,16 @@ int run_check(const CheckOptions& opt) {
             << count_severity(findings, Severity::Note) << " note" << (count_severity(findings, Severity::Note) == 1 ? "" : "s") << "\n";
   Severity last = Severity::Note;
   bool first = true;
+  std::map<std::string, std::size_t> per_code;  // printed so far, by code
   for (const Finding& f : findings) {
+    if (++per_code[f.code] > kMaxListed) continue;
     if (first || f.severity != last) std::cout << "\n";
     first = false;
     last = f.severity;
     print_finding(f);
   }
+  for (const auto& [code, n] : per_code)
+    if (n > kMaxListed) std::cout << "  ... and " << n - kMaxListed << " more [" << code << "] findings (--json lists them all)\n";
   return exit_code;
 }
 

@@ -226,9 +226,13 @@ public:
                     : "no observation occurs only in it") +
                ". A DAct-NoIS-Comm controller cannot guard its actions (Section 4.2.4.2); they stay unconditioned.";
       std::vector<StateId> supersets;
-      for (const StatePair& pr : rep.unobservable)
-        if (pr.subset == st) supersets.push_back(pr.superset);
-        else if (pr.equal && pr.superset == st) supersets.push_back(pr.subset);
+      for (const UnobservableGroup& g : rep.unobservable) {
+        if (std::find(g.states.begin(), g.states.end(), st) == g.states.end()) continue;
+        for (StateId other : g.states)
+          if (other != st) supersets.push_back(other);
+        supersets.insert(supersets.end(), g.supersets.begin(), g.supersets.end());
+      }
+      std::sort(supersets.begin(), supersets.end());
       if (!supersets.empty())
         d.text += " It is fundamentally unobservable: every observation it can give can also be made in " + names(model_, supersets) + ".";
       log.push_back(d);

@@ -30,7 +30,7 @@ struct Finding {
   SourceLoc loc;        // the rule, state or field it is about, when known
   // What it names, ids into the model; the meaning per code is in docs/checks.md. For the aliasing
   // codes, states are where the action is wrong (s_i) and related_states where it is correct (s_j);
-  // for unobservable-state, states = {subset, superset}.
+  // for unobservable-state, states share one observation set and related_states' sets contain it.
   std::vector<StateId> states;
   std::vector<StateId> related_states;
   std::vector<ObsId> observations;

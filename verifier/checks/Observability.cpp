@@ -5,6 +5,7 @@
 #include "verifier/checks/Text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace mrsc {
@@ -52,6 +53,82 @@ ObservationDistance observation_distance(const Model& model, StateId a, StateId 
   return out;
 }
 
+namespace {
+
+using Distribution = std::vector<std::pair<ObsId, mpq_class>>;  // ascending ObsId, zero entries dropped
+
+Distribution distribution(const Model& model, StateId s) {
+  std::map<ObsId, mpq_class> d;
+  for (const auto& w : model.world.O.of(s)) d[w.obs] += w.p.exact();
+  Distribution out;
+  for (const auto& [x, p] : d)
+    if (sgn(p) != 0) out.emplace_back(x, p);
+  return out;
+}
+
+// The grouped subset relation: one pass over the distinct observation sets, each compared only with
+// the sets that contain its rarest observation (an inverted index), never state by state.
+std::vector<UnobservableGroup> unobservable_groups(const Model& model, const ObservabilityReport& r) {
+  std::map<std::vector<ObsId>, int> index;  // distinct non-empty set -> group
+  std::vector<std::vector<ObsId>> sets;
+  std::vector<std::vector<StateId>> members;
+  for (StateId s : r.states) {
+    const auto& set = r.observation_set[static_cast<std::size_t>(s)];
+    if (set.empty()) continue;  // reported once as blind, not as a subset of everything
+    auto [it, fresh] = index.try_emplace(set, static_cast<int>(sets.size()));
+    if (fresh) {
+      sets.push_back(set);
+      members.emplace_back();
+    }
+    members[static_cast<std::size_t>(it->second)].push_back(s);
+  }
+  std::vector<std::vector<int>> containing(static_cast<std::size_t>(model.world.observations.size()));
+  for (std::size_t g = 0; g < sets.size(); ++g)
+    for (ObsId x : sets[g]) containing[static_cast<std::size_t>(x)].push_back(static_cast<int>(g));
+  std::vector<UnobservableGroup> out;
+  for (std::size_t g = 0; g < sets.size(); ++g) {
+    const auto& a = sets[g];
+    ObsId rarest = a.front();
+    for (ObsId x : a)
+      if (containing[static_cast<std::size_t>(x)].size() < containing[static_cast<std::size_t>(rarest)].size()) rarest = x;
+    std::vector<StateId> supersets;
+    for (int h : containing[static_cast<std::size_t>(rarest)]) {
+      const auto& b = sets[static_cast<std::size_t>(h)];
+      if (static_cast<std::size_t>(h) == g || b.size() <= a.size() || !std::includes(b.begin(), b.end(), a.begin(), a.end())) continue;
+      supersets.insert(supersets.end(), members[static_cast<std::size_t>(h)].begin(), members[static_cast<std::size_t>(h)].end());
+    }
+    if (members[g].size() < 2 && supersets.empty()) continue;
+    std::sort(supersets.begin(), supersets.end());
+    UnobservableGroup u;
+    u.states = members[g];
+    if (supersets.size() > UnobservableGroup::kMaxSupersets) {
+      u.more_supersets = supersets.size() - UnobservableGroup::kMaxSupersets;
+      supersets.resize(UnobservableGroup::kMaxSupersets);
+    }
+    u.supersets = std::move(supersets);
+    out.push_back(std::move(u));
+  }
+  // In file order of each group's first state.
+  std::sort(out.begin(), out.end(), [&](const UnobservableGroup& x, const UnobservableGroup& y) {
+    return std::find(r.states.begin(), r.states.end(), x.states.front()) < std::find(r.states.begin(), r.states.end(), y.states.front());
+  });
+  return out;
+}
+
+// The total-variation distance in doubles, for the scan; the winner is recomputed exactly.
+double distance_d(const std::vector<std::pair<ObsId, double>>& a, double na, const std::vector<std::pair<ObsId, double>>& b, double nb) {
+  double sum = std::fabs(na - nb);
+  std::size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) sum += a[i++].second;
+    else if (i == a.size() || b[j].first < a[i].first) sum += b[j++].second;
+    else sum += std::fabs(a[i++].second - b[j++].second);
+  }
+  return sum / 2;
+}
+
+}  // namespace
+
 ObservabilityReport observability(const Model& model) {
   ObservabilityReport r;
   r.observation_set = observation_sets(model);
@@ -59,33 +136,16 @@ ObservabilityReport observability(const Model& model) {
   for (StateId s = 0; s < model.state_count(); ++s)
     if (!model.task.is_terminal(s)) r.states.push_back(s);
 
-  auto set_of = [&](StateId s) -> const std::vector<ObsId>& { return r.observation_set[static_cast<std::size_t>(s)]; };
   for (StateId s : r.states)
-    if (set_of(s).empty()) r.blind.push_back(s);
-
-  for (StateId i : r.states) {
-    if (set_of(i).empty()) continue;  // reported once as blind, not as a subset of everything
-    for (StateId j : r.states) {
-      if (i == j) continue;
-      const auto& a = set_of(i);
-      const auto& b = set_of(j);
-      if (!std::includes(b.begin(), b.end(), a.begin(), a.end())) continue;
-      bool equal = a == b;
-      if (equal && j < i) continue;  // the equal pair was listed from the earlier state
-      r.unobservable.push_back(StatePair{i, j, equal});
-    }
-  }
+    if (r.observation_set[static_cast<std::size_t>(s)].empty()) r.blind.push_back(s);
+  r.unobservable = unobservable_groups(model, r);
 
   // Identical distributions: equal exact O(s, .) (then "nothing observed" is equal too). Grouped by
-  // the canonical listing, zero entries dropped.
-  std::map<std::vector<std::pair<ObsId, mpq_class>>, std::vector<StateId>> groups;
-  std::vector<std::vector<std::pair<ObsId, mpq_class>>> order;
+  // the canonical listing.
+  std::map<Distribution, std::vector<StateId>> groups;
+  std::vector<Distribution> order;
   for (StateId s : r.states) {
-    std::map<ObsId, mpq_class> d;
-    for (const auto& w : model.world.O.of(s)) d[w.obs] += w.p.exact();
-    std::vector<std::pair<ObsId, mpq_class>> key;
-    for (const auto& [x, p] : d)
-      if (sgn(p) != 0) key.emplace_back(x, p);
+    Distribution key = distribution(model, s);
     auto [it, fresh] = groups.try_emplace(key);
     if (fresh) order.push_back(key);
     it->second.push_back(s);
@@ -93,10 +153,38 @@ ObservabilityReport observability(const Model& model) {
   for (const auto& key : order)
     if (groups[key].size() >= 2) r.identical.push_back(groups[key]);
 
-  for (std::size_t i = 0; i < r.states.size(); ++i)
-    for (std::size_t j = i + 1; j < r.states.size(); ++j) {
-      ObservationDistance d = observation_distance(model, r.states[i], r.states[j]);
-      if (!r.closest || d.exact < r.closest->exact) r.closest = d;
+  // The closest pair. Two identical states are at distance 0: the first such pair in file order.
+  if (!r.identical.empty()) {
+    r.closest = observation_distance(model, r.identical.front()[0], r.identical.front()[1]);
+    return r;
+  }
+  if (r.states.size() < 2) return r;
+  if (r.states.size() > ObservabilityReport::kMaxClosestStates) {
+    r.closest_skipped = std::to_string(r.states.size()) + " states with distinct observation distributions, more than " +
+                        std::to_string(ObservabilityReport::kMaxClosestStates) + " (every pair would be compared)";
+    return r;
+  }
+  // Every pair in doubles, then exactly among those within rounding of the smallest (first in file
+  // order on an exact tie, as a scan of the pairs in order would give).
+  const std::size_t n = r.states.size();
+  std::vector<std::vector<std::pair<ObsId, double>>> dist(n);
+  std::vector<double> nothing(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const auto& [x, p] : distribution(model, r.states[i])) dist[i].emplace_back(x, p.get_d());
+    nothing[i] = model.world.O.nothing(r.states[i]).value();
+  }
+  double best = 2;
+  std::vector<double> d(n * (n - 1) / 2);
+  for (std::size_t i = 0, k = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j, ++k) best = std::min(best, d[k] = distance_d(dist[i], nothing[i], dist[j], nothing[j]));
+  constexpr int kExactCandidates = 256;
+  int candidates = 0;
+  for (std::size_t i = 0, k = 0; i < n && candidates < kExactCandidates; ++i)
+    for (std::size_t j = i + 1; j < n && candidates < kExactCandidates; ++j, ++k) {
+      if (d[k] > best + 1e-12) continue;
+      ++candidates;
+      ObservationDistance e = observation_distance(model, r.states[i], r.states[j]);
+      if (!r.closest || e.exact < r.closest->exact) r.closest = e;
     }
   return r;
 }
@@ -121,21 +209,26 @@ std::vector<Finding> check_observability(const Model& model, const Observability
     out.push_back(std::move(f));
   }
 
-  for (const StatePair& p : r.unobservable) {
-    const auto& set = r.observation_set[static_cast<std::size_t>(p.subset)];
+  for (const UnobservableGroup& g : r.unobservable) {
+    const auto& set = r.observation_set[static_cast<std::size_t>(g.states.front())];
     Finding f;
     f.severity = Severity::Warning;
     f.code = "unobservable-state";
-    f.loc = loc_of(p.subset);
-    f.states = {p.subset, p.superset};
+    f.loc = loc_of(g.states.front());
+    f.states = g.states;
+    f.related_states = g.supersets;
     f.observations = set;
-    if (p.equal) {
-      f.message = model.state_name(p.subset) + " and " + model.state_name(p.superset) + " give the same observation set " +
-                  T::obs_set(model, set) + ": each is fundamentally unobservable with respect to the other; " + consequence + ".";
-    } else {
-      f.message = model.state_name(p.subset) + " is fundamentally unobservable: every observation it can give, " +
-                  T::obs_set(model, set) + ", can also be made in " + model.state_name(p.superset) + "; " + consequence + ".";
-    }
+    const bool one = g.states.size() == 1;
+    std::string text;
+    if (!one)
+      text = T::states_and(model, g.states) + " give the same observation set " + T::obs_set(model, set) +
+             ": each is fundamentally unobservable with respect to the others";
+    if (!g.supersets.empty())
+      text += (one ? model.state_name(g.states.front()) + " is fundamentally unobservable: every observation it can give, " +
+                         T::obs_set(model, set) + ", can"
+                   : "; every observation they can give can") +
+              " also be made in " + T::states_and(model, g.supersets, g.more_supersets);
+    f.message = text + "; " + consequence + ".";
     out.push_back(std::move(f));
   }
 
@@ -151,6 +244,13 @@ std::vector<Finding> check_observability(const Model& model, const Observability
     out.push_back(std::move(f));
   }
 
+  if (!r.closest_skipped.empty()) {
+    Finding f;
+    f.severity = Severity::Note;
+    f.code = "observation-distance";
+    f.message = "the least observable pair of task states was not computed: " + r.closest_skipped + ".";
+    out.push_back(std::move(f));
+  }
   if (r.closest) {
     Finding f;
     f.severity = Severity::Note;

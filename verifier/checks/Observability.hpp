@@ -19,11 +19,14 @@ std::vector<std::vector<ObsId>> observation_sets(const Model& model);
 // task state s' (indexed by StateId, ascending ObsId).
 std::vector<std::vector<ObsId>> unique_observations(const Model& model);
 
-// s_i's observation set is a subset of s_j's. When the sets are equal the pair is listed once, with
-// subset the state that comes first in the file, and equal set.
-struct StatePair {
-  StateId subset = -1, superset = -1;
-  bool equal = false;
+// Fundamentally unobservable states, grouped so that the report stays linear in the states: the states
+// that share one non-empty observation set, and the states whose sets strictly contain it. A group is
+// reported when it has two or more states or some superset.
+struct UnobservableGroup {
+  std::vector<StateId> states;     // sharing the observation set, in file order
+  std::vector<StateId> supersets;  // whose set strictly contains it, in file order, at most kMaxSupersets
+  std::size_t more_supersets = 0;  // such states not listed
+  static constexpr std::size_t kMaxSupersets = 1000;
 };
 
 // The total-variation distance ½ Σ |O(a, x) − O(b, x)| between two states' observation distributions,
@@ -39,9 +42,13 @@ struct ObservabilityReport {
   std::vector<std::vector<ObsId>> observation_set;  // by StateId, as observation_sets()
   std::vector<std::vector<ObsId>> unique;           // by StateId: X_c, as unique_observations()
   std::vector<StateId> blind;                     // non-terminal states that give no observation at all
-  std::vector<StatePair> unobservable;            // among states with a non-empty observation set
+  std::vector<UnobservableGroup> unobservable;    // among states with a non-empty observation set
   std::vector<std::vector<StateId>> identical;    // groups (two or more) with identical distributions
   std::optional<ObservationDistance> closest;     // the smallest distance between two non-terminal states
+  // Why `closest` is absent although there are two states: every pair of distinct distributions is
+  // compared, which is quadratic, so beyond kMaxClosestStates of them it is not computed.
+  std::string closest_skipped;
+  static constexpr std::size_t kMaxClosestStates = 5000;
 };
 
 ObservabilityReport observability(const Model& model);

@@ -19,14 +19,16 @@ std::string obs_set(const Model& model, const std::vector<ObsId>& xs) {
   return out + "}";
 }
 
-static std::vector<std::string> state_names(const Model& model, const std::vector<StateId>& ss) {
+static std::string state_list(const Model& model, const std::vector<StateId>& ss, std::size_t more, const std::string& last_sep) {
   std::vector<std::string> names;
-  for (StateId s : ss) names.push_back(model.state_name(s));
-  return names;
+  for (std::size_t i = 0; i < ss.size() && i < kMaxNamed; ++i) names.push_back(model.state_name(ss[i]));
+  const std::size_t rest = (ss.size() > kMaxNamed ? ss.size() - kMaxNamed : 0) + more;
+  if (rest > 0) names.push_back(std::to_string(rest) + " more state" + (rest == 1 ? "" : "s"));
+  return join(names, last_sep);
 }
 
-std::string states_and(const Model& model, const std::vector<StateId>& ss) { return join(state_names(model, ss), " and "); }
-std::string states_or(const Model& model, const std::vector<StateId>& ss) { return join(state_names(model, ss), " or "); }
+std::string states_and(const Model& model, const std::vector<StateId>& ss, std::size_t more) { return state_list(model, ss, more, " and "); }
+std::string states_or(const Model& model, const std::vector<StateId>& ss, std::size_t more) { return state_list(model, ss, more, " or "); }
 
 std::string message_set(const Controller& c, const std::vector<MessageId>& ms) {
   std::string out = "{";
