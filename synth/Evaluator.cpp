@@ -20,12 +20,45 @@ std::string Evaluator::describe() const {
   return "Monte Carlo, " + std::to_string(options_.trials) + " trials, seed " + std::to_string(options_.seed);
 }
 
+void Evaluator::track_best(BestSoFar* best, std::function<double(const Evaluation&)> score, std::string score_name) {
+  best_ = best;
+  score_ = std::move(score);
+  score_name_ = std::move(score_name);
+}
+
+void Evaluator::offer(const Model& model, double score) {
+  if (!best_ || !model.controller || (best_->controller && !(score > best_->score))) return;
+  best_->controller = *model.controller;
+  best_->score = score;
+  best_->evaluation = evaluations_;
+}
+
+void Evaluator::progress() {
+  if (best_) best_->evaluations = evaluations_;
+  if (!options_.stop) return;
+  Progress p{"synthesis", "evaluations", static_cast<std::uint64_t>(evaluations_)};
+  if (best_ && best_->controller) {
+    p.best = best_->score;
+    p.best_name = score_name_;
+  }
+  options_.stop->report(p);
+}
+
+void Evaluator::account(long evaluations, double seconds) {
+  evaluations_ += evaluations;
+  seconds_ += seconds;
+  progress();
+}
+
 Evaluation Evaluator::evaluate(const Model& model) {
+  poll(options_.stop, "synthesis");
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation e;
   if (options_.kind == EvaluatorKind::Exact) {
     AnalysisOptions a;
     a.build.max_states = options_.max_states;
+    a.build.stop = options_.stop;
+    a.solver.stop = options_.stop;
     a.horizon = options_.horizon;
     AnalysisResult r = analyze(model, a);
     e.p_success = r.p_success.value;
@@ -42,8 +75,11 @@ Evaluation Evaluator::evaluate(const Model& model) {
     s.seed = options_.seed;
     s.threads = options_.threads;
     if (options_.horizon) s.max_rounds = static_cast<int>(std::clamp<long>(*options_.horizon, 1, mc::kMaxMaxRounds));
+    s.stop_condition = options_.stop;
     mc::validate(s);
     mc::SimulationResult r = mc::simulate(model, s);
+    // A stopped run is a partial estimate: no score for a candidate.
+    if (r.interrupted) poll(options_.stop, "synthesis (a Monte Carlo evaluation)");
     const double n = static_cast<double>(r.trials);
     e.p_success = static_cast<double>(r.successes) / n;
     e.p_failure = static_cast<double>(r.failures) / n;
@@ -54,6 +90,8 @@ Evaluation Evaluator::evaluate(const Model& model) {
   }
   ++evaluations_;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (score_) offer(model, score_(e));
+  progress();
   return e;
 }
 

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "model/Model.hpp"
+#include "model/StopCondition.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,18 @@ struct EvaluatorOptions {
   std::uint64_t seed = 1;                 // mc: the same seed for every evaluation (common random numbers)
   int threads = 0;                        // mc: 0 = every hardware thread
   std::optional<long> horizon;            // also P(success within K rounds); mc runs K rounds at most
+  // --time-limit and SIGINT/SIGTERM: polled before and inside every evaluation (StoppedError), with
+  // the evaluations and the best score so far as progress.
+  const StopCondition* stop = nullptr;
+};
+
+// The best controller evaluated so far, kept where the caller can read it when the run is stopped
+// before its end (synth -o then writes it).
+struct BestSoFar {
+  std::optional<Controller> controller;
+  double score = 0.0;     // by the score the Evaluator was given (Objective::fitness)
+  long evaluation = 0;    // which evaluation found it
+  long evaluations = 0;   // evaluations so far, of all candidates
 };
 
 // One evaluation of a model with a controller (model.robots robots).
@@ -44,16 +58,24 @@ public:
   std::string name() const;  // "exact" or "mc"
   std::string describe() const;  // "exact chain" / "Monte Carlo, 10000 trials, seed 1"
 
-  // Counts work done outside evaluate() (the gradient optimizer's value-and-gradient solves).
-  void account(long evaluations, double seconds) {
-    evaluations_ += evaluations;
-    seconds_ += seconds;
-  }
+  // Counts work done outside evaluate() (the gradient optimizer's value-and-gradient solves), and
+  // polls the stop like evaluate().
+  void account(long evaluations, double seconds);
+
+  // Keeps in *best the controller of every evaluated model that beats it by `score`; offer() is for
+  // models evaluated outside evaluate() (the gradient optimizer's points).
+  void track_best(BestSoFar* best, std::function<double(const Evaluation&)> score, std::string score_name);
+  void offer(const Model& model, double score);
 
 private:
+  void progress();
+
   EvaluatorOptions options_;
   long evaluations_ = 0;
   double seconds_ = 0.0;
+  BestSoFar* best_ = nullptr;
+  std::function<double(const Evaluation&)> score_;
+  std::string score_name_ = "score";
 };
 
 // Two scores are the same when they differ by at most this relative amount: ties are then broken by

@@ -58,15 +58,16 @@ struct Run {
   const GradientPoint& at(const std::vector<double>& x) {
     if (x == last_x && evaluations > 0) return last;
     const auto t0 = std::chrono::steady_clock::now();
-    last = gradient_point(*model, *rules, x, *objective, max_states);
-    evaluator->account(1, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    last = gradient_point(*model, *rules, x, *objective, max_states, evaluator->options().stop);
     ++evaluations;
     last_x = x;
     const double fit = last.constraint > 0 ? -last.constraint : last.objective;
     if (fit > best_fitness) {
       best_fitness = fit;
       best_x = x;
+      evaluator->offer(model_at(*model, *rules, x), fit);
     }
+    evaluator->account(1, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return last;
   }
 };
@@ -98,11 +99,13 @@ double constraint_cb(const std::vector<double>& x, std::vector<double>& grad, vo
 }  // namespace
 
 GradientPoint gradient_point(const Model& model, const std::vector<ActRule>& rules, const std::vector<double>& theta,
-                             const Objective& objective, std::uint64_t max_states) {
+                             const Objective& objective, std::uint64_t max_states, const StopCondition* stop) {
   std::vector<RuleRef> params;
   for (std::size_t i = 0; i < rules.size(); ++i) params.push_back({RuleRef::Kind::Act, static_cast<int>(i)});
   GradientOptions go;
   go.build.max_states = max_states;
+  go.build.stop = stop;
+  go.solver.stop = stop;
   if (objective.kind == Objective::Kind::Within) go.horizon = objective.horizon;
   const GradientResult r = success_gradient(model_at(model, rules, theta), params, go);
   GradientPoint p;

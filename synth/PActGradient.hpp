@@ -26,6 +26,6 @@ struct GradientPoint {
 inline constexpr double kDeadLog = -1000.0;
 
 GradientPoint gradient_point(const Model& model, const std::vector<ActRule>& rules, const std::vector<double>& theta,
-                             const Objective& objective, std::uint64_t max_states);
+                             const Objective& objective, std::uint64_t max_states, const StopCondition* stop = nullptr);
 
 }  // namespace mrsc::synth

@@ -73,6 +73,9 @@ SynthesisResult synthesize(const Model& model, const SynthOptions& options) {
   EvaluatorOptions eo = options.evaluator;
   options.objective.configure(eo);
   Evaluator evaluator(eo);
+  if (options.best_so_far)
+    evaluator.track_best(options.best_so_far, [&options](const Evaluation& e) { return options.objective.fitness(e); },
+                         options.method == Method::PActNoISNoComm ? options.objective.describe() : "P(success)");
   switch (options.method) {
     case Method::DActNoISNoComm: return synthesize_dact_nois_nocomm(model, options);
     case Method::DActISNoComm: return synthesize_dact_is_nocomm(model, options, evaluator);

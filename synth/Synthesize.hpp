@@ -91,6 +91,9 @@ struct SynthOptions {
   Objective objective;       // method 4 only
   std::uint64_t seed = 1;    // the GA's and the multi-start's random numbers
   int digits = 4;            // method 4: decimals of the written probabilities (Table 5.4 has 4)
+  // When given, the best controller evaluated so far is kept here (by the objective's fitness), for
+  // a run stopped by evaluator.stop before it ends.
+  BestSoFar* best_so_far = nullptr;
 };
 
 struct SynthesisResult {

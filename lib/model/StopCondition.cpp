@@ -4,7 +4,9 @@
 
 #include "model/Errors.hpp"
 
+#include <algorithm>
 #include <csignal>
+#include <string_view>
 #include <cstdio>
 
 namespace mrsc {
@@ -30,9 +32,9 @@ std::string describe(const Progress& p, double seconds) {
     if (p.total) out += "/" + std::to_string(p.total);
     out += std::string(" ") + p.unit;
     if (p.waiting) out += ", " + std::to_string(p.waiting) + " waiting";
-    if (seconds >= 0.5 && p.done > 0) out += ", " + number(static_cast<double>(p.done) / seconds, "%.3g") + " " + p.unit + "/s";
+    if (seconds >= 0.5 && p.done > 0) out += ", " + number(static_cast<double>(p.done) / seconds, "%.3g") + "/s";
   }
-  if (p.best) out += std::string(", best ") + (*p.best_name ? p.best_name : "score") + " so far " + number(*p.best, "%.6g");
+  if (p.best) out += ", best " + (p.best_name.empty() ? std::string("score") : p.best_name) + " so far " + number(*p.best, "%.6g");
   return out;
 }
 
@@ -63,7 +65,9 @@ void StopCondition::reset_signals() { g_signals.store(0, std::memory_order_relax
 
 std::string StopCondition::last_progress() const {
   std::lock_guard lock(mutex_);
-  return last_ ? describe(*last_) : std::string();
+  std::string out;
+  for (const Progress& p : last_) out += (out.empty() ? "" : "; ") + describe(p);
+  return out;
 }
 
 std::string StopCondition::stop_message(const char* where) const {
@@ -72,7 +76,7 @@ std::string StopCondition::stop_message(const char* where) const {
   std::string stage = where ? where : "running";
   {
     std::lock_guard lock(mutex_);
-    if (!where && last_) stage = last_->stage;
+    if (!where && !last_.empty()) stage = last_.back().stage;
   }
   std::string msg = why + " while " + stage + ", after " + number(elapsed_seconds(), "%.3g") + " s";
   const std::string done = last_progress();
@@ -90,7 +94,9 @@ void StopCondition::report(const Progress& p) const {
   bool due = false;
   {
     std::lock_guard lock(mutex_);
-    last_ = p;
+    auto it = std::find_if(last_.begin(), last_.end(), [&](const Progress& q) { return std::string_view(q.stage) == p.stage; });
+    if (it == last_.end()) last_.push_back(p);
+    else *it = p;
     if (sink_ && std::chrono::duration<double>(now - last_sink_).count() >= interval_) {
       last_sink_ = now;
       due = true;

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mrsc {
 
@@ -20,7 +21,7 @@ struct Progress {
   std::uint64_t total = 0;    // 0 when not known in advance
   std::uint64_t waiting = 0;  // chain builds: states found but not explored yet
   std::optional<double> best; // synthesis: the best score so far
-  const char* best_name = "";  // what `best` is: "P(success)"
+  std::string best_name;      // what `best` is: "P(success)"
 };
 
 // "building the chain: 1200 states, 800 waiting, 950 states/s" (rate over `seconds`, when given).
@@ -58,7 +59,8 @@ public:
   // thread at a time.
   void report(const Progress& p) const;
 
-  // The last progress reported, described ("" before the first); safe from any thread.
+  // The last progress reported by each stage, described ("building the chain: ...; synthesis: 12
+  // evaluations"; "" before the first), in the order the stages first reported; safe from any thread.
   std::string last_progress() const;
   double elapsed_seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   // The message of the StoppedError check() throws: "the time limit of 5 s ... was reached while
@@ -72,7 +74,7 @@ private:
   ProgressSink sink_;
   double interval_ = 0.5;
   mutable std::mutex mutex_;  // guards last_ and last_sink_
-  mutable std::optional<Progress> last_;
+  mutable std::vector<Progress> last_;  // the latest of each stage, in the order the stages first reported
   mutable Clock::time_point last_sink_;
 };
 

@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 
 namespace mrsc::mc {
@@ -76,10 +77,14 @@ long double to_long_double(u128 x) {
          static_cast<long double>(static_cast<std::uint64_t>(x));
 }
 
-int resolve_threads(int requested) {
-  if (requested > 0) return requested;
+int hardware_threads() {
   const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : static_cast<int>(std::min(hw, 256u));
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return std::min(requested, max_threads());
+  return hardware_threads();
 }
 
 std::string number(double x) {
@@ -89,6 +94,8 @@ std::string number(double x) {
 }
 
 }  // namespace
+
+int max_threads() { return std::min(1024, std::max(4, 4 * hardware_threads())); }
 
 std::string_view stop_rule_name(StopRule rule) {
   switch (rule) {
@@ -141,7 +148,9 @@ double SimulationResult::terminal_fraction(StateId s) const {
 SimulationResult simulate(const Model& model, const SimulationOptions& options) {
   validate(options);
   const CompiledModel compiled = compile(model);
-  return simulate(compiled, options);
+  SimulationResult r = simulate(compiled, options);
+  r.tiny_probability = first_tiny_probability(model);
+  return r;
 }
 
 SimulationResult simulate(const CompiledModel& model, const SimulationOptions& options) {
@@ -160,6 +169,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
 
   std::atomic<std::uint64_t> next_block{0};
   std::atomic<bool> stop{false};
+  std::atomic<bool> interrupted{false};  // stop was asked from outside (stop_condition): keep what was done
   std::atomic<std::uint64_t> done{0}, done_successes{0};
   std::mutex mutex;
   std::condition_variable wake;
@@ -178,21 +188,23 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         const std::uint64_t first = b * block, last = std::min(target, first + block);
         Tally t(model.state_count);
         for (std::uint64_t i = first; i < last; ++i) {
+          // A stop finishes the trial under way only: a block can be long.
+          if (interrupted.load(std::memory_order_relaxed)) break;
           const TrialRunner::Summary s = runner.run(options.seed, i, options.max_rounds);
           t.add(s, runner.reached());
         }
         done.fetch_add(t.trials, std::memory_order_relaxed);
         done_successes.fetch_add(t.successes, std::memory_order_relaxed);
-        if (paper) {
+        if (paper && !interrupted) {
           std::lock_guard lock(mutex);
           pending.emplace(b, std::move(t));
           wake.notify_all();
         } else {
-          mine.add(t);
+          mine.add(t);  // an interrupted run keeps every trial done, in order or not
         }
       }
       std::lock_guard lock(mutex);
-      if (!paper) total.add(mine);
+      total.add(mine);
       --running;
       wake.notify_all();
     } catch (...) {
@@ -217,12 +229,25 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
     }
   } joiner{pool, stop};
   pool.reserve(static_cast<std::size_t>(threads));
+  int started_threads = 0;
   for (int t = 0; t < threads; ++t) {
     {
       std::lock_guard lock(mutex);
       ++running;
     }
-    pool.emplace_back(worker);
+    try {
+      pool.emplace_back(worker);
+      ++started_threads;
+    } catch (const std::system_error& e) {
+      // The system refuses more threads (a process or memory limit): go on with those that started.
+      {
+        std::lock_guard lock(mutex);
+        --running;
+      }
+      if (started_threads == 0)
+        throw ResourceError(std::string("could not start a worker thread for the simulation: ") + e.what() + " (lower --threads)");
+      break;
+    }
   }
 
   // The calling thread: takes the paper rule's blocks in index order and reports progress.
@@ -247,6 +272,10 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         previous_estimate = estimate;
       }
       if (running == 0) break;
+      if (options.stop_condition && !interrupted && options.stop_condition->stop_requested()) {
+        interrupted = true;
+        stop = true;
+      }
       const auto now = std::chrono::steady_clock::now();
       if (options.progress && now - last_report >= interval) {
         last_report = now;
@@ -263,11 +292,14 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   }
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  // Paper rule, interrupted: the blocks done but not yet taken in order count too.
+  if (interrupted)
+    for (const auto& [b, t] : pending) total.add(t);
 
   SimulationResult r;
   r.robots = model.robots;
   r.seed = options.seed;
-  r.threads = threads;
+  r.threads = started_threads;
   r.max_rounds = options.max_rounds;
   r.stop = options.stop;
   r.precision = options.stop == StopRule::Trials ? 0.0 : options.precision;
@@ -286,6 +318,11 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   r.ended_in = std::move(total.ended_in);
   r.rounds_simulated = total.rounds_simulated;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (interrupted) {
+    r.interrupted = true;
+    r.interrupted_by_signal = options.stop_condition->interrupted();
+    r.stopped_by = options.stop_condition->stop_message("simulating") + "; " + std::to_string(r.trials) + " trials done";
+  }
   return r;
 }
 

@@ -3,12 +3,16 @@
 #pragma once
 
 #include "model/Model.hpp"
+#include "model/StopCondition.hpp"
+#include "model/Underflow.hpp"
 #include "montecarlo/CompiledModel.hpp"
 #include "montecarlo/Interval.hpp"
 #include "montecarlo/Trial.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,12 +49,18 @@ struct SimulationOptions {
   double confidence = 0.95;               // of every interval, strictly between 0 and 1
   IntervalMethod interval = IntervalMethod::Wilson;
   std::uint64_t seed = kDefaultSeed;
-  int threads = 0;                        // 0: every hardware thread
+  int threads = 0;                        // 0: every hardware thread; more than max_threads() are clamped
   int max_rounds = kDefaultMaxRounds;     // a trial not ended after this many rounds is a timeout
   // Called on the calling thread about every progress_interval seconds while the run lasts.
   std::function<void(const SimulationProgress&)> progress;
   double progress_interval = 0.25;
+  // --time-limit and SIGINT/SIGTERM: when it asks to stop, the workers finish their current trial and
+  // the result covers the trials done so far, marked `interrupted` (nothing is thrown).
+  const StopCondition* stop_condition = nullptr;
 };
+
+// The most worker threads a run starts: 4 per hardware thread (at least 4). More only cost memory.
+int max_threads();
 
 // Throws InputError naming the option (by its command-line name) when a value is out of range.
 void validate(const SimulationOptions& options);
@@ -83,13 +93,24 @@ struct SimulationResult {
   std::uint64_t rounds_simulated = 0;  // over all trials, timeouts included (robot-rounds = this * robots)
   double seconds = 0.0;                // wall-clock time: the one field that is not reproducible
 
+  // The run was stopped before its planned trials (SimulationOptions::stop_condition): the counts and intervals
+  // are those of the `trials` done, whichever they were; `stopped_by` is the StopCondition's message.
+  // simulate(const Model&) only: a probability the model states below the smallest normal double,
+  // which the trials draw with as 0 (model/Underflow.hpp).
+  std::optional<TinyProbability> tiny_probability;
+
+  bool interrupted = false;
+  bool interrupted_by_signal = false;  // SIGINT/SIGTERM, else the time limit
+  std::string stopped_by;
+
   double reach_fraction(StateId s) const;
   double terminal_fraction(StateId s) const;
 };
 
 // Same options and seed give bit-identical results (every field but `seconds`) for any thread
 // count: trial i draws from trial_stream(seed, i) only, counts are integers, and the paper rule
-// decides on prefixes of the trial indices.
+// decides on prefixes of the trial indices (an interrupted run excepted). Threads the system refuses
+// to start are done without, when at least one started (ResourceError otherwise).
 SimulationResult simulate(const Model& model, const SimulationOptions& options);
 SimulationResult simulate(const CompiledModel& model, const SimulationOptions& options);
 

@@ -173,7 +173,12 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
     Scalar e = g / ps;
     out.expected_rounds_success = number(e);
   }
-  if constexpr (std::is_same_v<Scalar, double>) out.underflow = std::fetestexcept(FE_UNDERFLOW) != 0;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // The reader's conversion to double happens before the flag was cleared: a probability the file
+    // states below the normal range is found from its exact value instead.
+    out.tiny_probability = first_tiny_probability(model);
+    out.underflow = std::fetestexcept(FE_UNDERFLOW) != 0 || out.tiny_probability.has_value();
+  }
   if (options.horizon) out.horizon = horizon(chain, *options.horizon);
   out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
@@ -181,24 +186,29 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
 
 }  // namespace
 
-void require_exact_distributions(const Model& model) {
+std::optional<InputError> inexact_distribution(const Model& model) {
   for (StateId s = 0; s < model.state_count(); ++s) {
     if (model.task.is_terminal(s)) continue;
     mpq_class sum(0);
     for (const auto& w : model.world.O.of(s)) sum += w.p.exact();
     if (sum > 1)
-      throw InputError(model.world.state_loc[static_cast<std::size_t>(s)],
-                       "the rational solver needs exact probabilities: the observation probabilities of state '" + model.state_name(s) +
-                           "' sum to " + exact_text(sum) + ", more than 1 (write them exactly, e.g. as fractions like 1/3)");
+      return InputError(model.world.state_loc[static_cast<std::size_t>(s)],
+                        "the rational solver needs exact probabilities: the observation probabilities of state '" + model.state_name(s) +
+                            "' sum to " + exact_text(sum) + ", more than 1 (write them exactly, e.g. as fractions like 1/3)");
     for (const auto& e : model.world.P.by_state[static_cast<std::size_t>(s)]) {
       mpq_class total(0);
       for (const auto& o : e.outcomes) total += o.p.exact();
       if (total != 1)
-        throw InputError(e.loc, "the rational solver needs exact probabilities: the outcomes of " + model.action_name(e.action) +
-                                    " in state '" + model.state_name(s) + "' sum to " + exact_text(total) +
-                                    ", not exactly 1 (write them exactly, e.g. as fractions like 1/3)");
+        return InputError(e.loc, "the rational solver needs exact probabilities: the outcomes of " + model.action_name(e.action) +
+                                     " in state '" + model.state_name(s) + "' sum to " + exact_text(total) +
+                                     ", not exactly 1 (write them exactly, e.g. as fractions like 1/3)");
     }
   }
+  return std::nullopt;
+}
+
+void require_exact_distributions(const Model& model) {
+  if (auto e = inexact_distribution(model)) throw *e;
 }
 
 AnalysisResult analyze(const Model& model, const AnalysisOptions& options) {

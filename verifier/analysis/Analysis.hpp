@@ -2,7 +2,9 @@
 // expected rounds and horizon probabilities from the compiled chain (docs/exact-analysis.md).
 #pragma once
 
+#include "model/Errors.hpp"
 #include "model/Model.hpp"
+#include "model/Underflow.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 
@@ -47,8 +49,10 @@ struct AnalysisResult {
   std::int64_t transitions = 0;   // transient-to-transient transitions
   int stuck_states = 0;           // chain states from which neither success nor failure is reachable
   // Doubles only: some probability fell below the smallest normal double (about 2e-308) while the
-  // chain was built or solved, so values that small are 0 or imprecise (--solver rational is exact).
+  // chain was built or solved, or the model itself states one (tiny_probability), so values that
+  // small are 0 or imprecise (--solver rational is exact).
   bool underflow = false;
+  std::optional<TinyProbability> tiny_probability;  // doubles only: the first one the model states
   bool lumped = false;            // some internal states were counted together (IStateLumping.hpp)
   std::string solver;
   double residual = 0.0;          // largest ‖A x − b‖∞ over the solves (0 and exact for rational)
@@ -65,5 +69,7 @@ AnalysisResult analyze(const Model& model, const AnalysisOptions& options);
 // The rational solver needs every distribution of the file to be exact: observation sums <= 1 and
 // outcome sums = 1 with no tolerance. Throws InputError naming the first that is not.
 void require_exact_distributions(const Model& model);
+// The same test without throwing: the error require_exact_distributions() would throw, or nothing.
+std::optional<InputError> inexact_distribution(const Model& model);
 
 }  // namespace mrsc

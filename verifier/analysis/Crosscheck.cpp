@@ -38,6 +38,7 @@ CrosscheckResult crosscheck(const Model& model, const CrosscheckOptions& options
   a.horizon = options.simulation.max_rounds;
   r.exact = analyze(model, a);
   r.simulation = mc::simulate(model, options.simulation);
+  r.tiny_probability = first_tiny_probability(model);
   const std::string k = std::to_string(options.simulation.max_rounds);
   r.comparisons.push_back(compare("P(success within " + k + " rounds)", r.exact.horizon->p_success.value, r.simulation.p_success, r.simulation.trials));
   r.comparisons.push_back(compare("P(failure within " + k + " rounds)", r.exact.horizon->p_failure.value, r.simulation.p_failure, r.simulation.trials));

@@ -5,6 +5,7 @@
 #include "montecarlo/Simulate.hpp"
 #include "verifier/analysis/Analysis.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct CrosscheckResult {
   AnalysisResult exact;
   mc::SimulationResult simulation;
   std::vector<Comparison> comparisons;
+  // A probability of the model below the smallest normal double: Monte Carlo (and a double solver)
+  // read it as 0. The comparisons within K rounds move by less than about 1e-290 from it, far below
+  // any interval; the exact side's values over all rounds are wrong unless --solver rational.
+  std::optional<TinyProbability> tiny_probability;
+  bool underflow() const { return tiny_probability.has_value() || exact.underflow; }
   bool agree() const;
 };
 

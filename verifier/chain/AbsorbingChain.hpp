@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/Model.hpp"
+#include "model/StopCondition.hpp"
 #include "verifier/chain/ApplyStage.hpp"
 #include "verifier/chain/MemoryBudget.hpp"
 #include "verifier/chain/RoundKernel.hpp"
@@ -73,6 +74,8 @@ struct BuildOptions {
   std::uint64_t max_memory = default_chain_memory_budget();
   bool lump = true;                       // count robots per internal-state class (--no-lumping turns it off)
   const RuleParameters* parameters = nullptr;  // for build_chain<Dual>: the gradient's parameters
+  // --time-limit and SIGINT/SIGTERM: polled as states are explored (StoppedError), with progress.
+  const StopCondition* stop = nullptr;
 };
 
 // Builds the chain of the model's controller with model.robots robots, exploring only states

@@ -119,6 +119,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::uint64_t bytes_per_p =
       scalar_bytes(static_cast<const Scalar*>(nullptr), options.parameters ? static_cast<std::size_t>(options.parameters->count) : 0);
   for (int i = 0; i < chain.size(); ++i) {  // states are appended while exploring: breadth first
+    if (options.stop && (i & 15) == 0)
+      options.stop->report(Progress{"building the chain", "states explored", static_cast<std::uint64_t>(i), 0,
+                                    static_cast<std::uint64_t>(chain.size() - i)});
     if (options.max_transitions > 0 && chain.transitions.value.size() > options.max_transitions)
       throw LimitError("the chain has more than " + std::to_string(options.max_transitions) + " transitions: stopped after " +
                        std::to_string(chain.size()) + " states (" + std::to_string(i) + " explored)");

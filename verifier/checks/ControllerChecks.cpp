@@ -4,6 +4,7 @@
 
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
+#include "verifier/analysis/Analysis.hpp"
 #include "verifier/checks/ControllerReach.hpp"
 #include "verifier/checks/DeadEnds.hpp"
 #include "verifier/checks/Text.hpp"
@@ -344,6 +345,7 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
       // The lumped chain first: it is the small one, and when nothing lumps it is the whole answer.
       BuildOptions bo;
       bo.max_states = options.max_states;
+      bo.stop = options.stop;
       chain = build_chain<double>(model, bo);
       rep.chain.lumped = !chain->representative.empty();
       if (rep.chain.lumped) {
@@ -352,6 +354,7 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
         plain.lump = false;
         plain.max_states = std::min(options.max_states, options.unlumped_max_states);
         plain.max_transitions = options.unlumped_max_transitions;
+        plain.stop = options.stop;
         try {
           chain = build_chain<double>(model, plain);
           rep.chain.lumped = false;
@@ -390,13 +393,27 @@ ControllerReport check_controller(const Model& model, const ControllerCheckOptio
 
   if (chain) {
     StuckReport sr = stuck_classes(model, *chain, options.max_stuck_classes);
-    // A negative answer from doubles is confirmed on the rationals when that is cheap.
-    if ((sr.total_classes > 0 || !sr.success_reachable) && chain->size() <= options.exact_confirm_max_states &&
+    // A negative answer from doubles is confirmed on the rationals when that is cheap, and possible:
+    // sums within the file's 1e-9 tolerance but not exactly 1 have no exact chain (its rounds would
+    // not sum to 1), so the double answer stays, with its caveat and a note saying why.
+    const bool negative = sr.total_classes > 0 || !sr.success_reachable;
+    const std::optional<InputError> inexact = negative ? inexact_distribution(model) : std::nullopt;
+    if (inexact) {
+      Finding f;
+      f.severity = Severity::Note;
+      f.code = "not-confirmed-exactly";
+      f.loc = inexact->loc();
+      f.message = "the chain's answer was not confirmed in exact rationals: " + inexact->message().substr(inexact->message().find(": ") + 2) +
+                  ". The double-precision answer stands, with its caveat.";
+      out.push_back(std::move(f));
+    }
+    if (negative && !inexact && chain->size() <= options.exact_confirm_max_states &&
         model.robots <= options.exact_confirm_max_robots) {
       try {
         BuildOptions bo;
         bo.max_states = options.max_states;
         bo.lump = rep.chain.lumped;  // the same chain, in rationals
+        bo.stop = options.stop;
         AbsorbingChain<mpq_class> q = build_chain<mpq_class>(model, bo);
         sr = stuck_classes(model, q, options.max_stuck_classes);
         rep.chain.exact = true;

@@ -4,6 +4,7 @@
 
 #include "model/ControllerClass.hpp"
 #include "model/Model.hpp"
+#include "model/StopCondition.hpp"
 #include "verifier/checks/Aliasing.hpp"
 #include "verifier/checks/Finding.hpp"
 
@@ -27,6 +28,8 @@ struct ControllerCheckOptions {
   // confirm (a tiny probability can underflow to 0 in doubles) if it is at most this big.
   int exact_confirm_max_states = 5000;
   int exact_confirm_max_robots = 64;
+  // --time-limit and SIGINT/SIGTERM, polled by the chain builds (StoppedError: never a skipped chain).
+  const StopCondition* stop = nullptr;
 };
 
 struct ChainSummary {

@@ -72,6 +72,7 @@ SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<d
         residual = std::max(residual, std::fabs(diag[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)] - s));
       }
       if (residual <= target || k >= options_.max_iterations) break;
+      poll(options_.stop, "solving the chain (Gauss-Seidel)");
       for (int i = 0; i < M.n; ++i) {
         double s = b[static_cast<std::size_t>(i)];
         for (std::int64_t e = M.row_begin[i]; e < M.row_begin[i + 1]; ++e) s += M.val[static_cast<std::size_t>(e)] * x[static_cast<std::size_t>(M.col[static_cast<std::size_t>(e)])];

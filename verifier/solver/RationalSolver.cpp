@@ -24,7 +24,7 @@ SolveResult RationalSolver::run(const CsrMatrix<mpq_class>& Q, const std::vector
   }
 
   std::string why;
-  const SolveStatus status = topological_sweep(Q, exit, scc, B, X, transposed, slip_solve, why);
+  const SolveStatus status = topological_sweep(Q, exit, scc, B, X, transposed, slip_solve, why, options_.stop);
   if (status == SolveStatus::Singular || status == SolveStatus::InvalidInput) X.clear();
   if (status != SolveStatus::Converged) return SolveResult{status, 0.0, 0, why};
 

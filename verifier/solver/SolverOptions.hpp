@@ -2,6 +2,8 @@
 // (--solver NAME ...) and passes it down; nothing in the solvers reads global settings.
 #pragma once
 
+#include "model/StopCondition.hpp"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +36,8 @@ struct SolverOptions {
   // Input check of every solve: |Σ_j Q_ij + exit_i − 1| must not exceed this (0 = exactly 1, which
   // the rational solver can check exactly).
   double row_sum_tolerance = 1e-9;
+  // --time-limit and SIGINT/SIGTERM, polled between components and sweeps (StoppedError).
+  const StopCondition* stop = nullptr;
 };
 
 }  // namespace mrsc::solver

@@ -32,7 +32,7 @@ SolveResult TopologicalSolver::run(const CsrMatrix<double>& Q, const std::vector
   SccResult scc;
   if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
   std::string why;
-  const SolveStatus status = topological_sweep(Q, exit, scc, B, X, transposed, umfpack_block, why);
+  const SolveStatus status = topological_sweep(Q, exit, scc, B, X, transposed, umfpack_block, why, options_.stop);
   return finish_solve(status, status == SolveStatus::Converged ? describe_sweep(scc, "UMFPACK") : why, 0, Q,
                       exit, B, X, transposed, options_);
 }

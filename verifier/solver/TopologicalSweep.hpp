@@ -2,6 +2,7 @@
 // solver and the rational one: single states in closed form, larger components by a given block solver.
 #pragma once
 
+#include "model/StopCondition.hpp"
 #include "verifier/solver/Components.hpp"
 #include "verifier/solver/SolveResult.hpp"
 #include "verifier/solver/SparseSystem.hpp"
@@ -27,7 +28,7 @@ namespace mrsc::solver {
 template <class Scalar, class BlockSolver>
 SolveStatus topological_sweep(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc,
                               const Columns<Scalar>& B, Columns<Scalar>& X, bool transposed,
-                              BlockSolver&& block_solve, std::string& why) {
+                              BlockSolver&& block_solve, std::string& why, const StopCondition* stop = nullptr) {
   const std::size_t columns = B.size();
   std::vector<int> local(Q.n, -1);
   Columns<Scalar> rhs(columns);
@@ -36,6 +37,7 @@ SolveStatus topological_sweep(const CsrMatrix<Scalar>& Q, const std::vector<Scal
   else X = B;  // X holds the accumulated right-hand sides until each state is solved
 
   for (int step = 0; step < scc.count; ++step) {
+    if ((step & 255) == 0) poll(stop, "solving the chain");
     const int c = transposed ? scc.count - 1 - step : step;
     const auto members = scc.members(c);
 

@@ -255,3 +255,29 @@ TEST_CASE("invalid simulation options are input errors naming the option", "[sim
   no_controller.controller.reset();
   CHECK_THROWS_AS(simulate(no_controller, SimulationOptions{}), InputError);
 }
+
+// Issue 12: long runs stop on request with what they did, and --threads is clamped.
+TEST_CASE("a simulation asked to stop ends with the trials done so far, counted consistently and marked", "[montecarlo][stop]") {
+  StopCondition::reset_signals();
+  StopCondition stop;
+  stop.set_time_limit(0.3);
+  SimulationOptions o = trials(kMaxTrials, 1, 2);
+  o.stop_condition = &stop;
+  const SimulationResult r = simulate(test::internal_state(3), o);
+  CHECK(r.interrupted);
+  CHECK_FALSE(r.interrupted_by_signal);
+  CHECK(r.trials > 0);
+  CHECK(r.trials < kMaxTrials);
+  CHECK(r.successes + r.failures + r.timeouts == r.trials);
+  CHECK_THAT(r.stopped_by, Catch::Contains("time limit of 0.3 s") && Catch::Contains(std::to_string(r.trials) + " trials done"));
+  // Not asked to stop: the run is whole and not marked.
+  CHECK_FALSE(simulate(test::internal_state(3), trials(1000)).interrupted);
+}
+
+TEST_CASE("more threads than 4 per hardware thread are clamped, with the same results", "[montecarlo][threads]") {
+  const SimulationResult many = simulate(test::internal_state(3), trials(2000, 7, 1024));
+  CHECK(many.threads <= max_threads());
+  const SimulationResult two = simulate(test::internal_state(3), trials(2000, 7, 2));
+  CHECK(many.successes == two.successes);
+  CHECK(many.rounds_simulated == two.rounds_simulated);
+}

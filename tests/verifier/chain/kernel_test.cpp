@@ -171,3 +171,25 @@ TEST_CASE("the memory estimate grows with states, transitions and the width of a
   CHECK(chain_memory_estimate(0, 1'000'000, 3, 8) >= 12'000'000);
   CHECK(default_chain_memory_budget() > 0);  // this machine's memory is known
 }
+
+TEST_CASE("a chain build polls its stop condition and reports how far it got (issue 12, defect 8)", "[chain][stop]") {
+  StopCondition::reset_signals();
+  Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/tracker/tracker8.yaml").model;
+  m.robots = 16;
+  StopCondition stop;
+  stop.set_time_limit(0.2);
+  std::vector<std::string> seen;
+  stop.set_progress([&](const Progress& p, double s) { seen.push_back(describe(p, s)); }, 0.05);
+  BuildOptions b;
+  b.lump = false;
+  b.stop = &stop;
+  try {
+    build_chain<double>(m, b);
+    FAIL("the build ran past its time limit");
+  } catch (const StoppedError& e) {
+    CHECK(e.why() == StoppedError::Why::TimeLimit);
+    CHECK_THAT(e.what(), Catch::Contains("while building the chain") && Catch::Contains("states explored"));
+  }
+  CHECK_FALSE(seen.empty());
+  CHECK_THAT(seen.back(), Catch::StartsWith("building the chain: "));
+}

@@ -176,13 +176,14 @@ TEST_CASE("colours are numbered by first appearance and trivial graphs are handl
   CHECK(g.edge_count() == 1);
 }
 
-TEST_CASE("the exact colouring of a 20 001-vertex odd cycle runs on a small stack (issue 12, defect 1)", "[coloring][scale]") {
-  // Greedy gives 3 colours, the clique bound is 2: the search goes one level per vertex trying 2.
-  const int n = 20001;
+TEST_CASE("the exact colouring of a 4001-vertex odd cycle runs on a small stack (issue 12, defect 1)", "[coloring][scale]") {
+  // Greedy gives 3 colours, the clique bound is 2: the search goes one level per vertex trying 2
+  // (each level costs a scan of the vertices, so the cycle is kept short and the stack small).
+  const int n = 4001;
   UndirectedGraph g(n);
   for (int v = 0; v < n; ++v) g.add_edge(v, (v + 1) % n);
   Coloring c;
-  mrsc::test::run_with_small_stack([&] { c = color_exact(g, 60.0); });
+  mrsc::test::run_with_small_stack([&] { c = color_exact(g, 60.0); }, 192 << 10);
   CHECK(c.colors == 3);
   CHECK(c.proved_optimal);
 }

@@ -1,6 +1,7 @@
 // The controller checks (issue 4, section 2) on hand-built models with known answers: troublesome
 // aliasing guarded and unguarded, rules that never fire, dead ends with witnesses, the class check.
 #include "Examples.hpp"
+#include "model/Errors.hpp"
 #include "verifier/checks/ControllerChecks.hpp"
 #include "verifier/checks/ControllerReach.hpp"
 
@@ -210,4 +211,48 @@ TEST_CASE("a chain beyond --max-states becomes a note, never an exception", "[ch
   CHECK(f[0]->severity == Severity::Note);
   // The static guard still holds: m1 is only reached in S1.
   CHECK(with_code(r.findings, "troublesome-aliasing").empty());
+}
+
+namespace {
+
+// S0 --<a>--> S1 on <x>; S1 has no rule, so the chain has a closed class and the checks want to
+// confirm it in rationals. `outcomes` is P(S0, <a>, .).
+Model stuck_after_one_step(const std::string& outcomes) {
+  return read_model_string("format: mrsc/1\nrobots: 2\nworld:\n  states:\n    S0:\n      observe: {\"<x>\": 1}\n"
+                           "      act:\n        \"<a>\": " + outcomes + "\n    S1:\n      observe: {\"<z>\": 1}\n"
+                           "      act:\n        \"<b>\": {S2: 1}\ntask:\n  start: S0\n  terminal: [S2]\n"
+                           "  edges: [[S0, S1], [S1, S2]]\ncontroller:\n  act:\n    - \"Act(<x>, *, {}, <a>) = 1\"\n",
+                           "stuck.yaml")
+      .model;
+}
+
+}  // namespace
+
+TEST_CASE("sums within the 1e-9 tolerance and 1e-400 are checked without an internal error (issue 12, defect 3)", "[checks][chain][exact]") {
+  for (const char* outcomes : {"{S1: 0.5, stay: 0.4999999999}", "{S1: 1e-400, stay: 1}"}) {
+    INFO(outcomes);
+    const Model m = stuck_after_one_step(outcomes);
+    ControllerReport r;
+    REQUIRE_NOTHROW(r = run(m));  // was AnalysisError "internal check failed ... please report this"
+    CHECK_FALSE(r.chain.exact);
+    auto note = with_code(r.findings, "not-confirmed-exactly");
+    REQUIRE(note.size() == 1);
+    CHECK(note[0]->severity == Severity::Note);
+    CHECK_THAT(note[0]->message, Catch::Contains("the outcomes of <a> in state 'S0' sum to") && Catch::Contains("not exactly 1"));
+    CHECK(note[0]->loc.line == 8);
+    CHECK_FALSE(with_code(r.findings, "stuck-class").empty());
+  }
+  // Exact sums are still confirmed exactly.
+  ControllerReport exact = run(stuck_after_one_step("{S1: 0.5, stay: 0.5}"));
+  CHECK(exact.chain.exact);
+  CHECK(with_code(exact.findings, "not-confirmed-exactly").empty());
+}
+
+TEST_CASE("a stop asked during the chain build ends check_controller, it is not turned into a skipped chain", "[checks][chain][stop]") {
+  StopCondition::reset_signals();
+  StopCondition stop;
+  stop.set_time_limit(1e-9);
+  ControllerCheckOptions o;
+  o.stop = &stop;
+  CHECK_THROWS_AS(check_controller(test::example_model("aliasing/internal-state.yaml", 3), o), StoppedError);
 }
