@@ -2,6 +2,7 @@
 // Options go into AnalysisOptions; everything else is verifier/analysis.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
@@ -27,6 +28,7 @@ struct AnalyzeOptions {
   long long paths = 5;
   bool json = false;
   bool no_lumping = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 std::string g(double x) {
@@ -104,23 +106,27 @@ void print_explanation(const Model& m, const Explanation& e) {
 }
 
 int run_analyze(const AnalyzeOptions& opt) {
-  ReadResult r = load_model(opt.model, opt.json);
+  RunContext ctx(*opt.run, "analyze", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
   AnalysisOptions a;
   a.solver.kind = solver::parse_solver_kind(opt.solver);
-  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
+  a.solver.stop = ctx.stop();
   a.build.max_states = static_cast<std::uint64_t>(opt.max_states);
   a.build.lump = !opt.no_lumping;
-  if (opt.horizon) {
-    if (*opt.horizon < 0 || *opt.horizon > 100'000'000) throw InputError("--horizon must be a number of rounds between 0 and 100000000");
-    a.horizon = static_cast<long>(*opt.horizon);
-  }
+  a.build.stop = ctx.stop();
+  if (opt.horizon) a.horizon = static_cast<long>(*opt.horizon);
   AnalysisResult res = analyze(m, a);
+  ctx.progress().clear();
+  // A probability the doubles cannot hold is named where it is written (stderr, --json too).
+  if (res.tiny_probability)
+    std::cerr << "warning: " << res.tiny_probability->str() << ": the " << res.solver
+              << " solver computes in doubles, where it is 0 or loses digits, so the results may be wrong; "
+                 "--solver rational keeps it exactly\n";
   std::optional<Explanation> ex;
   if (opt.explain) {
-    if (opt.paths < 0 || opt.paths > 100000) throw InputError("--paths must be between 0 and 100000");
     ExplainOptions eo;
     eo.solver = a.solver;
     if (eo.solver.kind == solver::SolverKind::Rational) eo.solver.kind = solver::SolverKind::Topological;
@@ -154,6 +160,7 @@ int run_analyze(const AnalyzeOptions& opt) {
     j["stuck_states"] = res.stuck_states;
     j["lumped"] = res.lumped;
     j["underflow"] = res.underflow;
+    j["underflow_source"] = res.tiny_probability ? nlohmann::json(res.tiny_probability->str()) : nlohmann::json(nullptr);
     j["solver"] = res.solver;
     j["residual"] = res.residual;
     j["build_seconds"] = res.build_seconds;
@@ -226,14 +233,15 @@ void register_analyze(CLI::App& app, Runner& run) {
   auto opt = std::make_shared<AnalyzeOptions>();
   CLI::App* cmd = app.add_subcommand("analyze", "Exact analysis: compile the model into an absorbing Markov chain and solve it");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
-  cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
-  cmd->add_option("--horizon", opt->horizon, "Also report P(success/failure within K rounds)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
+  add_integer(cmd, "--horizon", opt->horizon, 0, 100'000'000, "Also report P(success/failure within K rounds)");
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
-  cmd->add_option("--paths", opt->paths, "With --explain: how many failure paths to list")->capture_default_str();
+  add_integer(cmd, "--paths", opt->paths, 0, 100000, "With --explain: how many failure paths to list");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }
 

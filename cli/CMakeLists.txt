@@ -10,7 +10,8 @@ add_executable(mrsc
   SynthCommand.cpp
   ConstructionCommand.cpp
   Output.cpp
+  RunControl.cpp
   SimulationArgs.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
-  CLI11::CLI11 nlohmann_json::nlohmann_json)
+  CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

@@ -2,6 +2,7 @@
 // checks of docs/checks.md. Exit 0, or 1 with an error-level finding; invalid input exits 2.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/ControllerClass.hpp"
 #include "model/Errors.hpp"
@@ -25,6 +26,7 @@ struct CheckOptions {
   std::optional<long long> robots;
   long long max_states = 10'000'000;
   bool no_chain = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
@@ -86,10 +88,10 @@ void print_finding(const Finding& f) {
 }
 
 int run_check(const CheckOptions& opt) {
-  ReadResult r = load_model(opt.model, opt.json);
+  RunContext ctx(*opt.run, "check", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
-  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
   int nonterminal = 0;
   for (StateId s = 0; s < m.state_count(); ++s) nonterminal += m.task.is_terminal(s) ? 0 : 1;
   std::size_t rules = 0;
@@ -107,12 +109,14 @@ int run_check(const CheckOptions& opt) {
     ControllerCheckOptions co;
     co.use_chain = !opt.no_chain;
     co.max_states = static_cast<std::uint64_t>(opt.max_states);
+    co.stop = ctx.stop();
     ctl = check_controller(m, co);
     findings.insert(findings.end(), ctl->findings.begin(), ctl->findings.end());
   }
   sort_by_severity(findings);
   const int errors = count_severity(findings, Severity::Error);
   const int exit_code = errors > 0 ? 1 : 0;
+  ctx.progress().clear();
 
   if (opt.json) {
     nlohmann::json j;
@@ -245,9 +249,10 @@ void register_check(CLI::App& app, Runner& run) {
   CLI::App* cmd = app.add_subcommand("check", "Validate a model file, summarise it and run the design checks (docs/checks.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_flag("--json", opt->json, "Print the summary and the findings as one JSON object");
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
-  cmd->add_option("--max-states", opt->max_states, "Skip the chain-based checks beyond this many chain states")->capture_default_str();
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Skip the chain-based checks beyond this many chain states");
   cmd->add_flag("--no-chain", opt->no_chain, "Do not build the exact chain (static checks only)");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_check(*opt); }; });
 }
 

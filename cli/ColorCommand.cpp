@@ -2,6 +2,7 @@
 // Eq. 4.1): X_c, X_a, X_m per state, the interference graph, greedy and exact colourings, Comm rules.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
 #include "verifier/checks/Coloring.hpp"
@@ -12,7 +13,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace mrsc::cli {
@@ -24,6 +25,7 @@ struct ColorOptions {
   double time_limit = 10.0;
   std::string dot;
   bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
@@ -90,8 +92,7 @@ std::string dot_escape(const std::string& s) {
 void write_dot(const std::string& path, const Model& m, const InterferenceGraph& g, const Coloring& col) {
   static const char* palette[] = {"lightblue", "lightpink", "palegreen", "khaki", "plum", "lightsalmon",
                                   "lightcyan", "wheat", "thistle", "lightgray", "aquamarine", "peachpuff"};
-  std::ofstream f(path);
-  if (!f) throw InputError("cannot write --dot file " + path);
+  std::ostringstream f;
   f << "// Interference graph of Eq. 4.1 for " << (m.file.empty() ? m.name : m.file) << ": one vertex per observation\n"
     << "// chosen for a message, an edge where two must not share one; the fill colour is the message.\n";
   f << "graph interference {\n  node [style=filled, shape=box, fontname=\"Helvetica\"];\n";
@@ -102,12 +103,14 @@ void write_dot(const std::string& path, const Model& m, const InterferenceGraph&
   }
   for (const auto& e : g.edges) f << "  v" << e.a << " -- v" << e.b << " [label=\"" << e.why.rule << "\"];\n";
   f << "}\n";
-  if (!f) throw InputError("cannot write --dot file " + path);
+  OutputFile out(path);
+  out.write(f.str());
+  out.commit();
 }
 
 int run_color(const ColorOptions& opt) {
   if (!std::isfinite(opt.time_limit) || opt.time_limit < 0) throw InputError("--time-limit must be a number of seconds >= 0");
-  ReadResult r = load_model(opt.model, opt.json);
+  ReadResult r = load_model(opt.model, opt.json, max_input_bytes(*opt.run));
   const Model& m = r.model;
   bool from_controller = false;
   const std::vector<ActRule> rules = action_rules_for_coloring(m, &from_controller);
@@ -223,6 +226,7 @@ void register_color(CLI::App& app, Runner& run) {
   cmd->add_option("--time-limit", opt->time_limit, "Seconds for the exact colouring; then the best found is reported")->capture_default_str();
   cmd->add_option("--dot", opt->dot, "Write the interference graph in Graphviz format to this file");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
+  add_run_options(cmd, opt->run, false);
   cmd->callback([&run, opt] { run = [opt] { return run_color(*opt); }; });
 }
 

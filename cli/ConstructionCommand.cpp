@@ -1,15 +1,16 @@
 // `mrsc construction LAYOUT`: the construction front end (Section 5.1, docs/construction.md). Turns a
 // brick layout into an mrsc/1 model, or with --show prints every state's grid and observation sites.
 #include "Commands.hpp"
+#include "RunControl.hpp"
 
 #include "construction/ModelFile.hpp"
 #include "construction/Show.hpp"
 #include "model/Errors.hpp"
+#include "model/Files.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -27,6 +28,7 @@ struct ConstructionArgs {
   bool show = false;
   bool json = false;
   bool quiet = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 // {"states": {"S1": {"sites": ["<FLUSH B R>", "<FLUSH R B>"]}, ...}}: each site's true observation.
@@ -41,7 +43,8 @@ nlohmann::ordered_json sites_json(const construction::Layout& layout) {
 }
 
 int run_construction(const ConstructionArgs& a) {
-  const construction::Layout layout = construction::read_layout_file(a.layout);
+  const std::uint64_t max_bytes = max_input_bytes(*a.run);
+  const construction::Layout layout = construction::read_layout_file(a.layout, max_bytes);
   if (a.show) {
     if (a.json) std::cout << sites_json(layout).dump(2) << "\n";
     else std::cout << construction::show_text(layout);
@@ -51,7 +54,7 @@ int run_construction(const ConstructionArgs& a) {
   options.all_actions = a.all_actions;
   options.noise_off = a.no_noise;
   std::optional<construction::ControllerText> controller;
-  if (!a.controller.empty()) controller = construction::read_controller_file(a.controller);
+  if (!a.controller.empty()) controller = construction::read_controller_file(a.controller, max_bytes);
   const std::string name = std::filesystem::path(a.layout).filename().string();
   const construction::ModelFile file = construction::model_file(layout, options, name, controller);
   if (!a.quiet)
@@ -60,11 +63,9 @@ int run_construction(const ConstructionArgs& a) {
     std::cout << file.text;
     return 0;
   }
-  std::ofstream out(a.output, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError("cannot write the model file '" + a.output + "'");
-  out << file.text;
-  out.close();
-  if (!out) throw InputError("cannot write the model file '" + a.output + "'");
+  OutputFile out(a.output);
+  out.write(file.text);
+  out.commit();
   return 0;
 }
 
@@ -86,6 +87,7 @@ void register_construction(CLI::App& app, Runner& run) {
   auto* json = cmd->add_flag("--json", a->json, "With --show: print the sites as JSON");
   cmd->add_flag("-q,--quiet", a->quiet, "Do not print the model reader's warnings");
   json->needs(show);
+  add_run_options(cmd, a->run, false);
   for (auto* o : {output, controller, all, no_noise}) show->excludes(o);
   cmd->callback([&run, a] { run = [a] { return run_construction(*a); }; });
 }

@@ -2,6 +2,7 @@
 // exit 0 when every Monte Carlo interval covers the exact value, 1 when one does not.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 #include "SimulationArgs.hpp"
 
 #include "model/Errors.hpp"
@@ -21,9 +22,9 @@ struct CrosscheckArgs {
   std::shared_ptr<SimulationArgs> simulation = std::make_shared<SimulationArgs>();
   std::string solver = "topological";
   long long max_states = 10'000'000;
-  bool quiet = false;
   bool json = false;
   bool no_lumping = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 std::string num(double x) {
@@ -36,15 +37,34 @@ int run_crosscheck(const CrosscheckArgs& args) {
   CrosscheckOptions o;
   o.simulation = to_simulation_options(*args.simulation);
   o.analysis.solver.kind = solver::parse_solver_kind(args.solver);
-  if (args.max_states < 1) throw InputError("--max-states must be at least 1");
   o.analysis.build.max_states = static_cast<std::uint64_t>(args.max_states);
   o.analysis.build.lump = !args.no_lumping;
-  ReadResult read = load_model(args.model, args.quiet || args.json);
+  RunContext ctx(*args.run, "crosscheck", args.json);
+  o.analysis.build.stop = ctx.stop();
+  o.analysis.solver.stop = ctx.stop();
+  o.simulation.stop_condition = ctx.stop();
+  ReadResult read = load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes());
   Model& m = read.model;
   apply_robots(m, robots_option(*args.simulation));
   require_controller(m);
   CrosscheckResult r = crosscheck(m, o);
+  ctx.progress().clear();
   const bool agree = r.agree();
+  const bool interrupted = r.simulation.interrupted;
+  // Stopped during the Monte Carlo run: the comparison over the trials done, marked, exit 130 or 3.
+  const int code = interrupted ? (r.simulation.interrupted_by_signal ? 130 : 3) : agree ? 0 : 1;
+  if (r.tiny_probability)
+    std::cerr << "warning: " << r.tiny_probability->str()
+              << ": Monte Carlo draws with doubles, where it is 0 or loses digits. The comparisons within "
+              << r.simulation.max_rounds << " rounds move by less than 1e-290 from it, but "
+              << (r.exact.exact ? std::string("Monte Carlo cannot reach what it makes possible")
+                                : "the " + r.exact.solver + " solver's values over all rounds (P(success), P(stuck)) may be wrong; "
+                                  "--solver rational keeps it exactly")
+              << "\n";
+  else if (r.exact.underflow)
+    std::cerr << "warning: probabilities of the exact side fell below 2e-308 (floating-point underflow): values that small "
+                 "may be 0 or inexact; --solver rational is exact\n";
+  if (interrupted) std::cerr << "error: " << r.simulation.stopped_by << "\n";
 
   if (args.json) {
     nlohmann::ordered_json j;
@@ -70,8 +90,12 @@ int run_crosscheck(const CrosscheckArgs& args) {
     j["p_stuck"] = r.exact.p_stuck.value;
     j["timeouts"] = r.simulation.timeouts;
     j["agree"] = agree;
+    j["interrupted"] = interrupted;
+    j["stopped_by"] = interrupted ? nlohmann::ordered_json(r.simulation.stopped_by) : nlohmann::ordered_json(nullptr);
+    j["underflow"] = r.underflow();
+    j["underflow_source"] = r.tiny_probability ? nlohmann::ordered_json(r.tiny_probability->str()) : nlohmann::ordered_json(nullptr);
     std::cout << j.dump(2) << "\n";
-    return agree ? 0 : 1;
+    return code;
   }
   std::printf("%s: exact analysis vs %llu Monte Carlo trials (%d robots, trials cut at %d rounds, seed %llu)\n",
               args.model.c_str(), static_cast<unsigned long long>(r.simulation.trials), m.robots, r.simulation.max_rounds,
@@ -86,8 +110,11 @@ int run_crosscheck(const CrosscheckArgs& args) {
   std::printf("  (%g%% %s intervals; exact: %s solver; over all rounds P(success) = %s, P(stuck) = %s)\n",
               100 * r.simulation.confidence, std::string(mc::method_name(r.simulation.p_success.method)).c_str(), r.exact.solver.c_str(),
               num(r.exact.p_success.value).c_str(), num(r.exact.p_stuck.value).c_str());
-  std::printf("%s\n", agree ? "agree" : "DISAGREE: an interval misses the exact value (expected in about 1 - confidence of runs; rerun with another --seed or more --trials)");
-  return agree ? 0 : 1;
+  if (interrupted) std::printf("INTERRUPTED after %llu trials: the intervals above are over those trials only\n",
+                               static_cast<unsigned long long>(r.simulation.trials));
+  std::printf("%s%s\n", agree ? "agree" : "DISAGREE: an interval misses the exact value (expected in about 1 - confidence of runs; rerun with another --seed or more --trials)",
+              r.underflow() ? " (but see the underflow warning on stderr)" : "");
+  return code;
 }
 
 }  // namespace
@@ -98,9 +125,9 @@ void register_crosscheck(CLI::App& app, Runner& run) {
   cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
   add_simulation_options(cmd, args->simulation);
   cmd->add_option("--solver", args->solver, "Linear solver of the exact side: " + solver::solver_kind_names())->capture_default_str();
-  cmd->add_option("--max-states", args->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  add_integer(cmd, "--max-states", args->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
   cmd->add_flag("--no-lumping", args->no_lumping, "Exact side: count robots per internal state even where several act alike");
-  cmd->add_flag("--quiet", args->quiet, "No model warnings on stderr");
+  add_run_options(cmd, args->run, true);
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_crosscheck(*args); }; });
 }

@@ -128,19 +128,21 @@ void add_exit_codes(CLI::App* cmd) {
       "(file:line:column and what was expected); 3 could not complete (a guard such as --max-states or "
       "--time-limit, memory, threads, disk); 130 interrupted (SIGINT/SIGTERM). With --json an error is "
       "{\"error\": {\"code\", \"file\", \"line\", \"column\", \"message\"}} on stdout. Integer options take "
-      "digits, optionally with an exponent: 100000 or 1e5.");
+      "digits, optionally with an exponent: 100000 or 1e5.\n");
 }
 
 std::string error_json(int code, const SourceLoc* loc, const std::string& message) {
-  nlohmann::json e;
+  nlohmann::ordered_json e;
   e["code"] = code;
   const bool known = loc && !loc->file.empty();
-  e["file"] = known ? nlohmann::json(loc->file) : nlohmann::json(nullptr);
-  e["line"] = loc && loc->known() ? nlohmann::json(loc->line) : nlohmann::json(nullptr);
-  e["column"] = loc && loc->known() ? nlohmann::json(loc->column) : nlohmann::json(nullptr);
+  e["file"] = known ? nlohmann::ordered_json(loc->file) : nlohmann::ordered_json(nullptr);
+  e["line"] = loc && loc->known() ? nlohmann::ordered_json(loc->line) : nlohmann::ordered_json(nullptr);
+  e["column"] = loc && loc->known() ? nlohmann::ordered_json(loc->column) : nlohmann::ordered_json(nullptr);
   e["message"] = message;
+  nlohmann::ordered_json j;
+  j["error"] = e;
   // The message may quote bytes of the input that are not UTF-8: replace them rather than fail.
-  return nlohmann::json{{"error", e}}.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string fixed(double x, int digits) {

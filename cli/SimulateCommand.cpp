@@ -2,6 +2,7 @@
 // confidence intervals (the dissertation's Fig. 4.2 over docs/semantics.md; lib/montecarlo).
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 #include "SimulationArgs.hpp"
 
 #include "model/Errors.hpp"
@@ -31,8 +32,8 @@ namespace {
 struct SimulateArgs {
   std::string model;
   std::shared_ptr<SimulationArgs> options = std::make_shared<SimulationArgs>();
-  bool quiet = false;
   bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 // A probability for the tables: six decimals, or three significant digits when that would show 0.
@@ -49,33 +50,20 @@ std::string percent(double confidence) {
   return s.str() + "%";
 }
 
-// One line on stderr, rewritten in place; cleared before the results are printed.
-class ProgressLine {
-public:
-  ProgressLine(bool enabled, const mc::SimulationOptions& o) : enabled_(enabled), options_(o) {}
-  void show(const mc::SimulationProgress& p) {
-    if (!enabled_ || p.seconds < 1.0 || p.trials_done == 0) return;
-    const auto ci = mc::proportion_interval(options_.interval, p.successes, p.trials_done, options_.confidence);
-    std::string done = std::to_string(p.trials_done);
-    if (p.trials_target) done += "/" + std::to_string(p.trials_target);
-    std::fprintf(stderr, "\r\033[Ksimulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
-                 static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
-                 fixed(ci.high, 4).c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void clear() {
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-  }
-
-private:
-  bool enabled_;
-  mc::SimulationOptions options_;
-  bool shown_ = false;
-};
+// The progress text: trials, rate and the running estimate with its interval.
+std::string progress_text(const mc::SimulationProgress& p, const mc::SimulationOptions& o) {
+  const auto ci = mc::proportion_interval(o.interval, p.successes, p.trials_done, o.confidence);
+  std::string done = std::to_string(p.trials_done);
+  if (p.trials_target) done += "/" + std::to_string(p.trials_target);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "simulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
+                static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
+                fixed(ci.high, 4).c_str());
+  return buf;
+}
 
 std::string stop_description(const mc::SimulationResult& r) {
+  if (r.interrupted) return "STOPPED before the planned trials: " + r.stopped_by;
   std::ostringstream s;
   switch (r.stop) {
     case mc::StopRule::Trials: return "the number of trials given by --trials";
@@ -138,6 +126,10 @@ void print_json(const std::string& path, const ReadResult& read, const mc::Simul
   j["reach"] = reach;
   j["terminal"] = terminal;
   j["rounds_simulated"] = r.rounds_simulated;
+  j["interrupted"] = r.interrupted;
+  j["stopped_by"] = r.interrupted ? nlohmann::ordered_json(r.stopped_by) : nlohmann::ordered_json(nullptr);
+  j["underflow"] = r.tiny_probability.has_value();
+  j["underflow_source"] = r.tiny_probability ? nlohmann::ordered_json(r.tiny_probability->str()) : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json warnings = nlohmann::ordered_json::array();  // as `mrsc check --json` gives them
   for (const auto& w : read.warnings) warnings.push_back({{"location", w.loc.str()}, {"message", w.message}});
   j["warnings"] = warnings;
@@ -166,7 +158,8 @@ void print_table(const std::vector<std::vector<std::string>>& rows, const std::v
 
 void print_human(const std::string& path, const Model& m, const mc::SimulationResult& r) {
   const std::string level = percent(r.confidence);
-  std::cout << path << (m.name.empty() ? "" : " \"" + m.name + "\"") << ": Monte Carlo simulation\n";
+  std::cout << path << (m.name.empty() ? "" : " \"" + m.name + "\"") << ": Monte Carlo simulation"
+            << (r.interrupted ? " (INTERRUPTED: over the trials done before the stop)" : "") << "\n";
   print_table({{"robots", std::to_string(r.robots)},
                {"trials", std::to_string(r.trials)},
                {"stopped by", stop_description(r)},
@@ -205,28 +198,41 @@ void print_human(const std::string& path, const Model& m, const mc::SimulationRe
                "   and the terminal state; 'ended here' is the terminal state of successful trials)\n";
 }
 
+// The stderr notes of a run: a probability Monte Carlo reads as 0, threads clamped, a stop.
+void warn(const SimulateArgs& args, const mc::SimulationOptions& options, const mc::SimulationResult& r, bool quiet) {
+  if (r.tiny_probability)
+    std::cerr << "warning: " << r.tiny_probability->str()
+              << ": the trials draw with doubles, where it is 0 or loses digits, so the estimates may be wrong "
+                 "(mrsc analyze --solver rational keeps it exactly)\n";
+  if (!quiet && options.threads > r.threads)
+    std::cerr << "note: --threads " << options.threads << " lowered to " << r.threads << " (at most " << mc::max_threads()
+              << ", 4 per hardware thread, or what the system allowed)\n";
+  if (r.interrupted) std::cerr << "error: " << r.stopped_by << "\n";
+  (void)args;
+}
+
 int run_simulate(const SimulateArgs& args) {
   mc::SimulationOptions options = to_simulation_options(*args.options);  // before reading the model: bad options fail fast
+  RunContext ctx(*args.run, "simulate", args.json);
   // With --json the model's warnings go into the object, as with `mrsc check --json`.
-  ReadResult read = load_model(args.model, args.quiet || args.json);
+  ReadResult read = load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes());
   Model& model = read.model;
   apply_robots(model, robots_option(*args.options));
   require_controller(model);
 
-  ProgressLine progress(!args.quiet && isatty(fileno(stderr)), options);
-  options.progress = [&progress](const mc::SimulationProgress& p) { progress.show(p); };
-  mc::SimulationResult result;
-  try {
-    result = mc::simulate(model, options);
-  } catch (...) {
-    progress.clear();
-    throw;
-  }
-  progress.clear();
+  options.progress = [&](const mc::SimulationProgress& p) {
+    if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show(progress_text(p, options));
+  };
+  options.stop_condition = ctx.stop();
+  const mc::SimulationResult result = mc::simulate(model, options);
+  ctx.progress().clear();
+  warn(args, options, result, ctx.quiet());
   if (args.json)
     print_json(args.model, read, result);
   else
     print_human(args.model, model, result);
+  // Interrupted: the estimate over the trials done is printed, and the exit code says it is partial.
+  if (result.interrupted) return result.interrupted_by_signal ? 130 : 3;
   return 0;
 }
 
@@ -238,7 +244,7 @@ void register_simulate(CLI::App& app, Runner& run) {
       "simulate", "Estimate P(success), P(failure), rounds and reach by Monte Carlo trials (Fig. 4.2), with intervals");
   cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
   add_simulation_options(cmd, args->options);
-  cmd->add_flag("--quiet", args->quiet, "No progress line and no model warnings on stderr");
+  add_run_options(cmd, args->run, true);
   cmd->add_flag("--json", args->json, "Print the results as one JSON object (model warnings included in it)");
   cmd->callback([&run, args] { run = [args] { return run_simulate(*args); }; });
 }

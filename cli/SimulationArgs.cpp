@@ -86,7 +86,9 @@ void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>
   text("--seed", &SimulationArgs::seed, "S",
        "Random seed, 0 .. 2^64-1 (default " + std::to_string(mc::kDefaultSeed) +
            "); the same seed gives the same results for any --threads");
-  text("--threads", &SimulationArgs::threads, "T", "Worker threads, 1 .. 1024 (default: all hardware threads)");
+  text("--threads", &SimulationArgs::threads, "T",
+       "Worker threads, 1 .. 1024 (default: all hardware threads); more than 4 x the hardware threads (here " +
+           std::to_string(mc::max_threads()) + ") are clamped to that");
   text("--robots", &SimulationArgs::robots, "N", "Number of robots (overrides the model file's `robots`)");
   text("--max-rounds", &SimulationArgs::max_rounds, "K",
        "Cut a trial after K rounds and count it as a timeout (default " + std::to_string(mc::kDefaultMaxRounds) + ")");

@@ -3,8 +3,10 @@
 // analysis and the design-check findings. Exit 1 when the controller has an error-level finding.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
+#include "model/Files.hpp"
 #include "montecarlo/Simulate.hpp"
 #include "parse/ModelWriter.hpp"
 #include "synth/Synthesize.hpp"
@@ -15,8 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace mrsc::cli {
@@ -38,14 +40,18 @@ struct SynthArgs {
   double elite = 20, mutation = 40, crossover = 40;
   std::optional<double> lower;
   bool no_seed_baseline = false, always_resolve = false, refine = false;
-  unsigned long long seed = 1;
+  long long seed = 1;
   std::string objective = "success";
   std::optional<long long> horizon;
   std::optional<double> max_expected_rounds;
   long long trials = 10000, max_states = 10'000'000;
+  std::uint64_t seed_value() const { return static_cast<std::uint64_t>(seed); }
   int threads = 0;
   std::string given;  // the options given on the command line, for the -o header
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
+
+constexpr long long kIntMax = std::numeric_limits<int>::max();
 
 std::string g(double x) {
   char buf[64];
@@ -82,7 +88,7 @@ synth::SynthOptions options_of(const SynthArgs& a) {
   if (a.max_paths < 1) throw InputError("--max-paths must be at least 1");
   o.evaluator.trials = static_cast<std::uint64_t>(a.trials);
   o.evaluator.max_states = static_cast<std::uint64_t>(a.max_states);
-  o.evaluator.seed = a.seed;
+  o.evaluator.seed = a.seed_value();
   o.evaluator.threads = a.threads;
   o.noise_floor = a.noise_floor;
   o.baseline.alpha = a.alpha;
@@ -107,7 +113,7 @@ synth::SynthOptions options_of(const SynthArgs& a) {
   o.gradient.starts = a.starts;
   o.gradient.max_evaluations = a.max_evaluations;
   o.gradient.lower = a.lower;
-  o.seed = a.seed;
+  o.seed = a.seed_value();
   o.digits = a.digits;
   o.objective.kind = pick<Objective::Kind>("--objective", a.objective, {{"success", Objective::Kind::Success}, {"within", Objective::Kind::Within}});
   if (o.objective.kind == Objective::Kind::Within) {
@@ -168,21 +174,49 @@ void print_finding(const Finding& f) {
   std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
 }
 
+// The model with `controller` in place of whatever the input had, as a file, written whole (-o).
+void write_output(const std::string& path, const std::string& text) {
+  OutputFile f(path);
+  f.write(text);
+  f.commit();
+}
+
 int run_synth(const SynthArgs& a) {
-  const synth::SynthOptions opts = options_of(a);
-  ReadResult input = load_model(a.model, a.json);
+  synth::SynthOptions opts = options_of(a);
+  RunContext ctx(*a.run, "synth", a.json);
+  ReadResult input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes());
   const int file_robots = input.model.robots;
   apply_robots(input.model, a.robots);
-  synth::SynthesisResult r = synth::synthesize(input.model, opts);
+  opts.evaluator.stop = ctx.stop();
+  synth::BestSoFar best;
+  opts.best_so_far = &best;
+  synth::SynthesisResult r;
+  try {
+    r = synth::synthesize(input.model, opts);
+  } catch (const StoppedError&) {
+    // Stopped (Ctrl-C, --time-limit): with -o, the best controller evaluated so far is written, whole,
+    // with a header that says so; then the stop takes its exit code (130 or 3) in main.
+    ctx.progress().clear();
+    if (!a.out.empty() && best.controller) {
+      Model written = input.model;
+      written.robots = file_robots;
+      written.controller = *best.controller;
+      write_output(a.out, "# `mrsc synth " + a.model + a.given + "` was STOPPED before it ended: this is the best of the " +
+                              std::to_string(best.evaluations) + " controllers evaluated (evaluation " + std::to_string(best.evaluation) +
+                              ", score " + short_num(best.score) + "), not the method's result.\n" + write_model_yaml(written));
+      std::cerr << "wrote the best controller so far to " << a.out << " (score " << short_num(best.score) << ")\n";
+    } else if (!a.out.empty()) {
+      std::cerr << "no controller was evaluated before the stop: " << a.out << " was not written\n";
+    }
+    throw;
+  }
+  ctx.progress().clear();
 
   // The file keeps the input's `robots`; read it back so that the output is what the reader accepts.
   Model written = r.model;
   written.robots = file_robots;
   const std::string text = file_text(a, r, written);
-  if (!a.out.empty()) {
-    std::ofstream f(a.out);
-    if (!f || !(f << text)) throw InputError("cannot write " + a.out);
-  }
+  if (!a.out.empty()) write_output(a.out, text);
   Model checked = read_model_string(text, a.out.empty() ? "<synthesized>" : a.out).model;
   checked.robots = r.model.robots;
 
@@ -192,6 +226,8 @@ int run_synth(const SynthArgs& a) {
   if (opts.evaluator.kind == synth::EvaluatorKind::Exact) {
     AnalysisOptions ao;
     ao.build.max_states = opts.evaluator.max_states;
+    ao.build.stop = ctx.stop();
+    ao.solver.stop = ctx.stop();
     if (opts.objective.kind == synth::Objective::Kind::Within) ao.horizon = opts.objective.horizon;
     const AnalysisResult res = analyze(checked, ao);
     analysis = {{"engine", "exact"}, {"p_success", res.p_success.value}, {"p_failure", res.p_failure.value},
@@ -209,7 +245,9 @@ int run_synth(const SynthArgs& a) {
     so.trials = opts.evaluator.trials;
     so.seed = opts.evaluator.seed;
     so.threads = opts.evaluator.threads;
+    so.stop_condition = ctx.stop();
     const mc::SimulationResult res = mc::simulate(checked, so);
+    if (res.interrupted) ctx.stop()->check("the Monte Carlo analysis of the synthesized controller");
     analysis = {{"engine", "mc"}, {"trials", res.trials}, {"p_success", res.p_success.estimate}, {"p_failure", res.p_failure.estimate},
                 {"p_timeout", res.p_timeout.estimate},
                 {"mean_rounds", res.rounds.count ? nlohmann::json(res.rounds.mean) : nlohmann::json(nullptr)}};
@@ -223,6 +261,7 @@ int run_synth(const SynthArgs& a) {
   std::vector<Finding> findings = check_observability(checked);
   ControllerCheckOptions co;
   co.max_states = opts.evaluator.max_states;
+  co.stop = ctx.stop();
   const ControllerReport report = check_controller(checked, co);
   findings.insert(findings.end(), report.findings.begin(), report.findings.end());
   sort_by_severity(findings);
@@ -306,7 +345,7 @@ void register_synth(CLI::App& app, Runner& run) {
   cmd->add_option("model", a->model, "Model file (mrsc/1 YAML); its controller, if any, is ignored")->required();
   cmd->add_option("--method", a->method, "dact-nois-nocomm (Fig. 4.4), dact-is-nocomm (4.5), dact-nois-comm (4.6), pact-nois-nocomm (4.7)")->required();
   cmd->add_option("-o,--output", a->out, "Write the model with the synthesized controller to this file");
-  cmd->add_option("--robots", a->robots, "Number of robots N for the evaluator and the analysis (the file keeps its own)");
+  add_integer(cmd, "--robots", a->robots, 1, kMaxRobots, "Number of robots N for the evaluator and the analysis (the file keeps its own)");
   cmd->add_option("--evaluator", a->evaluator, "exact (the chain) or mc (Monte Carlo)")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print everything as one JSON object");
   cmd->add_option("--alpha", a->alpha, "Keep only (x, a) pairs whose probability of being correct exceeds A (Section 4.2.2.3)");
@@ -314,36 +353,40 @@ void register_synth(CLI::App& app, Runner& run) {
   cmd->add_option("--message-set", a->message_set, "Method 3: relative or unique (Fig. 4.6's X_c as written)")->capture_default_str();
   cmd->add_option("--coloring", a->coloring, "Method 3: greedy or exact message colouring")->capture_default_str();
   cmd->add_option("--coloring-time-limit", a->coloring_time_limit, "Method 3: seconds for the exact colouring")->capture_default_str();
-  cmd->add_option("--max-candidates", a->max_candidates, "Methods 2, 3: candidate observations scored per decision")->capture_default_str();
-  cmd->add_option("--max-istates", a->max_istates, "Method 2: internal state values at most")->capture_default_str();
-  cmd->add_option("--max-paths", a->max_paths, "Method 2: task paths at most")->capture_default_str();
-  cmd->add_option("--max-passes", a->max_passes, "Method 2: passes over the paths at most")->capture_default_str();
+  add_integer(cmd, "--max-candidates", a->max_candidates, 0, kIntMax, "Methods 2, 3: candidate observations scored per decision");
+  add_integer(cmd, "--max-istates", a->max_istates, 0, kIntMax, "Method 2: internal state values at most");
+  add_integer(cmd, "--max-paths", a->max_paths, 1, kIntMax, "Method 2: task paths at most");
+  add_integer(cmd, "--max-passes", a->max_passes, 0, kIntMax, "Method 2: passes over the paths at most");
   cmd->add_flag("--always-resolve", a->always_resolve, "Methods 2, 3: resolve every troublesome aliasing / give every state that needs one a message, as Figs. 4.5 and 4.6 do, even when the evaluator prefers not to");
   cmd->add_flag("--refine", a->refine, "Method 2: afterwards re-choose each transition's observation by P(success) of the whole controller");
   cmd->add_option("--optimizer", a->optimizer, "Method 4: ga (Fig. 4.7) or gradient")->capture_default_str();
-  cmd->add_option("--population", a->population, "GA: population size")->capture_default_str();
-  cmd->add_option("--generations", a->generations, "GA: number of generations")->capture_default_str();
+  add_integer(cmd, "--population", a->population, 0, kIntMax, "GA: population size");
+  add_integer(cmd, "--generations", a->generations, 0, kIntMax, "GA: number of generations");
   cmd->add_option("--elite", a->elite, "GA: elite percentage")->capture_default_str();
   cmd->add_option("--mutation", a->mutation, "GA: mutation percentage")->capture_default_str();
   cmd->add_option("--crossover", a->crossover, "GA: crossover percentage")->capture_default_str();
   cmd->add_flag("--no-seed-baseline", a->no_seed_baseline, "GA: do not put the deterministic baseline in the initial population");
-  cmd->add_option("--seed", a->seed, "Random seed of the GA, the random starts and Monte Carlo")->capture_default_str();
-  cmd->add_option("--digits", a->digits, "Method 4: decimals of the written probabilities")->capture_default_str();
+  add_integer(cmd, "--seed", a->seed, 0, std::numeric_limits<long long>::max(), "Random seed of the GA, the random starts and Monte Carlo");
+  add_integer(cmd, "--digits", a->digits, 0, kIntMax, "Method 4: decimals of the written probabilities");
   cmd->add_option("--algorithm", a->algorithm, "Gradient: lbfgs or mma (MMA whenever --max-expected-rounds is given)")->capture_default_str();
-  cmd->add_option("--starts", a->starts, "Gradient: starts (the baseline and random points)")->capture_default_str();
-  cmd->add_option("--max-evaluations", a->max_evaluations, "Gradient: value-and-gradient evaluations per start")->capture_default_str();
+  add_integer(cmd, "--starts", a->starts, 0, kIntMax, "Gradient: starts (the baseline and random points)");
+  add_integer(cmd, "--max-evaluations", a->max_evaluations, 0, kIntMax, "Gradient: value-and-gradient evaluations per start");
   cmd->add_option("--lower", a->lower, "Gradient: lower bound of every probability (default 10^-digits)");
   cmd->add_option("--objective", a->objective, "Method 4: success or within (with --horizon)")->capture_default_str();
-  cmd->add_option("--horizon", a->horizon, "Method 4: K for --objective within");
+  add_integer(cmd, "--horizon", a->horizon, 0, std::numeric_limits<long long>::max(), "Method 4: K for --objective within");
   cmd->add_option("--max-expected-rounds", a->max_expected_rounds, "Method 4: the constraint E[rounds] <= T");
-  cmd->add_option("--trials", a->trials, "mc: trials per evaluation")->capture_default_str();
-  cmd->add_option("--threads", a->threads, "mc: threads (0 = all)")->capture_default_str();
-  cmd->add_option("--max-states", a->max_states, "exact: chain states at most")->capture_default_str();
+  add_integer(cmd, "--trials", a->trials, 1, 1'000'000'000, "mc: trials per evaluation");
+  add_integer(cmd, "--threads", a->threads, 0, 1024, "mc: threads (0 = all; more than 4 per hardware thread are clamped)");
+  add_integer(cmd, "--max-states", a->max_states, 1, 4'000'000'000LL, "exact: chain states at most");
+  add_run_options(cmd, a->run, true);
   cmd->callback([&run, a, cmd] {
     // Every option that was given (but not where the result goes), so the header says how to rerun it.
     a->given.clear();
     for (const CLI::Option* o : cmd->get_options()) {
-      if (o->get_positional() || o->count() == 0 || o->check_name("--output") || o->check_name("--json") || o->check_name("--help")) continue;
+      // Not where the result goes, nor how this run is watched: the same options give the same file.
+      if (o->get_positional() || o->count() == 0 || o->check_name("--output") || o->check_name("--json") || o->check_name("--help") ||
+          o->check_name("--time-limit") || o->check_name("--progress") || o->check_name("--quiet") || o->check_name("--max-input-bytes"))
+        continue;
       a->given += " " + o->get_name();
       for (const auto& v : o->results())
         if (v != "true") a->given += " " + v;  // a flag's result is "true": its name says it

@@ -1,17 +1,91 @@
-// The `mrsc` command: dispatches to a subcommand and maps every error to its exit code.
-// 0 success, 1 a finding (check error, crosscheck disagreement), 2 invalid input, 3 could not finish.
+// The `mrsc` command: dispatches to a subcommand and maps every error to its exit code, in this one
+// place: 0 success, 1 a finding, 2 invalid input, 3 could not complete, 130 interrupted, 4 a bug.
 #include "Commands.hpp"
+#include "Output.hpp"
+
 #include "model/Errors.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string_view>
+#include <system_error>
+
+namespace {
+
+bool g_json = false;  // --json of the chosen subcommand: errors are then a JSON object on stdout
+
+// The message on stderr and, with --json, {"error": ...} on stdout; returns the exit code.
+int fail(int code, const std::string& text, const std::string& message, const mrsc::SourceLoc* loc = nullptr) {
+  std::cout.flush();
+  std::cerr << text << "\n";
+  if (g_json) std::cout << mrsc::cli::error_json(code, loc, message) << "\n" << std::flush;
+  return code;
+}
+
+// The message without the "error: " every error type puts in front.
+std::string bare(const char* what) {
+  std::string_view w = what;
+  if (w.rfind("error: ", 0) == 0) w.remove_prefix(7);
+  return std::string(w);
+}
+
+bool json_requested(CLI::App& app, bool parsed, int argc, char** argv) {
+  if (parsed) {
+    for (CLI::App* sub : app.get_subcommands())
+      if (const CLI::Option* o = sub->get_option_no_throw("--json")) return o->count() > 0;
+    return false;
+  }
+  // The command line did not parse: go by the words.
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--json") return true;
+  return false;
+}
+
+int run_command(const mrsc::cli::Runner& run) {
+  try {
+    int code = run ? run() : 0;
+    // A result lost on the way out is no result: a full disk or a closed pipe under stdout.
+    std::cout.flush();
+    errno = 0;
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      const std::string why = errno ? std::strerror(errno) : "write error";
+      g_json = false;  // stdout is what failed
+      return fail(3, "error: cannot write the results to standard output: " + why, why);
+    }
+    return code;
+  } catch (const mrsc::InputError& e) {
+    return fail(2, e.what(), e.message(), &e.loc());
+  } catch (const mrsc::StoppedError& e) {
+    return fail(e.why() == mrsc::StoppedError::Why::Signal ? 130 : 3, e.what(), bare(e.what()));
+  } catch (const mrsc::LimitError& e) {
+    return fail(3, e.what(), bare(e.what()));
+  } catch (const mrsc::AnalysisError& e) {
+    return fail(3, e.what(), bare(e.what()));
+  } catch (const mrsc::ResourceError& e) {
+    return fail(3, e.what(), bare(e.what()));
+  } catch (const std::bad_alloc&) {
+    const std::string m = "out of memory (lower --max-states, --robots, --trials or --threads)";
+    return fail(3, "error: " + m, m);
+  } catch (const std::system_error& e) {
+    // Threads and other system resources the machine refused.
+    const std::string m = std::string("the system refused a resource: ") + e.what() + " (lower --threads)";
+    return fail(3, "error: " + m, m);
+  } catch (const std::exception& e) {
+    return fail(4, std::string("internal error: ") + e.what() + " (a bug in mrsc: please report it)", e.what());
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"mrsc: check, analyse and synthesise controllers for minimalist multi-robot systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mrsc 0.1.0");
+  mrsc::cli::add_exit_codes(&app);
   mrsc::cli::Runner run;
   mrsc::cli::register_check(app, run);
   mrsc::cli::register_simulate(app, run);
@@ -21,6 +95,7 @@ int main(int argc, char** argv) {
   mrsc::cli::register_color(app, run);
   mrsc::cli::register_synth(app, run);
   mrsc::cli::register_construction(app, run);
+  for (CLI::App* sub : app.get_subcommands({})) mrsc::cli::add_exit_codes(sub);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,30 +106,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Usage errors are invalid input too: exit 2 with CLI11's message.
+    g_json = json_requested(app, false, argc, argv);
     app.exit(e);
+    if (g_json) std::cout << mrsc::cli::error_json(2, nullptr, e.what()) << "\n";
     return 2;
-  }
-  try {
-    return run ? run() : 0;
   } catch (const mrsc::InputError& e) {
-    std::cout.flush();
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const mrsc::LimitError& e) {
-    std::cout.flush();
-    std::cerr << e.what() << "\n";
-    return 3;
-  } catch (const mrsc::AnalysisError& e) {
-    std::cout.flush();
-    std::cerr << e.what() << "\n";
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::cout.flush();
-    std::cerr << "error: out of memory (lower --max-states, --robots or --trials)\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cout.flush();
-    std::cerr << "internal error: " << e.what() << "\n";
-    return 4;
+    // An option value checked while parsing (the integer options).
+    g_json = json_requested(app, false, argc, argv);
+    return fail(2, e.what(), e.message(), &e.loc());
   }
+  g_json = json_requested(app, true, argc, argv);
+  return run_command(run);
 }

@@ -18,7 +18,7 @@ TEST_CASE("without a subcommand mrsc prints its usage and exits 2", "[cli]") {
   CHECK_THAT(r.err + r.out, Catch::Contains("subcommand"));
 }
 
-TEST_CASE("--help lists every subcommand and --version names the program", "[cli]") {
+TEST_CASE("the main help lists every subcommand and --version names the program", "[cli]") {
   auto h = run_mrsc("--help");
   CHECK(h.code == 0);
   for (const char* c : {"check", "simulate", "analyze", "crosscheck", "export", "color", "synth", "construction"})

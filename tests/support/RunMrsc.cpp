@@ -40,15 +40,24 @@ std::string example(const std::string& relative) {
   return quote(path);
 }
 
-CliRun run_mrsc(const std::string& args) {
+namespace {
+
+// Runs a shell script in which MRSC is the quoted binary and OUT, ERR the capture files.
+CliRun run_script(const std::string& script) {
   static std::atomic<int> counter{0};
   const auto dir = std::filesystem::temp_directory_path() / ("mrsc-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const int k = counter++;
   const auto out = dir / ("out" + std::to_string(k));
   const auto err = dir / ("err" + std::to_string(k));
-  std::string command = quote(MRSC_BINARY);
-  command += " " + args + " </dev/null >" + quote(out.string()) + " 2>" + quote(err.string());
+  std::string body = script;
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = body.find(from); at != std::string::npos; at = body.find(from, at + to.size())) body.replace(at, from.size(), to);
+  };
+  replace_all("MRSC", quote(MRSC_BINARY));
+  replace_all("OUT", quote(out.string()));
+  replace_all("ERR", quote(err.string()));
+  const std::string command = "sh -c " + quote(body);
   const int status = std::system(command.c_str());
   CliRun r;
   r.code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
@@ -57,6 +66,19 @@ CliRun run_mrsc(const std::string& args) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+}  // namespace
+
+CliRun run_mrsc(const std::string& args) { return run_script("MRSC " + args + " </dev/null >OUT 2>ERR"); }
+
+CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals) {
+  const std::string wait = "sleep " + std::to_string(seconds) + "; kill -INT $p; ";
+  return run_script("MRSC " + args + " </dev/null >OUT 2>ERR & p=$!; " + wait + (signals > 1 ? wait : "") + "wait $p");
+}
+
+CliRun run_mrsc_limited(const std::string& args, long kib) {
+  return run_script("ulimit -v " + std::to_string(kib) + "; MRSC " + args + " </dev/null >OUT 2>ERR");
 }
 
 }  // namespace mrsc::test

@@ -15,6 +15,13 @@ struct CliRun {
 // `mrsc ARGS` (ARGS is shell text; quote paths with quote()).
 CliRun run_mrsc(const std::string& args);
 
+// `mrsc ARGS` sent SIGINT after `seconds` (then again after another `seconds` when `signals` is 2),
+// as a user pressing Ctrl-C; the exit code is the program's own (130), or 128 + signal if it died.
+CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals = 1);
+
+// `mrsc ARGS` under a virtual-memory limit of `kib` KiB (ulimit -v), as on a machine with little memory.
+CliRun run_mrsc_limited(const std::string& args, long kib);
+
 // A single-quoted shell word.
 std::string quote(const std::string& text);
 

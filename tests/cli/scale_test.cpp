@@ -1,0 +1,61 @@
+// Issue 12 end to end, the slow part (label slow: the release run only): a task of 40 000 states in a
+// line through the commands that crashed on it, and --time-limit on a chain build that never ends.
+#include "support/LargeModels.hpp"
+#include "support/RunMrsc.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+using mrsc::test::example;
+using mrsc::test::quote;
+using mrsc::test::run_mrsc;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("mrsc-scale-" + std::to_string(::getpid()));
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string file(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return (dir / name).string();
+  }
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const std::string kHuge = example("construction/task1-dact-is-nocomm.yaml") + " --robots 1000000";
+
+}  // namespace
+
+TEST_CASE("a 40 000-state task in a line goes through check, analyze and simulate (defect 1)", "[cli][scale]") {
+  Scratch s;
+  const std::string line = quote(s.file("line.yaml", mrsc::test::linear_task_yaml(40000)));
+  CHECK(run_mrsc("check --no-chain " + line).code == 0);  // was SIGSEGV: -1
+  auto a = run_mrsc("analyze --json " + line);
+  REQUIRE(a.code == 0);
+  CHECK(nlohmann::json::parse(a.out)["p_success"] == 1.0);
+  CHECK(run_mrsc("simulate --trials 20 " + line).code == 0);
+}
+
+TEST_CASE("a time limit stops a chain build that never ends, in about the limit, with exit 3 (defect 8)", "[cli][time-limit]") {
+  for (const char* cmd : {"analyze", "check", "export --prism /tmp/mrsc-never"}) {
+    INFO(cmd);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = run_mrsc(std::string(cmd) + " " + kHuge + " --time-limit 2");
+    CHECK(seconds_since(t0) < 8.0);
+    CHECK(r.code == 3);
+    CHECK_THAT(r.err, Catch::Contains("the time limit of 2 s (--time-limit) was reached while building the chain"));
+  }
+}
+
