@@ -134,6 +134,7 @@ int run_analyze(const AnalyzeOptions& opt) {
     eo.paths = static_cast<int>(opt.paths);
     ex = explain(m, eo);
   }
+  ctx.computed();
 
   if (opt.json) {
     nlohmann::json j;

@@ -116,7 +116,7 @@ int run_check(const CheckOptions& opt) {
   sort_by_severity(findings);
   const int errors = count_severity(findings, Severity::Error);
   const int exit_code = errors > 0 ? 1 : 0;
-  ctx.progress().clear();
+  ctx.computed();
 
   if (opt.json) {
     nlohmann::json j;

@@ -48,7 +48,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   apply_robots(m, robots_option(*args.simulation));
   require_controller(m);
   CrosscheckResult r = crosscheck(m, o);
-  ctx.progress().clear();
+  ctx.computed();
   const bool agree = r.agree();
   const bool interrupted = r.simulation.interrupted;
   // Stopped during the Monte Carlo run: the comparison over the trials done, marked, exit 130 or 3.

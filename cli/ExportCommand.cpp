@@ -36,7 +36,7 @@ int run_export(const ExportOptions& opt) {
   b.lump = !opt.no_lumping;
   b.stop = ctx.stop();
   AbsorbingChain<double> chain = build_chain<double>(m, b);
-  ctx.progress().clear();
+  ctx.computed();
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
   std::string text;
   if (!opt.dot.empty()) {

@@ -75,7 +75,9 @@ RunContext::RunContext(const RunArgs& args, const char* command, bool json)
   supervisor_ = std::thread([this] { supervise(); });
 }
 
-RunContext::~RunContext() {
+RunContext::~RunContext() { computed(); }
+
+void RunContext::computed() {
   done_ = true;
   if (supervisor_.joinable()) supervisor_.join();
   line_.clear();

@@ -54,6 +54,9 @@ public:
   RunContext& operator=(const RunContext&) = delete;
 
   const StopCondition* stop() const { return &stop_; }
+  // The computation is over (results in hand, partial or not): clears the progress line and ends the
+  // supervisor, so that printing the results cannot be cut short by it.
+  void computed();
   ProgressLine& progress() { return line_; }
   bool quiet() const { return quiet_; }
   std::uint64_t max_input_bytes() const { return max_input_; }

@@ -225,7 +225,7 @@ int run_simulate(const SimulateArgs& args) {
   };
   options.stop_condition = ctx.stop();
   const mc::SimulationResult result = mc::simulate(model, options);
-  ctx.progress().clear();
+  ctx.computed();
   warn(args, options, result, ctx.quiet());
   if (args.json)
     print_json(args.model, read, result);

@@ -267,6 +267,7 @@ int run_synth(const SynthArgs& a) {
   sort_by_severity(findings);
   const int errors = count_severity(findings, Severity::Error);
   const std::string cls = classify(*checked.controller).str();
+  ctx.computed();
 
   if (a.json) {
     nlohmann::json j;
