@@ -50,18 +50,6 @@ std::string percent(double confidence) {
   return s.str() + "%";
 }
 
-// The progress text: trials, rate and the running estimate with its interval.
-std::string progress_text(const mc::SimulationProgress& p, const mc::SimulationOptions& o) {
-  const auto ci = mc::proportion_interval(o.interval, p.successes, p.trials_done, o.confidence);
-  std::string done = std::to_string(p.trials_done);
-  if (p.trials_target) done += "/" + std::to_string(p.trials_target);
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "simulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
-                static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
-                fixed(ci.high, 4).c_str());
-  return buf;
-}
-
 std::string stop_description(const mc::SimulationResult& r) {
   if (r.interrupted) return "STOPPED before the planned trials: " + r.stopped_by;
   std::ostringstream s;
@@ -221,7 +209,7 @@ int run_simulate(const SimulateArgs& args) {
   require_controller(model);
 
   options.progress = [&](const mc::SimulationProgress& p) {
-    if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show(progress_text(p, options));
+    if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show("mrsc " + simulation_progress_text(p, options));
   };
   options.stop_condition = ctx.stop();
   const mc::SimulationResult result = mc::simulate(model, options);

@@ -6,6 +6,7 @@
 
 #include "model/Errors.hpp"
 
+#include <cstdio>
 #include <limits>
 
 namespace mrsc::cli {
@@ -58,6 +59,17 @@ mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
   return o;
 }
 
+
+std::string simulation_progress_text(const mc::SimulationProgress& p, const mc::SimulationOptions& o) {
+  const auto ci = mc::proportion_interval(o.interval, p.successes, p.trials_done, o.confidence);
+  std::string done = std::to_string(p.trials_done);
+  if (p.trials_target) done += "/" + std::to_string(p.trials_target);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "simulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
+                static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
+                fixed(ci.high, 4).c_str());
+  return buf;
+}
 
 std::optional<long long> robots_option(const SimulationArgs& a) {
   if (!a.robots) return std::nullopt;

@@ -24,6 +24,9 @@ void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>
 // The options as the engine takes them; throws InputError naming the option for a bad value.
 mc::SimulationOptions to_simulation_options(const SimulationArgs& args);
 
+// The progress line of a Monte Carlo run: "simulate: 1200/10000 trials, 950 trials/s, P(success) ...".
+std::string simulation_progress_text(const mc::SimulationProgress& p, const mc::SimulationOptions& o);
+
 // --robots, checked, or nullopt.
 std::optional<long long> robots_option(const SimulationArgs& args);
 
