@@ -180,7 +180,7 @@ int run_analyze(const AnalyzeOptions& opt) {
           res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
     }
     if (ex) j["explain"] = explain_json(m, *ex);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return 0;
   }
 

@@ -173,7 +173,7 @@ int run_check(const CheckOptions& opt) {
     j["finding_counts"] = {{"error", errors},
                            {"warning", count_severity(findings, Severity::Warning)},
                            {"note", count_severity(findings, Severity::Note)}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return exit_code;
   }
 

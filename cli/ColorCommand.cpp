@@ -167,7 +167,7 @@ int run_color(const ColorOptions& opt) {
     j["exact"] = {{"messages", exact.colors},     {"proved_optimal", exact.proved_optimal}, {"lower_bound", exact.lower_bound},
                   {"timed_out", exact.timed_out}, {"nodes", exact.nodes},                   {"seconds", seconds}};
     j["comm"] = comm;
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return 0;
   }
 

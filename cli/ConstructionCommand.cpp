@@ -46,7 +46,7 @@ int run_construction(const ConstructionArgs& a) {
   const std::uint64_t max_bytes = max_input_bytes(*a.run);
   const construction::Layout layout = construction::read_layout_file(a.layout, max_bytes);
   if (a.show) {
-    if (a.json) std::cout << sites_json(layout).dump(2) << "\n";
+    if (a.json) std::cout << json_text(sites_json(layout)) << "\n";
     else std::cout << construction::show_text(layout);
     return 0;
   }

@@ -97,7 +97,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
     j["stopped_by"] = interrupted ? nlohmann::ordered_json(r.simulation.stopped_by) : nlohmann::ordered_json(nullptr);
     j["underflow"] = r.underflow();
     j["underflow_source"] = r.tiny_probability ? nlohmann::ordered_json(r.tiny_probability->str()) : nlohmann::ordered_json(nullptr);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return code;
   }
   std::printf("%s: exact analysis vs %llu Monte Carlo trials (%d robots, trials cut at %d rounds, seed %llu)\n",

@@ -62,7 +62,7 @@ int run_export(const ExportOptions& opt) {
     j["transitions"] = chain.transition_count();
     j["lumped"] = !chain.representative.empty();
     j["files"] = files;
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
   } else {
     std::cout << text;
   }

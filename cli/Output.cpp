@@ -141,8 +141,7 @@ std::string error_json(int code, const SourceLoc* loc, const std::string& messag
   e["message"] = message;
   nlohmann::ordered_json j;
   j["error"] = e;
-  // The message may quote bytes of the input that are not UTF-8: replace them rather than fail.
-  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  return json_text(j);
 }
 
 std::string fixed(double x, int digits) {

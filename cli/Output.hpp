@@ -7,6 +7,7 @@
 #include "parse/ModelReader.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -48,6 +49,13 @@ void add_exit_codes(CLI::App* cmd);
 // {"error": {"code": 2, "file": ..., "line": ..., "column": ..., "message": ...}}: what --json prints
 // on stdout instead of a result (file, line and column null when unknown).
 std::string error_json(int code, const SourceLoc* loc, const std::string& message);
+
+// A command's --json output: indented, and a byte of a file name that is not UTF-8 replaced rather
+// than an exception (model text is UTF-8, the reader checks; file names come from the shell).
+template <class Json>
+std::string json_text(const Json& j) {
+  return j.dump(2, ' ', false, Json::error_handler_t::replace);
+}
 
 // Fixed-point text of a probability for tables ("0.250000").
 std::string fixed(double x, int digits = 6);

@@ -121,7 +121,7 @@ void print_json(const std::string& path, const ReadResult& read, const mc::Simul
   nlohmann::ordered_json warnings = nlohmann::ordered_json::array();  // as `mrsc check --json` gives them
   for (const auto& w : read.warnings) warnings.push_back({{"location", w.loc.str()}, {"message", w.message}});
   j["warnings"] = warnings;
-  std::cout << j.dump(2) << "\n";
+  std::cout << json_text(j) << "\n";
 }
 
 // Rows of cells; column c is right-aligned when right[c].
@@ -187,7 +187,7 @@ void print_human(const std::string& path, const Model& m, const mc::SimulationRe
 }
 
 // The stderr notes of a run: a probability Monte Carlo reads as 0, threads clamped, a stop.
-void warn(const SimulateArgs& args, const mc::SimulationOptions& options, const mc::SimulationResult& r, bool quiet) {
+void warn(const mc::SimulationOptions& options, const mc::SimulationResult& r, bool quiet) {
   if (r.tiny_probability)
     std::cerr << "warning: " << r.tiny_probability->str()
               << ": the trials draw with doubles, where it is 0 or loses digits, so the estimates may be wrong "
@@ -196,7 +196,6 @@ void warn(const SimulateArgs& args, const mc::SimulationOptions& options, const 
     std::cerr << "note: --threads " << options.threads << " lowered to " << r.threads << " (at most " << mc::max_threads()
               << ", 4 per hardware thread, or what the system allowed)\n";
   if (r.interrupted) std::cerr << "error: " << r.stopped_by << "\n";
-  (void)args;
 }
 
 int run_simulate(const SimulateArgs& args) {
@@ -214,7 +213,7 @@ int run_simulate(const SimulateArgs& args) {
   options.stop_condition = ctx.stop();
   const mc::SimulationResult result = mc::simulate(model, options);
   ctx.computed();
-  warn(args, options, result, ctx.quiet());
+  warn(options, result, ctx.quiet());
   if (args.json)
     print_json(args.model, read, result);
   else

@@ -306,7 +306,7 @@ int run_synth(const SynthArgs& a) {
     j["findings"] = fs;
     j["finding_counts"] = {{"error", errors}, {"warning", count_severity(findings, Severity::Warning)}, {"note", count_severity(findings, Severity::Note)}};
     j["output"] = a.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.out);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return errors > 0 ? 1 : 0;
   }
 

@@ -87,9 +87,14 @@ TEST_CASE("simulate --threads 1024 is clamped, and under a memory limit it runs 
   REQUIRE(r.code == 0);
   CHECK(nlohmann::json::parse(r.out)["threads"].get<int>() <= 4 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CHECK_THAT(r.err, Catch::Contains("--threads 1024 lowered to"));
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space for its shadow memory: no ulimit -v here.
+  WARN("skipped under AddressSanitizer: a virtual-memory limit stops any sanitized program");
+#else
   auto limited = run_mrsc_limited("simulate --trials 1000 --threads 1024 " + example("aliasing/internal-state.yaml"), 400000);
   CHECK((limited.code == 0 || limited.code == 3));  // 1024 thread stacks did not fit: std::system_error, exit 4
   if (limited.code == 3) CHECK_THAT(limited.err, Catch::StartsWith("error: "));
+#endif
 }
 
 TEST_CASE("check on sums within the tolerance and on 1e-400 never reports an internal error (defect 3)", "[cli][exact]") {

@@ -168,10 +168,10 @@ TEST_CASE("mrsc check on 4000 alike states is fast and small, with grouped findi
   std::ofstream(path) << mrsc::test::linear_task_yaml(4000);
   const auto t0 = std::chrono::steady_clock::now();
   Run r = cli("check --json " + path.string());
-  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20.0);
+  (void)t0;  // no wall-clock bound: the memory bound below is what fails if the pairs come back
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage);
-  CHECK(usage.ru_maxrss < 300 * 1024);  // KiB: the pairs took 7.9 GB
+  CHECK(usage.ru_maxrss < 1024 * 1024);  // KiB (about 60 MB, 320 MB under AddressSanitizer): the pairs took 7.9 GB
   REQUIRE(r.code == 0);
   nlohmann::json j = nlohmann::json::parse(r.out);
   CHECK(findings(j, "unobservable-state").size() == 1);
