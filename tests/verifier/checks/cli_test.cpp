@@ -166,9 +166,7 @@ TEST_CASE("mrsc color --all colours every observation of every X_m", "[cli][colo
 TEST_CASE("mrsc check on 4000 alike states is fast and small, with grouped findings and a capped report (issue 12, defect 5)", "[cli][check][scale]") {
   const auto path = std::filesystem::temp_directory_path() / ("mrsc-alike-" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << mrsc::test::linear_task_yaml(4000);
-  const auto t0 = std::chrono::steady_clock::now();
   Run r = cli("check --json " + path.string());
-  (void)t0;  // no wall-clock bound: the memory bound below is what fails if the pairs come back
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage);
   CHECK(usage.ru_maxrss < 1024 * 1024);  // KiB (about 60 MB, 320 MB under AddressSanitizer): the pairs took 7.9 GB
