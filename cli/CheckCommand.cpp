@@ -2,6 +2,7 @@
 // checks of docs/checks.md. Exit 0, or 1 with an error-level finding; invalid input exits 2.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 #include "verifier/checks/PopulationChecks.hpp"
 
 #include "model/ControllerClass.hpp"
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <map>
 
 namespace mrsc::cli {
 namespace {
@@ -25,9 +27,13 @@ struct CheckOptions {
   std::optional<long long> robots;
   long long max_states = 10'000'000;
   bool no_chain = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 std::size_t z(int i) { return static_cast<std::size_t>(i); }
+
+// What the text report lists of a long list (states, findings of one code) before it counts the rest.
+constexpr std::size_t kMaxListed = 20;
 
 nlohmann::json names_of(const Model& m, const std::vector<ObsId>& xs) {
   nlohmann::json a = nlohmann::json::array();
@@ -83,10 +89,10 @@ void print_finding(const Finding& f) {
 }
 
 int run_check(const CheckOptions& opt) {
-  ReadResult r = load_model(opt.model, opt.json);
+  RunContext ctx(*opt.run, "check", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
-  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
   int nonterminal = 0;
   for (StateId s = 0; s < m.state_count(); ++s) nonterminal += m.task.is_terminal(s) ? 0 : 1;
   std::size_t rules = 0;
@@ -107,12 +113,14 @@ int run_check(const CheckOptions& opt) {
     ControllerCheckOptions co;
     co.use_chain = !opt.no_chain;
     co.max_states = static_cast<std::uint64_t>(opt.max_states);
+    co.stop = ctx.stop();
     ctl = check_controller(m, co);
     findings.insert(findings.end(), ctl->findings.begin(), ctl->findings.end());
   }
   sort_by_severity(findings);
   const int errors = count_severity(findings, Severity::Error);
   const int exit_code = errors > 0 ? 1 : 0;
+  ctx.computed();
 
   if (opt.json) {
     nlohmann::json j;
@@ -144,6 +152,7 @@ int run_check(const CheckOptions& opt) {
                       {"distance_exact", exact_text(obs.closest->exact)}};
     else
       o["closest"] = nullptr;
+    o["closest_skipped"] = obs.closest_skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(obs.closest_skipped);
     j["observability"] = o;
     if (ctl) {
       nlohmann::json c;
@@ -168,7 +177,7 @@ int run_check(const CheckOptions& opt) {
     j["finding_counts"] = {{"error", errors},
                            {"warning", count_severity(findings, Severity::Warning)},
                            {"note", count_severity(findings, Severity::Note)}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return exit_code;
   }
 
@@ -189,13 +198,17 @@ int run_check(const CheckOptions& opt) {
   if (!r.warnings.empty()) std::cout << "  warnings      " << r.warnings.size() << " (on stderr)\n";
 
   std::cout << "\nObservability (Section 4.2.4.2)\n";
+  // A person reads a screenful: the first kMaxListed states, then a count (--json lists them all).
+  const std::vector<StateId> listed(obs.states.begin(), obs.states.begin() + static_cast<long>(std::min(obs.states.size(), kMaxListed)));
   std::size_t width = 5;
-  for (StateId s : obs.states) width = std::max(width, m.state_name(s).size());
-  for (StateId s : obs.states) {
+  for (StateId s : listed) width = std::max(width, m.state_name(s).size());
+  for (StateId s : listed) {
     std::string name = m.state_name(s);
     std::cout << "  " << name << std::string(width - name.size() + 2, ' ') << "observes " << set_text(m, obs.observation_set[z(s)])
               << "\n" << std::string(width + 4, ' ') << "unique   " << set_text(m, obs.unique[z(s)]) << "  (X_c)\n";
   }
+  if (obs.states.size() > listed.size())
+    std::cout << "  ... and " << obs.states.size() - listed.size() << " more states (--json lists them all)\n";
   if (obs.closest)
     std::cout << "  least observable pair: " << m.state_name(obs.closest->a) << " and " << m.state_name(obs.closest->b)
               << ", total-variation distance " << exact_text(obs.closest->exact) << "\n";
@@ -220,12 +233,16 @@ int run_check(const CheckOptions& opt) {
             << count_severity(findings, Severity::Note) << " note" << (count_severity(findings, Severity::Note) == 1 ? "" : "s") << "\n";
   Severity last = Severity::Note;
   bool first = true;
+  std::map<std::string, std::size_t> per_code;  // printed so far, by code
   for (const Finding& f : findings) {
+    if (++per_code[f.code] > kMaxListed) continue;
     if (first || f.severity != last) std::cout << "\n";
     first = false;
     last = f.severity;
     print_finding(f);
   }
+  for (const auto& [code, n] : per_code)
+    if (n > kMaxListed) std::cout << "  ... and " << n - kMaxListed << " more [" << code << "] findings (--json lists them all)\n";
   return exit_code;
 }
 
@@ -236,9 +253,10 @@ void register_check(CLI::App& app, Runner& run) {
   CLI::App* cmd = app.add_subcommand("check", "Validate a model file, summarise it and run the design checks (docs/checks.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_flag("--json", opt->json, "Print the summary and the findings as one JSON object");
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
-  cmd->add_option("--max-states", opt->max_states, "Skip the chain-based checks beyond this many chain states")->capture_default_str();
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Skip the chain-based checks beyond this many chain states");
   cmd->add_flag("--no-chain", opt->no_chain, "Do not build the exact chain (static checks only)");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_check(*opt); }; });
 }
 

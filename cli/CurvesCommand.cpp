@@ -2,8 +2,10 @@
 // chain, Monte Carlo and the mean-field limit (docs/foraging.md; Figs. 5.12-5.14 of the dissertation).
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
+#include "model/Files.hpp"
 #include "montecarlo/Interval.hpp"
 #include "montecarlo/SimulateCurves.hpp"
 #include "verifier/analysis/Curves.hpp"
@@ -12,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace mrsc::cli {
@@ -29,6 +31,7 @@ struct CurvesOptions {
   long long max_states = 10'000'000;
   std::string csv;
   bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 bool wants(const CurvesOptions& o, const char* method) {
@@ -41,12 +44,13 @@ int run_curves(const CurvesOptions& opt) {
   for (const auto& m : opt.methods)
     if (m != "exact" && m != "mc" && m != "meanfield" && m != "all")
       throw InputError("--method must be exact, mc, meanfield or all, got '" + m + "'");
-  ReadResult r = load_model(opt.model, opt.json);
+  RunContext ctx(*opt.run, "curves", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
   const long T = opt.rounds ? static_cast<long>(*opt.rounds) : m.horizon.value_or(100);
-  if (T < 0 || T > 10'000'000) throw InputError("--rounds must be an integer between 0 and 10^7, got " + std::to_string(T));
+  if (T < 0 || T > 10'000'000) throw InputError(SourceLoc{m.file, 0, 0}, "task.horizon must be between 0 and 10000000 rounds for curves, got " + std::to_string(T));
   if (!m.population && (wants(opt, "mc") || wants(opt, "meanfield")))
     throw InputError(SourceLoc{m.file, 0, 0}, "Monte Carlo and mean-field curves are for population worlds (world.kind: population); use --method exact");
 
@@ -56,6 +60,7 @@ int run_curves(const CurvesOptions& opt) {
   if (wants(opt, "exact")) {
     BuildOptions b;
     b.max_states = static_cast<std::uint64_t>(opt.max_states);
+    b.stop = ctx.stop();
     exact = exact_curves(m, T, b);
   }
   if (wants(opt, "mc")) {
@@ -67,14 +72,14 @@ int run_curves(const CurvesOptions& opt) {
     sim = mc::simulate_curves(m, c);
   }
   if (wants(opt, "meanfield")) field = mean_field(m, T);
+  ctx.computed();
 
   std::vector<std::string> roles = exact ? exact->roles : sim ? sim->roles : field ? field->roles : std::vector<std::string>{};
   const auto rounds = static_cast<std::size_t>(T);
 
   if (!opt.csv.empty()) {
     // Long format: one row per (method, round, quantity, name); low/high are the Monte Carlo interval.
-    std::ofstream f(opt.csv);
-    if (!f) throw InputError("cannot write " + opt.csv);
+    std::ostringstream f;
     f << "method,round,quantity,name,mean,sd,low,high\n";
     f.precision(12);
     for (std::size_t t = 0; t <= rounds; ++t) {
@@ -101,8 +106,9 @@ int run_curves(const CurvesOptions& opt) {
       if (field)
         for (std::size_t k = 0; k < roles.size(); ++k) f << "meanfield," << t << ",share," << roles[k] << "," << field->share[k][t] << ",,,\n";
     }
-    f.close();
-    if (!f) throw LimitError("could not finish writing " + opt.csv + " (disk full?)");
+    OutputFile out(opt.csv);  // whole or not at all
+    out.write(f.str());
+    out.commit();
   }
 
   if (opt.json) {
@@ -153,7 +159,7 @@ int run_curves(const CurvesOptions& opt) {
       e["seconds"] = field->seconds;
       j["mean_field"] = e;
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return 0;
   }
 
@@ -199,15 +205,16 @@ void register_curves(CLI::App& app, Runner& run) {
   auto opt = std::make_shared<CurvesOptions>();
   CLI::App* cmd = app.add_subcommand("curves", "Shares of each role and task progress per round: exact, Monte Carlo, mean field");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
-  cmd->add_option("--rounds", opt->rounds, "Rounds to follow (default: the file's task.horizon, else 100)");
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--rounds", opt->rounds, 0, 10'000'000, "Rounds to follow (default: the file's task.horizon, else 100)");
   cmd->add_option("--method", opt->methods, "exact, mc, meanfield or all (repeatable)")->capture_default_str();
-  cmd->add_option("--trials", opt->trials, "Monte Carlo trials")->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Monte Carlo seed (the same result for any --threads)")->capture_default_str();
-  cmd->add_option("--threads", opt->threads, "Monte Carlo threads (0: every hardware thread)");
-  cmd->add_option("--max-states", opt->max_states, "Stop building an exact chain beyond this many states")->capture_default_str();
+  add_integer(cmd, "--trials", opt->trials, 1, 1'000'000'000'000LL, "Monte Carlo trials");
+  add_integer(cmd, "--seed", opt->seed, 0, 9'223'372'036'854'775'807LL, "Monte Carlo seed (the same result for any --threads)");
+  add_integer(cmd, "--threads", opt->threads, 0, 1 << 20, "Monte Carlo threads (0: every hardware thread; clamped as simulate's)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building an exact chain beyond this many states (exit 3)");
   cmd->add_option("--csv", opt->csv, "Also write every curve to this CSV file (long format)");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_curves(*opt); }; });
 }
 

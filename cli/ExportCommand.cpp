@@ -2,10 +2,13 @@
 // PRISM and Graphviz. The same chain `mrsc analyze` solves; docs/exact-analysis.md shows the PRISM commands.
 #include "Commands.hpp"
 #include "Output.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
 #include "verifier/analysis/Analysis.hpp"
 #include "verifier/analysis/Export.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <iostream>
 
@@ -20,49 +23,80 @@ struct ExportOptions {
   bool no_lumping = false;
   bool exact = false;
   bool mid_round = false;
+  bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
+void file(nlohmann::ordered_json& files, const std::string& path, const char* kind, std::uint64_t bytes) {
+  files.push_back({{"path", path}, {"kind", kind}, {"bytes", bytes}});
+}
+
 template <class Scalar>
-int write(const Model& m, const ExportOptions& opt) {
+int write(const Model& m, const ExportOptions& opt, RunContext& ctx) {
   BuildOptions b;
   b.max_states = static_cast<std::uint64_t>(opt.max_states);
   b.lump = !opt.no_lumping;
   b.track_rules = opt.mid_round;  // the moment chain needs the task states each round passes through
+  b.stop = ctx.stop();
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(m, b);
+  ctx.computed();
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  std::string text;
   if (!opt.dot.empty()) {
-    write_dot(m, chain, opt.dot);
-    std::cout << "wrote " << opt.dot << " (" << chain.size() << " transient states)\n";
+    file(files, opt.dot, "dot", write_dot(m, chain, opt.dot));
+    text += "wrote " + opt.dot + " (" + std::to_string(chain.size()) + " transient states)\n";
   }
-  if (opt.prism.empty()) return 0;
   const std::string exact = opt.exact ? " -exact" : "";
-  if (!opt.mid_round) {
+  if (!opt.prism.empty() && !opt.mid_round) {
     PrismFiles f = write_prism(m, chain, opt.prism);
-    std::cout << "wrote " << f.tra << ", " << f.lab << ", " << f.sta << " (" << f.states << " states, " << f.transitions
-              << " transitions; state " << chain.size() << " is success, " << chain.size() + 1 << " is failure)\n"
-              << "check with: prism -importtrans " << f.tra << " -importlabels " << f.lab << " -dtmc" << exact
-              << " -pf 'P=? [ F \"success\" ]'\n";
-    return 0;
+    file(files, f.tra, "prism-transitions", f.tra_bytes);
+    file(files, f.lab, "prism-labels", f.lab_bytes);
+    file(files, f.sta, "prism-states", f.sta_bytes);
+    text += "wrote " + f.tra + ", " + f.lab + ", " + f.sta + " (" + std::to_string(f.states) + " states, " +
+            std::to_string(f.transitions) + " transitions; state " + std::to_string(chain.size()) + " is success, " +
+            std::to_string(chain.size() + 1) + " is failure)\n" + "check with: prism -importtrans " + f.tra +
+            " -importlabels " + f.lab + " -dtmc" + exact + " -pf 'P=? [ F \"success\" ]'\n";
+  } else if (!opt.prism.empty()) {
+    MomentChain<Scalar> mc = build_moment_chain(chain);
+    PrismFiles f = write_prism_moments(m, chain, mc, opt.prism);
+    file(files, f.tra, "prism-transitions", f.tra_bytes);
+    file(files, f.lab, "prism-labels", f.lab_bytes);
+    file(files, f.sta, "prism-states", f.sta_bytes);
+    file(files, f.srew, "prism-state-rewards", f.srew_bytes);
+    text += "wrote " + f.tra + ", " + f.lab + ", " + f.sta + ", " + f.srew + " (" + std::to_string(f.states) + " states, " +
+            std::to_string(f.transitions) + " transitions; one round is " + std::to_string(f.steps_per_round) +
+            " steps: mrsc's F<=K is PRISM's F<=" + std::to_string(f.steps_per_round) + "*K)\n" +
+            "check with: prism -importtrans " + f.tra + " -importlabels " + f.lab + " -importstates " + f.sta +
+            " -importstaterewards " + f.srew + " -dtmc" + exact + " -pf 'P=? [ F \"success\" ]'\n";
   }
-  MomentChain<Scalar> mc = build_moment_chain(chain);
-  PrismFiles f = write_prism_moments(m, chain, mc, opt.prism);
-  std::cout << "wrote " << f.tra << ", " << f.lab << ", " << f.sta << ", " << f.srew << " (" << f.states << " states, " << f.transitions
-            << " transitions; one round is " << f.steps_per_round << " steps: mrsc's F<=K is PRISM's F<=" << f.steps_per_round << "*K)\n"
-            << "check with: prism -importtrans " << f.tra << " -importlabels " << f.lab << " -importstates " << f.sta
-            << " -importstaterewards " << f.srew << " -dtmc" << exact << " -pf 'P=? [ F \"success\" ]'\n";
+  if (opt.json) {
+    nlohmann::ordered_json j;
+    j["model"] = opt.model;
+    j["robots"] = m.robots;
+    j["states"] = chain.size();
+    j["transitions"] = chain.transition_count();
+    j["lumped"] = !chain.representative.empty();
+    j["exact"] = opt.exact;
+    j["mid_round"] = opt.mid_round;
+    j["files"] = files;
+    std::cout << json_text(j) << "\n";
+  } else {
+    std::cout << text;
+  }
   return 0;
 }
 
 int run_export(const ExportOptions& opt) {
   if (opt.prism.empty() && opt.dot.empty()) throw InputError("nothing to export: give --prism PREFIX and/or --dot FILE");
   if (opt.prism.empty() && (opt.exact || opt.mid_round)) throw InputError("--exact and --mid-round shape the --prism files: give --prism PREFIX");
-  ReadResult r = load_model(opt.model);
+  RunContext ctx(*opt.run, "export", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
-  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
-  if (!opt.exact) return write<double>(m, opt);
+  if (!opt.exact) return write<double>(m, opt, ctx);
   require_exact_distributions(m);
-  return write<mpq_class>(m, opt);
+  return write<mpq_class>(m, opt, ctx);
 }
 
 }  // namespace
@@ -71,14 +105,16 @@ void register_export(CLI::App& app, Runner& run) {
   auto opt = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand("export", "Write the compiled chain as PRISM explicit files and/or a Graphviz graph");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
   cmd->add_option("--prism", opt->prism, "Write PREFIX.tra, PREFIX.lab, PREFIX.sta (and PREFIX.srew with --mid-round)");
   cmd->add_flag("--exact", opt->exact, "Probabilities as exact fractions n/d, for prism -exact (needs exact distributions, as --solver rational)");
   cmd->add_flag("--mid-round", opt->mid_round,
                 "Export the moment chain: a state for every task state entered mid-round, a label per task state, every round L steps");
   cmd->add_option("--dot", opt->dot, "Write a Graphviz picture of a small chain");
-  cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
+  cmd->add_flag("--json", opt->json, "Print what was written (paths, kinds, bytes) and the chain's size as one JSON object");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_export(*opt); }; });
 }
 

@@ -3,6 +3,7 @@
 #include "Commands.hpp"
 #include "Output.hpp"
 #include "PropertyOutput.hpp"
+#include "RunControl.hpp"
 
 #include "model/Errors.hpp"
 #include "verifier/solver/SolverOptions.hpp"
@@ -22,20 +23,24 @@ struct QueryCommandOptions {
   long long max_states = 10'000'000;
   bool no_lumping = false;
   bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
 int run_query(const QueryCommandOptions& opt) {
-  ReadResult r = load_model(opt.model, opt.json);
+  RunContext ctx(*opt.run, "query", opt.json);
+  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
   std::vector<Property> props = load_properties(m, opt.properties, opt.file);
   QueryOptions q;
   q.solver.kind = solver::parse_solver_kind(opt.solver);
-  if (opt.max_states < 1) throw InputError("--max-states must be at least 1");
+  q.solver.stop = ctx.stop();
   q.build.max_states = static_cast<std::uint64_t>(opt.max_states);
   q.build.lump = !opt.no_lumping;
+  q.build.stop = ctx.stop();
   QueryResult res = query(m, props, q);
+  ctx.computed();
   if (opt.json) {
     nlohmann::json j;
     j["model"] = opt.model;
@@ -48,7 +53,7 @@ int run_query(const QueryCommandOptions& opt) {
     j["build_seconds"] = res.build_seconds;
     j["check_seconds"] = res.check_seconds;
     j["properties"] = properties_json(props, res);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return verdict_exit_code(res);
   }
   std::printf("%s%s\n", opt.model.c_str(), m.name.empty() ? "" : (" \"" + m.name + "\"").c_str());
@@ -68,13 +73,12 @@ void register_query(CLI::App& app, Runner& run) {
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_option("property", opt->properties, "Properties, each one argument (quote it): see docs/exact-analysis.md, \"Properties\"");
   cmd->add_option("--properties", opt->file, "Also read properties from FILE, one a line (// starts a comment line)");
-  cmd->add_option("--robots", opt->robots, "Number of robots N (overrides the file)");
+  add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names() + " (rational: exact fractions)")->capture_default_str();
-  cmd->add_option("--max-states", opt->max_states, "Stop building the chain beyond this many states")->capture_default_str();
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (always so when a property counts robots)");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
-  cmd->footer("Exit codes: 0 every bound holds (or none given), 1 a bound P~b / R~b does not hold, 2 invalid input\n"
-              "(the property's column is marked), 3 the job could not be completed.");
+  add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_query(*opt); }; });
 }
 

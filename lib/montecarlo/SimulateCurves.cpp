@@ -4,8 +4,10 @@
 
 #include "model/Errors.hpp"
 #include "montecarlo/Interval.hpp"
+#include "montecarlo/Simulate.hpp"
 #include "montecarlo/Trial.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -90,7 +92,8 @@ McCurves simulate_curves(const Model& model, const CurveOptions& options) {
   const std::size_t R = static_cast<std::size_t>(compiled.roles), S = static_cast<std::size_t>(compiled.state_count),
                     T = static_cast<std::size_t>(options.rounds);
   const unsigned hw = std::thread::hardware_concurrency();
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(hw == 0 ? 1 : std::min(hw, 64u));
+  // As simulate: at most max_threads() (4 per hardware thread), so --threads 1024 cannot exhaust the process.
+  const int threads = std::min(options.threads > 0 ? options.threads : static_cast<int>(hw == 0 ? 1 : std::min(hw, 64u)), max_threads());
   constexpr std::uint64_t kBlock = 64;
   const std::uint64_t blocks = (options.trials + kBlock - 1) / kBlock;
   std::atomic<std::uint64_t> next{0};

@@ -2,6 +2,7 @@
 // source; .lab the label names then "state: labels"; .sta the variable names then "i:(values)".
 #include "verifier/analysis/Export.hpp"
 
+#include "model/Errors.hpp"
 #include "verifier/analysis/ExportFile.hpp"
 #include "verifier/analysis/TransientSystem.hpp"
 
@@ -23,9 +24,10 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
     out.transitions += is_positive(chain.to_success[static_cast<std::size_t>(i)]) ? 1 : 0;
     out.transitions += is_positive(chain.to_failure[static_cast<std::size_t>(i)]) ? 1 : 0;
   }
+  // All three are written, then committed: a failure while writing replaces none of them.
+  OutputFile t(out.tra), l(out.lab), s(out.sta);
   {
-    ExportFile t(out.tra);
-    std::FILE* f = t.get();
+    std::FILE* f = t.stream();
     std::fprintf(f, "%d %lld\n", out.states, static_cast<long long>(out.transitions));
     auto row = [&](int i, int j, const Scalar& p) {
       std::fprintf(f, "%d %d ", i, j);
@@ -50,14 +52,12 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
       if (is_positive(chain.to_failure[u])) row(i, failure, chain.to_failure[u]);
     }
     std::fprintf(f, "%d %d 1\n%d %d 1\n", success, success, failure, failure);
-    t.close();
   }
   TransientSystem<Scalar> sys = transient_system(chain);
   {
     // stuck: the chain states from which neither success nor failure can be reached (a trial there
     // never ends), the set analyze counts as stuck_states.
-    ExportFile l(out.lab);
-    std::FILE* f = l.get();
+    std::FILE* f = l.stream();
     std::fprintf(f, "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\"\n");
     for (int i = 0; i < n; ++i) {
       const bool stuck = !sys.can_end[static_cast<std::size_t>(i)];
@@ -66,13 +66,11 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
       else if (stuck) std::fprintf(f, "%d: 3\n", i);
     }
     std::fprintf(f, "%d: 1\n%d: 2\n", success, failure);
-    l.close();
   }
   {
     // Variables: the task state's index (model order; -1 = success, -2 = failure) and the count of
     // robots in each internal state (of a class under its smallest member when lumped).
-    ExportFile s(out.sta);
-    std::FILE* f = s.get();
+    std::FILE* f = s.stream();
     const Controller& c = *model.controller;
     std::fprintf(f, "(task");
     for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",n_%s", class_name(c, chain, m).c_str());
@@ -87,18 +85,20 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
       for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",0");
       std::fprintf(f, ")\n");
     }
-    s.close();
   }
+  out.tra_bytes = t.commit();
+  out.lab_bytes = l.commit();
+  out.sta_bytes = s.commit();
   return out;
 }
 
 template <class Scalar>
-void write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states) {
+std::uint64_t write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states) {
   if (chain.size() > max_states)
     throw InputError("the chain has " + std::to_string(chain.size()) + " states; --dot draws chains of at most " +
                      std::to_string(max_states) + " (use --prism for larger ones)");
-  ExportFile d(path);
-  std::FILE* f = d.get();
+  OutputFile d(path);
+  std::FILE* f = d.stream();
   auto esc = [](std::string s) {
     std::string o;
     for (char c : s) {
@@ -120,12 +120,12 @@ void write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const st
     if (is_positive(chain.to_failure[u])) std::fprintf(f, "  s%d -> failure [label=\"%.4g\"];\n", i, to_double(chain.to_failure[u]));
   }
   std::fprintf(f, "}\n");
-  d.close();
+  return d.commit();
 }
 
 template PrismFiles write_prism<double>(const Model&, const AbsorbingChain<double>&, const std::string&);
 template PrismFiles write_prism<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, const std::string&);
-template void write_dot<double>(const Model&, const AbsorbingChain<double>&, const std::string&, int);
-template void write_dot<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, const std::string&, int);
+template std::uint64_t write_dot<double>(const Model&, const AbsorbingChain<double>&, const std::string&, int);
+template std::uint64_t write_dot<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, const std::string&, int);
 
 }  // namespace mrsc

@@ -14,6 +14,7 @@ struct PrismFiles {
   std::string tra, lab, sta, srew;  // the paths written (srew: moment exports only)
   int states = 0;                   // every state written, absorbing and padding ones included
   std::int64_t transitions = 0;
+  std::uint64_t tra_bytes = 0, lab_bytes = 0, sta_bytes = 0, srew_bytes = 0;  // the sizes written
   int steps_per_round = 1;          // PRISM steps per round: F<=K rounds is F<=K*steps_per_round in PRISM
 };
 
@@ -22,7 +23,9 @@ struct PrismFiles {
 // (the chain states from which the trial cannot end: analyze's stuck_states). A row's self-loop is
 // written as 1 - (the sum of the row's other entries), the exit rate mrsc solves with, so that the
 // row sums to 1 in doubles and PRISM's 1 - (self-loop) is that exit; with rationals (export --exact)
-// every entry is the exact fraction. Throws InputError when a file cannot be written.
+// every entry is the exact fraction. Each file is written whole or not at all (model/Files.hpp):
+// InputError when one cannot be created, ResourceError when writing fails (a full disk); all are
+// written before any is committed, so a failure while writing replaces none of them.
 template <class Scalar>
 PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& prefix);
 
@@ -31,7 +34,7 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
 // a round that goes on enters the next round start through copies of it (its labels) at step L.
 // Labels: init, success, failure, stuck and one per task state (its name, or task_<index> when the
 // name is not a PRISM identifier or is taken); .sta: (task, end, stuck, n_<istate>...); .srew: the reward
-// structure "rounds", 1 at every round start. Throws InputError when a file cannot be written.
+// structure "rounds", 1 at every round start. Written whole or not at all, as write_prism.
 template <class Scalar>
 PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>& chain, const MomentChain<Scalar>& moments,
                                const std::string& prefix);
@@ -39,8 +42,9 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
 // The PRISM label of each task state in write_prism_moments.
 std::vector<std::string> prism_task_labels(const Model& model);
 
-// A DOT graph of the chain; refuses (InputError) chains with more than max_states states.
+// A DOT graph of the chain; refuses (InputError) chains with more than max_states states. Returns the
+// bytes written.
 template <class Scalar>
-void write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states = 500);
+std::uint64_t write_dot(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& path, int max_states = 500);
 
 }  // namespace mrsc

@@ -83,9 +83,10 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     out.transitions += static_cast<std::int64_t>(r.size());
   }
+  // All four are written, then committed: a failure while writing replaces none of them.
+  OutputFile t(out.tra), l(out.lab), s(out.sta), r(out.srew);
   {
-    ExportFile t(out.tra);
-    std::FILE* f = t.get();
+    std::FILE* f = t.stream();
     std::fprintf(f, "%d %lld\n", states, static_cast<long long>(out.transitions));
     for (int i = 0; i < states; ++i)
       for (const auto& [j, p] : rows[static_cast<std::size_t>(i)]) {
@@ -93,13 +94,11 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
         write_probability(f, p);
         std::fputc('\n', f);
       }
-    t.close();
   }
   const std::vector<char> stuck = moment_stuck(mc);
   {
     const std::vector<std::string> names = prism_task_labels(model);
-    ExportFile l(out.lab);
-    std::FILE* f = l.get();
+    std::FILE* f = l.stream();
     std::fprintf(f, "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\"");
     for (std::size_t s = 0; s < names.size(); ++s) std::fprintf(f, " %zu=\"%s\"", s + 4, names[s].c_str());
     std::fprintf(f, "\n");
@@ -112,14 +111,12 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
       if (stuck[static_cast<std::size_t>(v)]) std::fprintf(f, " 3");
       std::fprintf(f, " %d\n", mc.task[static_cast<std::size_t>(v)] + 4);
     }
-    l.close();
   }
   {
     // Variables: s_cur's index, how the trial has ended (0 running, 1 success, 2 failure), whether it
     // is stuck (1: it can no longer end), and the robots per internal state at the start of the
     // moment's round. PRISM's -exact engine reads no imported labels, but these variables.
-    ExportFile s(out.sta);
-    std::FILE* f = s.get();
+    std::FILE* f = s.stream();
     const Controller& c = *model.controller;
     std::fprintf(f, "(task,end,stuck");
     for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",n_%s", class_name(c, chain, m).c_str());
@@ -133,12 +130,10 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
       for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",%u", counts[m]);
       std::fprintf(f, ")\n");
     }
-    s.close();
   }
   {
     // One round per round start: R{"rounds"}=? [ F target ] counts the rounds started before target.
-    ExportFile r(out.srew);
-    std::FILE* f = r.get();
+    std::FILE* f = r.stream();
     int starts = 0;
     for (int v = 0; v < n; ++v) starts += mc.starts_round(v) ? 1 : 0;
     std::fprintf(f, "# Reward structure \"rounds\"\n# State rewards\n%d %d\n", states, starts);
@@ -147,8 +142,11 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
       if (mc.starts_round(v)) at.push_back(pos(v));
     std::sort(at.begin(), at.end());
     for (int i : at) std::fprintf(f, "%d 1\n", i);
-    r.close();
   }
+  out.tra_bytes = t.commit();
+  out.lab_bytes = l.commit();
+  out.sta_bytes = s.commit();
+  out.srew_bytes = r.commit();
   return out;
 }
 

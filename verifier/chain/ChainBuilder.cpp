@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace mrsc {
@@ -95,22 +96,33 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   std::vector<std::uint32_t> key(M + 1);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
+  // The --max-states message, with what was reached so far; `round_from` names the task state of a
+  // single round that alone leads to more states than that (the kernel's guard).
+  auto too_many = [&](std::optional<StateId> round_from) {
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ostringstream o;
+    o << "the chain has more than --max-states " << options.max_states << " states: stopped after reaching "
+      << chain.size() << " states (" << chain.transitions.begin.size() - 1 << " explored) in " << secs << " s";
+    if (round_from) o << ", in a round from task state '" << model.state_name(*round_from) << "' that alone leads to more states than that";
+    o << ". States so far per task state:";
+    for (StateId t = 0; t < model.state_count(); ++t)
+      if (per_task_state[static_cast<std::size_t>(t)] > 0) o << " " << model.state_name(t) << " " << per_task_state[static_cast<std::size_t>(t)];
+    o << ". Raise --max-states (memory is about 200 bytes per state plus transitions), lower --robots, or use mrsc simulate.";
+    throw LimitError(o.str());
+  };
+  // Inside a round the kernel knows its distinct successors; each is a chain state of its own unless
+  // lumping merges count vectors or moves are recorded per segment, so only then do they bound it.
+  if (lumping.representative.empty() && !options.track_rules)
+    kernel.set_guard(options.stop, options.max_states, [&](StateId s) { too_many(s); });
+  else
+    kernel.set_guard(options.stop, 0, nullptr);
+
   auto intern = [&](StateId s, const std::uint32_t* n) -> int {
     key[0] = static_cast<std::uint32_t>(s);
     lumping.canonicalize(s, n, key.data() + 1, M);
     int& slot = index[key];
     if (slot == 0) {
-      if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) {
-        double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::ostringstream o;
-        o << "the chain has more than --max-states " << options.max_states << " states: stopped after reaching "
-          << chain.size() << " states (" << chain.transitions.begin.size() - 1 << " explored) in " << secs << " s. "
-          << "States so far per task state:";
-        for (StateId t = 0; t < model.state_count(); ++t)
-          if (per_task_state[static_cast<std::size_t>(t)] > 0) o << " " << model.state_name(t) << " " << per_task_state[static_cast<std::size_t>(t)];
-        o << ". Raise --max-states (memory is about 200 bytes per state plus transitions), lower --robots, or use mrsc simulate.";
-        throw LimitError(o.str());
-      }
+      if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) too_many(std::nullopt);
       slot = chain.size() + 1;
       chain.task_state.push_back(s);
       chain.counts.insert(chain.counts.end(), key.begin() + 1, key.end());
@@ -130,6 +142,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::uint64_t bytes_per_p =
       scalar_bytes(static_cast<const Scalar*>(nullptr), options.parameters ? static_cast<std::size_t>(options.parameters->count) : 0);
   for (int i = 0; i < chain.size(); ++i) {  // states are appended while exploring: breadth first
+    if (options.stop && (i & 15) == 0)
+      options.stop->report(Progress{"building the chain", "states explored", static_cast<std::uint64_t>(i), 0,
+                                    static_cast<std::uint64_t>(chain.size() - i)});
     if (options.max_transitions > 0 && chain.transitions.value.size() > options.max_transitions)
       throw LimitError("the chain has more than " + std::to_string(options.max_transitions) + " transitions: stopped after " +
                        std::to_string(chain.size()) + " states (" + std::to_string(i) + " explored)");

@@ -68,6 +68,7 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
   key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
+    if (max_targets_ > 0 && out.target_p.size() >= max_targets_) too_many_(round_state_);
     slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
@@ -112,6 +113,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   out.failures.clear();
   out.failure = Scalar(0);
   target_index_.clear();
+  round_state_ = s;
 
   const auto& rules = outcomes_.rules(s);
   std::uint32_t relevant_mask = rules.relevant.empty() ? 0u : ((1u << rules.relevant.size()) - 1u);
@@ -196,6 +198,7 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
     const Scalar* completion = &R[(robots - j - 1) * width];
     next_layer.clear();
     for (const auto& entry : layer.entries()) {
+      poll_work();
       const auto key = layer.key(entry);
       const Scalar& mass = entry.value;
       StateId s_cur = static_cast<StateId>(key[0]);
@@ -350,6 +353,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
           c[t] = left;
           weight *= power[t][left];
           if (is_zero(weight)) return;
+          poll_work();
           if (++enumerated > kMaxCompositions)
             throw LimitError("one round from task state '" + model_.state_name(s) + "' combines more than " +
                              std::to_string(kMaxCompositions) + " outcome compositions of one internal state; the exact engine cannot handle this many robots with this controller (use mrsc simulate, or fewer --robots)");
@@ -388,6 +392,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       KeyMap next;
       for (const auto& ea : conv.entries())
         for (const auto& eb : cls.entries()) {
+          poll_work();
           const auto& merged = merge(conv.key(ea), cls.key(eb));
           if (filtered && !admissible(merged, H)) continue;
           next[merged] += ea.value * eb.value;

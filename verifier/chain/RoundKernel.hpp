@@ -3,6 +3,7 @@
 // n counts robots per class (role, internal state); a task-graph world has one role.
 #pragma once
 
+#include "model/StopCondition.hpp"
 #include "model/Model.hpp"
 #include "util/FlatKeyMap.hpp"
 #include "verifier/chain/ActTypes.hpp"
@@ -11,6 +12,7 @@
 #include "verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -49,6 +51,17 @@ public:
   // world: the world functions to use instead of the model's own (make_world); must outlive the kernel.
   RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr,
               const WorldFunctions* world = nullptr);
+
+  // The guards inside one round (issue 12, defect 8): a round with more distinct successors than
+  // max_targets throws LimitError (the chain could not hold them: --max-states), and `stop` is polled
+  // while compositions are enumerated and convolved (--time-limit, Ctrl-C), so that one huge round
+  // (a million robots) stops like the states between rounds do.
+  // too_many(s) reports it (it must throw).
+  void set_guard(const StopCondition* stop, std::uint64_t max_targets, std::function<void(StateId)> too_many) {
+    stop_ = stop;
+    max_targets_ = max_targets;
+    too_many_ = std::move(too_many);
+  }
 
   // One round from task state s with count vector n (n[c] robots in class c = role * istates + m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
@@ -93,6 +106,14 @@ private:
   FlatKeyMap<std::size_t> target_index_;  // per round: (state, segment, counts) -> target + 1
   std::vector<std::uint32_t> key_buffer_;
   KernelStats stats_;
+  const StopCondition* stop_ = nullptr;
+  std::uint64_t max_targets_ = 0;  // 0: no bound
+  std::uint64_t work_ = 0;         // enumeration steps, for polling stop_ every few thousand
+  StateId round_state_ = 0;
+  void poll_work() {
+    if (stop_ && (++work_ & 0x3fff) == 0) stop_->check("building the chain (inside one round)");
+  }
+  std::function<void(StateId)> too_many_;
 };
 
 }  // namespace mrsc

@@ -1,12 +1,14 @@
 // Properties of the compiled chain itself: each round is a distribution, the O(N) walk and the
 // multinomial path agree exactly, and the --max-states guard stops the build with the numbers.
 #include "model/Errors.hpp"
+#include "model/StopCondition.hpp"
 #include "parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <map>
 
 using namespace mrsc;
@@ -145,6 +147,38 @@ TEST_CASE("the --max-states guard stops the build with the number reached and th
   }
 }
 
+TEST_CASE("the guards work inside one round: --max-states on its successors, the stop condition while it is enumerated (issue 12, defect 8)", "[chain]") {
+  SECTION("a single round with more successors than --max-states stops in that round") {
+    Model f = read_model_file(example("foraging/dact-is-nocomm.yaml")).model;  // 40 robots: the first round has dozens of successors
+    BuildOptions o;
+    o.max_states = 5;
+    try {
+      build_chain<double>(f, o);
+      FAIL("no LimitError");
+    } catch (const LimitError& e) {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("more than --max-states 5 states: stopped after reaching 1 states (0 explored)"));
+      CHECK_THAT(std::string(e.what()), Catch::Contains("in a round from task state 'S1' that alone leads to more states than that"));
+    }
+  }
+  Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
+  SECTION("a round too big to finish is stopped from inside by the time limit, with a StoppedError") {
+    m.robots = 1000000;  // one round takes hours
+    StopCondition stop;
+    stop.set_time_limit(0.2);
+    BuildOptions o;
+    o.stop = &stop;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      build_chain<double>(m, o);
+      FAIL("no StoppedError");
+    } catch (const StoppedError& e) {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("inside one round"));
+    }
+    // Not a timing test: without the poll inside the round this would not return for hours.
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::minutes(5));
+  }
+}
+
 TEST_CASE("a chain that would not fit in memory stops with a LimitError that says how big it got", "[chain]") {
   Model m = read_model_file(example("aliasing/internal-state.yaml")).model;
   m.robots = 200;
@@ -170,4 +204,26 @@ TEST_CASE("the memory estimate grows with states, transitions and the width of a
   // 1e6 transitions of doubles take at least their 12 MB.
   CHECK(chain_memory_estimate(0, 1'000'000, 3, 8) >= 12'000'000);
   CHECK(default_chain_memory_budget() > 0);  // this machine's memory is known
+}
+
+TEST_CASE("a chain build polls its stop condition and reports how far it got (issue 12, defect 8)", "[chain][stop]") {
+  StopCondition::reset_signals();
+  Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/tracker/tracker8.yaml").model;
+  m.robots = 16;
+  StopCondition stop;
+  stop.set_time_limit(0.2);
+  std::vector<std::string> seen;
+  stop.set_progress([&](const Progress& p, double s) { seen.push_back(describe(p, s)); }, 0.05);
+  BuildOptions b;
+  b.lump = false;
+  b.stop = &stop;
+  try {
+    build_chain<double>(m, b);
+    FAIL("the build ran past its time limit");
+  } catch (const StoppedError& e) {
+    CHECK(e.why() == StoppedError::Why::TimeLimit);
+    CHECK_THAT(e.what(), Catch::Contains("while building the chain") && Catch::Contains("states explored"));
+  }
+  CHECK_FALSE(seen.empty());
+  CHECK_THAT(seen.back(), Catch::StartsWith("building the chain: "));
 }
