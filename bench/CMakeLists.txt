@@ -3,8 +3,10 @@ add_executable(mrsc-bench-mc bench_montecarlo.cpp)
 target_link_libraries(mrsc-bench-mc PRIVATE mrsc_montecarlo mrsc_parse benchmark::benchmark)
 target_compile_definitions(mrsc-bench-mc PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The solver benchmark also solves one real chain (Task 1), hence the analysis and the reader.
 add_executable(mrsc-bench-solver bench_solver.cpp)
-target_link_libraries(mrsc-bench-solver PRIVATE mrsc_solver benchmark::benchmark)
+target_link_libraries(mrsc-bench-solver PRIVATE mrsc_solver mrsc_analysis mrsc_parse benchmark::benchmark)
+target_compile_definitions(mrsc-bench-solver PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(mrsc-bench-chain bench_chain.cpp)
 target_link_libraries(mrsc-bench-chain PRIVATE mrsc_analysis mrsc_parse benchmark::benchmark)

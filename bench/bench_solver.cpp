@@ -1,5 +1,9 @@
 // Solve time of each linear-solver backend on growing chains: task-DAG-like (single-state components
-// with self-loops) and clustered (strongly connected blocks of 20 states). docs/performance.md quotes it.
+// with self-loops) and clustered (strongly connected blocks of 20 states), and on a real chain (Task 1).
+// docs/performance.md quotes it.
+#include "parse/ModelReader.hpp"
+#include "verifier/analysis/ChainSolution.hpp"
+#include "verifier/chain/AbsorbingChain.hpp"
 #include "verifier/solver/RationalSolver.hpp"
 #include "verifier/solver/SolverFactory.hpp"
 
@@ -54,6 +58,18 @@ System make_chain(int n, int block) {
   return s;
 }
 
+// The three right-hand sides of analyze's forward solve (success, failure, trapped): here each
+// state's exit split 60/40 and a third column of zeros with a few ones.
+Columns<double> three_columns(const System& s) {
+  Columns<double> B(3, std::vector<double>(s.Q.n, 0.0));
+  for (int i = 0; i < s.Q.n; ++i) {
+    B[0][i] = 0.6 * s.exit[i];
+    B[1][i] = 0.4 * s.exit[i];
+    B[2][i] = i % 97 == 0 ? 1.0 : 0.0;
+  }
+  return B;
+}
+
 void BM_Solve(benchmark::State& state, SolverKind kind, int block) {
   const int n = static_cast<int>(state.range(0));
   const System s = make_chain(n, block);
@@ -71,6 +87,27 @@ void BM_Solve(benchmark::State& state, SolverKind kind, int block) {
     benchmark::DoNotOptimize(X.data());
   }
   state.SetComplexityN(n);
+  state.counters["nnz"] = static_cast<double>(s.Q.nonzeros());
+}
+
+// One forward solve with analyze's three right-hand sides, the solver finding the components itself
+// (its workspaces are kept between iterations, as they are between the solves of one analysis).
+void BM_Solve3(benchmark::State& state, SolverKind kind, int block) {
+  const int n = static_cast<int>(state.range(0));
+  const System s = make_chain(n, block);
+  const Columns<double> B = three_columns(s);
+  SolverOptions options;
+  options.kind = kind;
+  const auto solver = make_solver(options);
+  Columns<double> X;
+  for (auto _ : state) {
+    const SolveResult result = solver->solve(s.Q, s.exit, B, X);
+    if (!result.ok()) {
+      state.SkipWithError(result.detail.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(X.data());
+  }
   state.counters["nnz"] = static_cast<double>(s.Q.nonzeros());
 }
 
@@ -124,6 +161,25 @@ void BM_RationalExactInput(benchmark::State& state, int block) {
   state.SetComplexityN(n);
 }
 
+// A real chain: Construction Task 1 with the internal-state controller of Table 5.2 (the chain that
+// docs/performance.md also sets beside PRISM), built once. Timed: everything analyze does from the
+// built chain to the solved systems (solve_chain: closed classes and the transient block, the forward
+// solve with three right-hand sides, the adjoint one).
+void BM_Task1SolveChain(benchmark::State& state) {
+  mrsc::Model model =
+      mrsc::read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/construction/task1-dact-is-nocomm.yaml").model;
+  model.robots = static_cast<int>(state.range(0));
+  const mrsc::AbsorbingChain<double> chain = mrsc::build_chain<double>(model, mrsc::BuildOptions{});
+  const SolverOptions options;
+  for (auto _ : state) {
+    const mrsc::ChainSolution<double> solution = mrsc::solve_chain(chain, options);
+    const double& p = solution.forward[0][static_cast<std::size_t>(solution.start)];
+    benchmark::DoNotOptimize(p);
+  }
+  state.counters["states"] = chain.size();
+  state.counters["transitions"] = static_cast<double>(chain.transition_count());
+}
+
 constexpr int kChain = 1;
 constexpr int kClustered = 20;
 
@@ -147,10 +203,19 @@ BENCHMARK_CAPTURE(BM_Solve, iterative_clustered, SolverKind::Iterative, kCluster
 BENCHMARK_CAPTURE(BM_Solve, rational_clustered, SolverKind::Rational, kClustered)
     ->RangeMultiplier(10)->Range(100, 1000)->Unit(benchmark::kMillisecond);
 
+// The targets of issue 10: a chain of 1M transitions (333 334 states of 3 entries each) and clustered
+// 1M states, three right-hand sides.
+BENCHMARK_CAPTURE(BM_Solve3, topological_chain, SolverKind::Topological, kChain)
+    ->Arg(333334)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solve3, topological_clustered, SolverKind::Topological, kClustered)
+    ->Arg(1000000)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_SolveTransposed, topological_chain, SolverKind::Topological, kChain)
     ->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK_CAPTURE(BM_SolveTransposed, topological_clustered, SolverKind::Topological, kClustered)
     ->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity();
+
+BENCHMARK(BM_Task1SolveChain)->Arg(10)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_RationalExactInput, chain, kChain)
     ->RangeMultiplier(10)->Range(100, 10000)->Unit(benchmark::kMillisecond);
