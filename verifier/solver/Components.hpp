@@ -1,12 +1,14 @@
-// Strongly connected components of the transient graph in the order the topological solvers need (Tarjan
-// via boost::strong_components, O(n + nnz)), and the exact test for a singular I − Q (a closed class).
+// Strongly connected components of the transient graph in the order the topological solvers need (one
+// iterative pass of Tarjan's algorithm on the CSR matrix, O(n + nnz)), and the exact closed-class test.
 #pragma once
 
 #include "verifier/solver/SparseSystem.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrsc::solver {
@@ -24,14 +26,51 @@ struct SccResult {
   int largest() const;  // the size of the largest component (0 when there is none)
 };
 
+// The scratch of the search (O(n)), kept by a caller that decomposes many matrices: touching fresh
+// pages costs more here than the search itself.
+struct SccWorkspace {
+  std::vector<int> index;                           // discovery number, or n + component when done
+  std::vector<int> low;                             // Tarjan's low link
+  std::vector<int> stack;                           // states whose component is still open
+  std::vector<std::pair<int, std::int64_t>> calls;  // the depth-first path: state, next entry to look at
+};
+
 // The components of the graph with an edge i → j for every entry Q_ij ≠ 0, i ≠ j (self-loops do not
 // matter for the components). They are numbered successors first: for every edge from component a to
 // a different component b, b < a; so 0, 1, 2, ... is a reverse topological order of the condensation.
-// This is the numbering boost::strong_components produces (Tarjan numbers a component when its root
-// finishes, and every component reachable from it has finished before); it is verified on every call
-// (O(nnz)) and a violation throws std::logic_error.
+//
+// Tarjan's algorithm (R. Tarjan, "Depth-first search and linear graph algorithms", SIAM J. Comput.
+// 1(2), 1972) directly on the CSR arrays, with the depth-first path on an explicit stack instead of
+// recursion (chains have millions of states): a component is numbered when its root finishes, and
+// every component reachable from it has finished before, which is the successors-first numbering.
+// Roots and edges are taken in index order, as boost::strong_components takes them, so the numbering
+// is the one it gives (the tests compare the two on random graphs): closed classes, listed by
+// component, keep the order they were reported in before. The second form writes into the caller's
+// storage and reads a matrix it does not own (the chain's transitions).
 template <class Scalar>
 SccResult transient_components(const CsrMatrix<Scalar>& Q);
+template <class Scalar>
+void transient_components(const CsrView<Scalar>& Q, SccResult& out, SccWorkspace& workspace);
+
+// The components a solve uses, where any successors-first numbering serves: when every edge already
+// goes from a state to a later one (a chain built breadth first along a task DAG often does), each
+// state is its own component, numbered n−1−i, and one look at the columns finds that without a
+// search; otherwise transient_components.
+void solve_order_components(const CsrView<double>& Q, SccResult& out, SccWorkspace& workspace);
+
+// The components of the matrix that consists of the states of the components c of scc with
+// drop[c] == 0 (renumbered 0, 1, ... in increasing order, as a sub-block is taken). Removing whole
+// components neither splits nor joins the others (a path between two states of one component never
+// leaves it), so these are that matrix's components, in scc's order. O(n).
+SccResult restrict_components(const SccResult& scc, const std::vector<char>& drop);
+
+// nullopt when scc are exactly the components of Q in a successors-first numbering, else what is
+// wrong: sizes, every state listed once under its own component (ascending), every edge going to
+// its own or a smaller component (so each listed component is a union of true ones), and each
+// listed component of two or more states strongly connected (so it is one), by a search inside it.
+// Exact, O(n + nnz); for a task DAG, where every component is one state, one look at every entry.
+// Q must be well formed (find_input_problem, SystemChecks.hpp).
+std::optional<std::string> components_misfit(const CsrMatrix<double>& Q, const SccResult& scc);
 
 // The first closed component, or -1 when there is none. A component is closed when no probability
 // ever leaves it: every member has exit 0 and every transition of every member stays inside. Its rows

@@ -20,7 +20,10 @@ std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const 
     X.clear();
     return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
   }
-  scc = transient_components(Q);
+  // Any successors-first numbering serves the sweep and the closed-class test: a chain already in
+  // topological order is recognised by one look at its columns, without a search.
+  SccWorkspace workspace;
+  solve_order_components(view_of(Q), scc, workspace);
   if (const int c = find_closed_component(Q, exit, scc); c >= 0) {
     X.clear();
     return SolveResult{SolveStatus::Singular, 0.0, 0,

@@ -24,6 +24,21 @@ struct CsrMatrix {
   std::int64_t nonzeros() const { return static_cast<std::int64_t>(col.size()); }
 };
 
+// The same matrix without owning it: the chain's own transitions, read in place rather than copied
+// (a copy of a million-transition matrix costs more than finding its components).
+template <class Scalar>
+struct CsrView {
+  int n = 0;
+  const std::int64_t* row_begin = nullptr;  // n + 1 offsets
+  const int* col = nullptr;
+  const Scalar* val = nullptr;
+};
+
+template <class Scalar>
+CsrView<Scalar> view_of(const CsrMatrix<Scalar>& Q) {
+  return {Q.n, Q.row_begin.data(), Q.col.data(), Q.val.data()};
+}
+
 // Several dense vectors of length n: right-hand sides, or solutions (one vector per column).
 template <class Scalar>
 using Columns = std::vector<std::vector<Scalar>>;

@@ -1,5 +1,11 @@
 # tests/verifier/solver: every backend against the others, against dense LU and against exact fractions.
-# One executable; ctest lists one entry per test case. Whole suite: about a second (release).
+# One executable; ctest lists one entry per test case. Whole suite: a few seconds (release).
+# Boost.Graph's strong_components is the independent reference for the SCC search (header-only).
+if(TARGET Boost::headers)
+  set(MRSC_TEST_BOOST Boost::headers)
+else()
+  set(MRSC_TEST_BOOST Boost::boost)
+endif()
 mrsc_add_test(test_solver
   SOURCES
     RandomSystems.cpp
@@ -7,4 +13,4 @@ mrsc_add_test(test_solver
     BackendsAgreeTest.cpp
     RationalSolverTest.cpp
     SolverEdgeCasesTest.cpp
-  LIBS mrsc_solver Eigen3::Eigen)
+  LIBS mrsc_solver Eigen3::Eigen ${MRSC_TEST_BOOST})
