@@ -124,7 +124,7 @@ CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int
 
 void add_exit_codes(CLI::App* cmd) {
   cmd->footer(
-      "Exit codes: 0 success; 1 a finding (an error-level check, a crosscheck disagreement); 2 invalid input "
+      "Exit codes: 0 success; 1 a finding (an error-level check, a crosscheck disagreement, a property bound that does not hold); 2 invalid input "
       "(file:line:column and what was expected); 3 could not complete (a guard such as --max-states or "
       "--time-limit, memory, threads, disk); 130 interrupted (SIGINT/SIGTERM). With --json an error is "
       "{\"error\": {\"code\", \"file\", \"line\", \"column\", \"message\"}} on stdout. Integer options take "

@@ -246,7 +246,7 @@ TEST_CASE("export --json says what it wrote and how big", "[cli][export]") {
 }
 
 TEST_CASE("the help of every command lists the exit codes", "[cli][help]") {
-  for (const char* cmd : {"check", "simulate", "analyze", "crosscheck", "export", "color", "synth", "construction"}) {
+  for (const char* cmd : {"check", "simulate", "analyze", "crosscheck", "export", "color", "synth", "construction", "query", "curves"}) {
     INFO(cmd);
     auto r = run_mrsc(std::string(cmd) + " --help");
     CHECK(r.code == 0);

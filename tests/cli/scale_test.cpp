@@ -49,13 +49,17 @@ TEST_CASE("a 40 000-state task in a line goes through check, analyze and simulat
 }
 
 TEST_CASE("a time limit stops a chain build that never ends, in about the limit, with exit 3 (defect 8)", "[cli][time-limit]") {
-  for (const char* cmd : {"analyze", "check", "export --prism /tmp/mrsc-never"}) {
+  for (const char* cmd : {"analyze", "check", "export --prism /tmp/mrsc-never", "query", "curves --rounds 5"}) {
     INFO(cmd);
     const auto t0 = std::chrono::steady_clock::now();
-    auto r = run_mrsc(std::string(cmd) + " " + kHuge + " --time-limit 2");
+    const std::string property = std::string(cmd) == "query" ? " 'P=? [ F success ]'" : "";
+    auto r = run_mrsc(std::string(cmd) + " " + kHuge + property + " --time-limit 2");
     CHECK(seconds_since(t0) < 8.0);
     CHECK(r.code == 3);
     CHECK_THAT(r.err, Catch::Contains("the time limit of 2 s (--time-limit) was reached while building the chain"));
+    // The kernel polls inside the one huge first round: a cooperative stop, not the supervisor's.
+    CHECK_THAT(r.err, Catch::Contains("(inside one round)"));
+    CHECK(r.err.find("ended without one") == std::string::npos);
   }
 }
 
