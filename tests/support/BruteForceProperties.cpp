@@ -261,6 +261,20 @@ std::optional<mpq_class> evaluate(const Model& model, const Explored* ex, const 
   if (property.op == Property::Operator::Rounds) return rounds(*ex, f.right, options.max_unknowns);
   StateFormula yes;
   yes.kind = StateFormula::Kind::True;
+  if (property.condition) {
+    // P(F phi | F psi) by complements: P(F phi and F psi) = 1 - P(G !phi) - P(G !psi) + P(G (!phi & !psi)),
+    // each P(G x) = 1 - P(F !x) from this file's own least fixed points (the engine adds and subtracts F's).
+    auto never = [&](std::vector<StateFormula> xs) -> mpq_class {  // not auto: a GMP expression would dangle  // P(G (!x1 & !x2 ...)) = 1 - P(F (x1 | x2 ...))
+      StateFormula any;
+      any.kind = StateFormula::Kind::Or;
+      any.args = std::move(xs);
+      return 1 - until(*ex, yes, any, std::nullopt, options.max_unknowns);
+    };
+    const mpq_class p_psi = 1 - never({*property.condition});
+    if (sgn(p_psi) == 0) throw AnalysisError("brute force: the condition has probability 0");
+    mpq_class joint = 1 - never({f.right}) - never({*property.condition}) + never({f.right, *property.condition});
+    return mpq_class(joint / p_psi);
+  }
   switch (f.kind) {
     case PathFormula::Kind::Finally: return until(*ex, yes, f.right, f.rounds, options.max_unknowns);
     case PathFormula::Kind::Until: return until(*ex, f.left, f.right, f.rounds, options.max_unknowns);

@@ -50,12 +50,15 @@ struct Property {
   mpq_class bound;                // b, exactly as written (0.9 is 9/10)
   std::string bound_text;
   PathFormula path;
+  // P=? [ F phi {psi} ]: the probability of F phi given F psi (psi holds at some moment), PRISM's
+  // conditional form; only after an unbounded F. Undefined when P(F psi) = 0 (AnalysisError).
+  std::optional<StateFormula> condition;
   std::string text;    // the property as given
   std::string source;  // where it came from, for messages: "<property 2>" or "props.txt"
   int line = 1;        // its line in `source`
 
   bool is_query() const { return !cmp.has_value(); }
-  bool uses_counts() const { return path.left.uses_counts() || path.right.uses_counts(); }
+  bool uses_counts() const { return path.left.uses_counts() || path.right.uses_counts() || (condition && condition->uses_counts()); }
 };
 
 // Deepest nesting of parentheses and negations the parser accepts; deeper input is an InputError.

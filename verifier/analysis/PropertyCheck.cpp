@@ -82,6 +82,7 @@ public:
       }
       value = f.rounds ? bounded_until(left, right, *f.rounds) : until(left, right, out.by_graph);
       if (f.kind == PathFormula::Kind::Globally) value = Scalar(1) - *value;
+      if (p.condition) value = conditional(*value, right, sat(*p.condition), p, out.by_graph);
     }
     if (value) out.value = number(*value);
     if (p.cmp) out.verdict = verdict(p, out);
@@ -92,6 +93,27 @@ public:
   std::string solver_name;
 
 private:
+  // P(F phi | F psi) = P(F phi and F psi) / P(F psi), where the joint probability is
+  // P(F phi) + P(F psi) - P(F (phi | psi)): on a path, "phi at some moment or psi at some moment" is
+  // "phi | psi at some moment". With rationals exact; in doubles the subtraction may lose digits
+  // when the joint probability is much smaller than P(F phi), and the value is clamped to [0, 1].
+  Scalar conditional(const Scalar& p_phi, const std::vector<char>& phi, const std::vector<char>& psi, const Property& p, bool& by_graph) {
+    bool graph_psi = false, graph_or = false;
+    const Scalar p_psi = until(all(1), psi, graph_psi);
+    if (!is_positive(p_psi))
+      throw AnalysisError(to_string(p) + ": the condition has probability 0 (P=? [ F " + to_string(*p.condition) +
+                          " ] = 0), so the conditional probability is undefined");
+    std::vector<char> either(phi.size());
+    for (std::size_t i = 0; i < phi.size(); ++i) either[i] = phi[i] || psi[i];
+    const Scalar p_or = until(all(1), either, graph_or);
+    Scalar joint = p_phi + p_psi - p_or;
+    if (joint < Scalar(0)) joint = Scalar(0);
+    Scalar v = joint / p_psi;
+    if (v > Scalar(1)) v = Scalar(1);
+    by_graph = by_graph && graph_psi && graph_or;
+    return v;
+  }
+
   template <class Visit>
   void for_edges(int i, Visit visit) const {
     for (std::int64_t k = mc_.next.begin[static_cast<std::size_t>(i)]; k < mc_.next.begin[static_cast<std::size_t>(i) + 1]; ++k)

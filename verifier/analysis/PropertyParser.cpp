@@ -117,7 +117,7 @@ class Parser {
 public:
   explicit Parser(Property& p) : p_(p), tokens_(lex(p)) {}
 
-  // property := ('P' | 'R' ['{' STRING '}']) bound '[' path ']'
+  // property := ('P' | 'R' ['{' STRING '}']) bound '[' path [ '{' state '}' ] ']'
   void property() {
     const Token& op = peek();
     if (op.kind != Token::Kind::Ident || (op.text != "P" && op.text != "R"))
@@ -136,8 +136,14 @@ public:
     bound();
     expect(Token::Kind::LBracket, "'[' before the path formula");
     path();
-    if (peek().kind == Token::Kind::LBrace)
-      fail(p_, peek().column, "conditions and filters in braces ({...}) are not supported: ask P=? [ F (a & b) ] or P=? [ a U b ] instead");
+    if (peek().kind == Token::Kind::LBrace) {
+      const int column = peek().column;
+      if (p_.op != Property::Operator::Probability || p_.path.kind != PathFormula::Kind::Finally || p_.path.rounds)
+        fail(p_, column, "a condition {psi} follows an unbounded F only: P=? [ F phi {psi} ], the probability of F phi given F psi");
+      next();
+      p_.condition = state(0);
+      expect(Token::Kind::RBrace, "'}' to close the condition");
+    }
     expect(Token::Kind::RBracket, "']' to close the path formula");
     if (peek().kind != Token::Kind::End) fail(p_, peek().column, "unexpected " + describe(peek()) + " after the property's closing ']'");
   }
@@ -477,6 +483,7 @@ std::vector<Property> read_properties_file(const std::string& path) {
 void bind_property(Property& property, const Model& model) {
   bind(property.path.left, property, model);
   bind(property.path.right, property, model);
+  if (property.condition) bind(*property.condition, property, model);
 }
 
 std::string to_string(const StateFormula& f) {
@@ -525,6 +532,7 @@ std::string to_string(const Property& p) {
       break;
     }
   }
+  if (p.condition) s += " {" + to_string(*p.condition) + "}";
   return s + " ]";
 }
 

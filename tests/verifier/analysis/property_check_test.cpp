@@ -215,3 +215,48 @@ TEST_CASE("a verdict that graph search decides is exact in doubles too", "[prope
   CHECK(*q.values[1].verdict);
   CHECK(q.values[0].by_graph);
 }
+
+TEST_CASE("a condition P=? [ F phi {psi} ] agrees exactly with the brute force, which computes it by complements", "[property][brute][condition]") {
+  int conditioned = 0;
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    Model m = test::random_model(seed);
+    INFO("seed " << seed);
+    const int n = m.state_count();
+    const std::string a = m.state_name(static_cast<StateId>(seed % static_cast<std::uint64_t>(n)));
+    const std::string b = m.state_name(static_cast<StateId>((seed / 3 + 1) % static_cast<std::uint64_t>(n)));
+    // Only conditions that can hold: P(F psi) = 0 is undefined (the next test).
+    std::vector<std::string> texts{"P=? [ F success {" + m.state_name(m.task.start) + "} ]"};
+    for (const std::string& psi : {a, b, std::string("failure"), "(" + a + " | " + b + ")"})
+      if (sgn(*test::brute_force_property(m, bound(m, {"P=? [ F " + psi + " ]"})[0])) > 0)
+        for (const std::string& phi : {std::string("success"), b, "failure & " + a})
+          texts.push_back("P=? [ F " + phi + " {" + psi + "} ]");
+    conditioned += static_cast<int>(texts.size());
+    agree_with_brute_force(m, bound(m, texts));
+  }
+  CHECK(conditioned >= 100);
+}
+
+TEST_CASE("conditions by hand on the stateless example: half of the trials that reach S1 succeed", "[property][condition]") {
+  // docs/exact-analysis.md (checked with PRISM): P(F success) = 1/4, P(F S1) = 1/2, P(!S1 U failure) = 1/2.
+  // Success passes S1, so P(F success | F S1) = (1/4)/(1/2) = 1/2; failure after S1 has 3/4 - 1/2 = 1/4,
+  // so P(F failure | F S1) = 1/2; the start S0 holds at the first moment, so conditioning on it changes nothing.
+  Model m = example("stateless.yaml", 2);
+  auto props = bound(m, {"P=? [ F success {S1} ]", "P=? [ F failure {S1} ]", "P=? [ F success {S0} ]", "P>0.4 [ F success {S1} ]"});
+  QueryResult q = run(m, props);
+  CHECK(*q.values[0].value.exact == mpq_class(1, 2));
+  CHECK(*q.values[1].value.exact == mpq_class(1, 2));
+  CHECK(*q.values[2].value.exact == mpq_class(1, 4));
+  CHECK(q.values[3].verdict == true);
+  CHECK(to_string(props[0]) == "P=? [ F success {S1} ]");
+  QueryResult d = run(m, props, solver::SolverKind::Topological);
+  CHECK(d.values[0].value.value == Approx(0.5).margin(1e-12));
+}
+
+TEST_CASE("a condition that cannot hold is an error, and one after anything but an unbounded F is refused with its column", "[property][condition]") {
+  Model m = example("stateless.yaml", 2);
+  CHECK_THROWS_WITH(run(m, bound(m, {"P=? [ F success {false} ]"})), Catch::Contains("the condition has probability 0"));
+  CHECK_THROWS_WITH(parse_property("P=? [ F<=3 success {S1} ]", "p"), Catch::Contains("p:1:20") && Catch::Contains("a condition {psi} follows an unbounded F only"));
+  CHECK_THROWS_WITH(parse_property("P=? [ S0 U success {S1} ]", "p"), Catch::Contains("follows an unbounded F only"));
+  CHECK_THROWS_WITH(parse_property("R=? [ F success {S1} ]", "p"), Catch::Contains("follows an unbounded F only"));
+  CHECK_THROWS_WITH(parse_property("P=? [ F success {S1 ]", "p"), Catch::Contains("'}' to close the condition"));
+}
