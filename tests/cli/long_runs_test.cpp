@@ -190,9 +190,11 @@ TEST_CASE("Ctrl-C stops simulate at the next trials with the estimate so far, ex
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["interrupted"] == true);
   CHECK_THAT(j["stopped_by"].get<std::string>(), Catch::StartsWith("interrupted while simulating"));
+  // Two signals: the chain build polls inside its one huge round, so the first may already have
+  // stopped it cooperatively; either way the run ends with 130 and says so.
   auto twice = run_mrsc_interrupted("analyze " + kHuge, 1.0, 2);
   CHECK(twice.code == 130);
-  CHECK_THAT(twice.err, Catch::Contains("interrupted twice"));
+  CHECK_THAT(twice.err, Catch::Contains("interrupted twice") || Catch::Contains("interrupted while building the chain (inside one round)"));
 }
 
 TEST_CASE("synth stopped by Ctrl-C or --time-limit writes the best controller so far to -o, whole", "[cli][interrupt]") {

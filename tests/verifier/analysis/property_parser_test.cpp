@@ -98,7 +98,8 @@ TEST_CASE("a property outside the grammar is refused at its column, with the tex
   CHECK_THAT(error_of("R=? [ G success ]"), Catch::StartsWith("<property 1>:1:7: error: R{\"rounds\"} takes an unbounded 'F target'"));
   CHECK_THAT(error_of("R=? [ F<=3 success ]"), Catch::Contains("R{\"rounds\"} takes an unbounded 'F target'"));
   CHECK_THAT(error_of("P=? [ F a => b => c ]"), Catch::Contains("a chain of '=>' is ambiguous"));
-  CHECK_THAT(error_of("P=? [ F success {S1} ]"), Catch::StartsWith("<property 1>:1:17: error: conditions and filters in braces"));
+  CHECK(error_of("P=? [ F success {S1} ]").empty());  // a condition (property_check_test.cpp)
+  CHECK_THAT(error_of("P=? [ G success {S1} ]"), Catch::StartsWith("<property 1>:1:17: error: a condition {psi} follows an unbounded F only"));
   CHECK_THAT(error_of("P=? [ F sent(c1) ]"), Catch::StartsWith("<property 1>:1:9: error: 'sent(...)' is not a predicate here"));
   CHECK_THAT(error_of("P=? [ F P>0.5 [ F success ] ]"), Catch::StartsWith("<property 1>:1:9: error: expected a state formula, found the operator 'P'"));
   CHECK_THAT(error_of("S=? [ F success ]"), Catch::StartsWith("<property 1>:1:1: error: a property starts with P"));
