@@ -1,5 +1,6 @@
-// Finds the closed classes of the chain with the solver layer's SCC routine (Boost.Graph), then
-// gathers Q and exit over the other transient states; exit is summed from non-negative parts.
+// Finds the closed classes of the chain with the solver layer's SCC routine (Tarjan on the chain's
+// own arrays, not a copy), then gathers Q and exit over the other transient states; exit is summed
+// from non-negative parts.
 #include "verifier/analysis/TransientSystem.hpp"
 
 #include "verifier/solver/Components.hpp"
@@ -17,12 +18,10 @@ template <class Scalar>
 TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
   const int n = chain.size();
   const auto& T = chain.transitions;
-  solver::CsrMatrix<Scalar> full;
-  full.n = n;
-  full.row_begin = T.begin;
-  full.col = T.index;
-  full.val = T.value;
-  solver::SccResult scc = solver::transient_components(full);
+  const solver::CsrView<Scalar> full{n, T.begin.data(), T.index.data(), T.value.data()};
+  solver::SccResult scc;
+  solver::SccWorkspace workspace;
+  solver::transient_components(full, scc, workspace);
 
   TransientSystem<Scalar> sys;
   std::vector<char> closed_comp(static_cast<std::size_t>(scc.count), 0);
