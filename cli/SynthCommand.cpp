@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -30,7 +31,7 @@ struct SynthArgs {
   std::string evaluator = "exact";
   bool json = false;
   std::optional<double> alpha;
-  double noise_floor = 0.0;
+  std::string noise_floor = "auto";
   std::string message_set = "relative", coloring = "greedy";
   double coloring_time_limit = 10.0;
   int max_candidates = 8, max_istates = 64, max_passes = 4;
@@ -75,6 +76,21 @@ T pick(const std::string& option, const std::string& value, std::initializer_lis
   throw InputError(option + " must be one of " + names + ", got '" + value + "'");
 }
 
+// --noise-floor auto (the default: chosen among the candidates by the evaluator) or a number in [0, 1).
+std::optional<double> parse_noise_floor(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  const std::string message = "--noise-floor must be auto or a number in [0, 1), got '" + text + "'";
+  std::size_t used = 0;
+  double f = 0.0;
+  try {
+    f = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw InputError(message);
+  }
+  if (used != text.size() || !std::isfinite(f) || f < 0.0 || f >= 1.0) throw InputError(message);
+  return f;
+}
+
 synth::SynthOptions options_of(const SynthArgs& a) {
   using namespace synth;
   SynthOptions o;
@@ -90,7 +106,7 @@ synth::SynthOptions options_of(const SynthArgs& a) {
   o.evaluator.max_states = static_cast<std::uint64_t>(a.max_states);
   o.evaluator.seed = a.seed_value();
   o.evaluator.threads = a.threads;
-  o.noise_floor = a.noise_floor;
+  o.noise_floor = parse_noise_floor(a.noise_floor);
   o.baseline.alpha = a.alpha;
   o.internal_state.max_candidates = a.max_candidates;
   o.internal_state.max_istates = a.max_istates;
@@ -179,6 +195,26 @@ void write_output(const std::string& path, const std::string& text) {
   OutputFile f(path);
   f.write(text);
   f.commit();
+}
+
+// Methods 2 and 3: the floor used and, with auto, every candidate's P(success); null for methods 1 and 4.
+nlohmann::json noise_floor_json(const synth::SynthesisResult& r) {
+  if (!r.noise_floor) return nullptr;
+  nlohmann::json tried = nlohmann::json::array();
+  for (const auto& t : r.noise_floor->tried)
+    tried.push_back({{"floor", t.floor}, {"p_success", t.p_success}, {"evaluations", t.evaluations}, {"seconds", t.seconds}, {"chosen", t.chosen}});
+  return {{"mode", r.noise_floor->automatic ? "auto" : "given"}, {"chosen", r.noise_floor->chosen}, {"candidates", tried}};
+}
+
+// "noise floor: auto, chose 0.0575 (P(success) 0.0158; best of 27 candidates, the [noise-floor] decision lists them)"
+std::string noise_floor_line(const synth::SynthesisResult& r) {
+  const synth::NoiseFloorChoice& c = *r.noise_floor;
+  if (!c.automatic) return "noise floor: " + short_num(c.chosen) + " (given)";
+  double p = 0.0;
+  for (const auto& t : c.tried)
+    if (t.chosen) p = t.p_success;
+  return "noise floor: auto, chose " + short_num(c.chosen) + " (P(success) " + short_num(p) + " by the evaluator, the best of " +
+         std::to_string(c.tried.size()) + " candidate floors; the [noise-floor] decision lists them)";
 }
 
 int run_synth(const SynthArgs& a) {
@@ -297,6 +333,7 @@ int run_synth(const SynthArgs& a) {
       ds.push_back({{"kind", d.kind}, {"text", d.text}, {"rules", d.rules}, {"score", d.score}, {"candidates", cs}});
     }
     j["decisions"] = ds;
+    j["noise_floor"] = noise_floor_json(r);
     j["evaluations"] = r.evaluations;
     j["evaluation_seconds"] = r.evaluation_seconds;
     j["seconds"] = r.seconds;
@@ -311,7 +348,7 @@ int run_synth(const SynthArgs& a) {
   }
 
   std::cout << "mrsc synth --method " << a.method << ": " << a.model << ", " << r.model.robots << (r.model.robots == 1 ? " robot" : " robots")
-            << ", evaluator: " << r.evaluator << "\n\n";
+            << ", evaluator: " << r.evaluator << (r.noise_floor ? ", " + noise_floor_line(r) : "") << "\n\n";
   std::cout << cls << " controller\n";
   for (const auto& line : table(checked)) std::cout << "  " << line << "\n";
   std::cout << "\nDecisions\n";
@@ -350,7 +387,11 @@ void register_synth(CLI::App& app, Runner& run) {
   cmd->add_option("--evaluator", a->evaluator, "exact (the chain) or mc (Monte Carlo)")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print everything as one JSON object");
   cmd->add_option("--alpha", a->alpha, "Keep only (x, a) pairs whose probability of being correct exceeds A (Section 4.2.2.3)");
-  cmd->add_option("--noise-floor", a->noise_floor, "Methods 2, 3: treat O(s, x) <= F as x not occurring in s")->capture_default_str();
+  cmd->add_option("--noise-floor", a->noise_floor,
+                  "Methods 2, 3: treat O(s, x) <= F as x not occurring in s. auto: run the method with F = 0 and with every distinct "
+                  "O(s, x) < 1 of the model, keep the result with the best P(success) by the evaluator (the best of these candidates, "
+                  "not a global optimum; ties to the lower floor)")
+      ->capture_default_str();
   cmd->add_option("--message-set", a->message_set, "Method 3: relative or unique (Fig. 4.6's X_c as written)")->capture_default_str();
   cmd->add_option("--coloring", a->coloring, "Method 3: greedy or exact message colouring")->capture_default_str();
   cmd->add_option("--coloring-time-limit", a->coloring_time_limit, "Method 3: seconds for the exact colouring")->capture_default_str();

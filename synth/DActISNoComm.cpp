@@ -429,7 +429,7 @@ SynthesisResult synthesize_dact_is_nocomm(const Model& model, const SynthOptions
   SynthesisResult out;
   out.method = Method::DActISNoComm;
   const std::vector<ActRule> base = baseline_rules(model, options.baseline, &out.decisions);
-  const TaskStructure st(model, options.noise_floor);
+  const TaskStructure st(model, options.noise_floor.value_or(0.0));
   Planner planner(model, st, base, task_paths(model, options.internal_state.max_paths));
   Method2 m2(model, options, evaluator, planner);
 
@@ -508,7 +508,7 @@ SynthesisResult synthesize_dact_is_nocomm(const Model& model, const SynthOptions
       Model tmp = model;
       tmp.controller = Controller{};
       dec.text = "The baseline rule is correct in no task state on a path once observations at or below the noise floor " +
-                 num(options.noise_floor) + " are ignored; it is left out.";
+                 num(options.noise_floor.value_or(0.0)) + " are ignored; it is left out.";
       dec.rules.push_back(rule_text(tmp, r));
       out.decisions.push_back(dec);
     }

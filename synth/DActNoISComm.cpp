@@ -48,8 +48,8 @@ struct StatePlan {
 class Method3 {
 public:
   Method3(const Model& model, const SynthOptions& options, Evaluator& evaluator)
-      : model_(model), opt_(options), eval_(evaluator), st_(model, options.noise_floor),
-        smodel_(structural_model(model, options.noise_floor)), reach_(task_reachable(model)) {}
+      : model_(model), opt_(options), eval_(evaluator), st_(model, options.noise_floor.value_or(0.0)),
+        smodel_(structural_model(model, options.noise_floor.value_or(0.0))), reach_(task_reachable(model)) {}
 
   std::vector<ActRule> base;
   std::vector<StatePlan> plan;
@@ -336,7 +336,7 @@ SynthesisResult synthesize_dact_nois_comm(const Model& model, const SynthOptions
       Model tmp = model;
       tmp.controller = Controller{};
       out.decisions.push_back({"prune", "The baseline rule is correct in no reachable task state once observations at or below the noise floor " +
-                                            num(options.noise_floor) + " are ignored; it is left out.",
+                                            num(options.noise_floor.value_or(0.0)) + " are ignored; it is left out.",
                                {rule_text(tmp, m3.base[r])}, "", {}});
     }
   }

@@ -9,7 +9,11 @@
 #include "synth/PActGenetic.hpp"
 #include "synth/PActGradient.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
+#include <utility>
 
 namespace mrsc::synth {
 
@@ -40,7 +44,7 @@ bool percent(double x) { return std::isfinite(x) && x >= 0.0 && x <= 100.0; }
 void validate(const SynthOptions& o) {
   const bool pact = o.method == Method::PActNoISNoComm;
   if (o.baseline.alpha) require(probability(*o.baseline.alpha), "--alpha must be a probability in [0, 1]");
-  require(probability(o.noise_floor) && o.noise_floor < 1.0, "--noise-floor must be in [0, 1)");
+  if (o.noise_floor) require(probability(*o.noise_floor) && *o.noise_floor < 1.0, "--noise-floor must be auto or a number in [0, 1)");
   require(o.internal_state.max_candidates >= 1 && o.communication.max_candidates >= 1, "--max-candidates must be at least 1");
   require(o.internal_state.max_istates >= 1 && o.internal_state.max_istates <= 100000, "--max-istates must be between 1 and 100000");
   require(o.internal_state.max_paths >= 1, "--max-paths must be at least 1");
@@ -68,6 +72,81 @@ void validate(const SynthOptions& o) {
     require(o.evaluator.kind == EvaluatorKind::Exact, "--optimizer gradient needs --evaluator exact (the gradient comes from the exact chain)");
 }
 
+std::vector<double> noise_floor_candidates(const Model& model) {
+  std::vector<double> floors{0.0};
+  for (const auto& obs : model.world.O.by_state)
+    for (const auto& w : obs)
+      if (!w.p.is_zero() && w.p.value() > 0.0 && w.p.value() < 1.0) floors.push_back(w.p.value());
+  std::sort(floors.begin(), floors.end());
+  floors.erase(std::unique(floors.begin(), floors.end()), floors.end());
+  return floors;
+}
+
+namespace {
+
+SynthesisResult run_method(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
+  switch (options.method) {
+    case Method::DActNoISNoComm: return synthesize_dact_nois_nocomm(model, options);
+    case Method::DActISNoComm: return synthesize_dact_is_nocomm(model, options, evaluator);
+    case Method::DActNoISComm: return synthesize_dact_nois_comm(model, options, evaluator);
+    case Method::PActNoISNoComm:
+      return options.optimizer == Optimizer::Gradient ? synthesize_pact_gradient(model, options, evaluator)
+                                                       : synthesize_pact_genetic(model, options, evaluator);
+  }
+  throw InputError("unknown synthesis method");
+}
+
+std::string floor_text(double f) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", f);
+  return buf;
+}
+
+// --noise-floor auto (docs/synthesis.md, "The noise floor"): the method once per candidate floor, with
+// the one evaluator (so the stop, the progress and the best controller so far span all of them); the
+// result with the highest P(success) by the evaluator is kept, ties (same_score) to the lower floor.
+SynthesisResult choose_noise_floor(const Model& model, const SynthOptions& options, Evaluator& evaluator) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const long evaluations0 = evaluator.evaluations();
+  const double seconds0 = evaluator.seconds();
+  const std::vector<double> floors = noise_floor_candidates(model);
+  NoiseFloorChoice choice;
+  choice.automatic = true;
+  std::optional<SynthesisResult> best;
+  std::size_t best_index = 0;
+  for (std::size_t i = 0; i < floors.size(); ++i) {
+    poll(options.evaluator.stop, "synthesis");
+    SynthOptions o = options;
+    o.noise_floor = floors[i];
+    SynthesisResult r = run_method(model, o, evaluator);
+    const double p = r.evaluation ? r.evaluation->p_success : 0.0;
+    choice.tried.push_back({floors[i], p, r.evaluations, r.seconds, false});
+    if (!best || (p > best->evaluation->p_success && !same_score(p, best->evaluation->p_success))) {
+      best = std::move(r);
+      best_index = i;
+    }
+  }
+  choice.tried[best_index].chosen = true;
+  choice.chosen = floors[best_index];
+
+  Decision d;
+  d.kind = "noise-floor";
+  d.text = "Noise floor chosen by the evaluator (--noise-floor auto): the method ran with each of the " + std::to_string(floors.size()) +
+           " candidate floors (0 and every distinct O(s, x) below 1 of the model; any other floor gives the result of the largest "
+           "candidate below it) and the result with the highest P(success) is kept, ties to the lower floor: " +
+           floor_text(choice.chosen) + ". The best among these results, not a global optimum of the controller.";
+  d.score = "P(success)";
+  for (const auto& t : choice.tried) d.candidates.push_back({"floor " + floor_text(t.floor), t.p_success, std::nullopt, t.chosen});
+  best->decisions.push_back(std::move(d));
+  best->noise_floor = std::move(choice);
+  best->evaluations = evaluator.evaluations() - evaluations0;
+  best->evaluation_seconds = evaluator.seconds() - seconds0;
+  best->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return std::move(*best);
+}
+
+}  // namespace
+
 SynthesisResult synthesize(const Model& model, const SynthOptions& options) {
   validate(options);
   // Figs. 4.4-4.7 pair each task edge with an (observation, action) whose P(s, a, s') moves the task
@@ -84,15 +163,11 @@ SynthesisResult synthesize(const Model& model, const SynthOptions& options) {
   if (options.best_so_far)
     evaluator.track_best(options.best_so_far, [&options](const Evaluation& e) { return options.objective.fitness(e); },
                          options.method == Method::PActNoISNoComm ? options.objective.describe() : "P(success)");
-  switch (options.method) {
-    case Method::DActNoISNoComm: return synthesize_dact_nois_nocomm(model, options);
-    case Method::DActISNoComm: return synthesize_dact_is_nocomm(model, options, evaluator);
-    case Method::DActNoISComm: return synthesize_dact_nois_comm(model, options, evaluator);
-    case Method::PActNoISNoComm:
-      return options.optimizer == Optimizer::Gradient ? synthesize_pact_gradient(model, options, evaluator)
-                                                       : synthesize_pact_genetic(model, options, evaluator);
-  }
-  throw InputError("unknown synthesis method");
+  const bool uses_floor = options.method == Method::DActISNoComm || options.method == Method::DActNoISComm;
+  if (uses_floor && !options.noise_floor) return choose_noise_floor(model, options, evaluator);
+  SynthesisResult r = run_method(model, options, evaluator);
+  if (uses_floor) r.noise_floor = NoiseFloorChoice{false, *options.noise_floor, {}};
+  return r;
 }
 
 }  // namespace mrsc::synth

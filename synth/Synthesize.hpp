@@ -81,7 +81,11 @@ enum class Optimizer { Genetic, Gradient };
 struct SynthOptions {
   Method method = Method::DActNoISNoComm;
   EvaluatorOptions evaluator;
-  double noise_floor = 0.0;  // methods 2 and 3: O(s, x) <= noise_floor counts as "x does not occur in s"
+  // Methods 2 and 3: O(s, x) <= noise_floor counts as "x does not occur in s" in the structural steps.
+  // Unset (the default, `--noise-floor auto`): the method runs once with each floor of
+  // noise_floor_candidates() and the result with the highest P(success) by the evaluator is kept
+  // (ties to the lower floor); SynthesisResult::noise_floor says which and what the others scored.
+  std::optional<double> noise_floor;
   BaselineOptions baseline;
   InternalStateOptions internal_state;
   CommunicationOptions communication;
@@ -96,12 +100,27 @@ struct SynthOptions {
   BestSoFar* best_so_far = nullptr;
 };
 
+// How the noise floor of methods 2 and 3 was set: given, or chosen among the candidates.
+struct NoiseFloorChoice {
+  struct Tried {
+    double floor = 0.0;
+    double p_success = 0.0;  // of that floor's result, by the evaluator
+    long evaluations = 0;    // that floor's synthesis (its final evaluation included)
+    double seconds = 0.0;
+    bool chosen = false;
+  };
+  bool automatic = false;     // --noise-floor auto
+  double chosen = 0.0;        // the floor the result was made with
+  std::vector<Tried> tried;   // automatic: every candidate, in increasing order of floor
+};
+
 struct SynthesisResult {
   Model model;                       // the input's world and task with the synthesized controller
   Method method = Method::DActNoISNoComm;
   std::vector<Decision> decisions;   // in the order they were made
   std::optional<Evaluation> evaluation;  // the final controller by the evaluator (when a method used it)
   std::string evaluator;             // Evaluator::describe()
+  std::optional<NoiseFloorChoice> noise_floor;  // methods 2 and 3
   long evaluations = 0;              // evaluator calls (method 4 gradient: value-and-gradient solves)
   double evaluation_seconds = 0.0;   // time spent in them
   double seconds = 0.0;              // the whole synthesis
@@ -110,6 +129,12 @@ struct SynthesisResult {
 // Checks the options (InputError naming the command-line option) and runs the method on the model's
 // world and task with model.robots robots; any controller the model has is ignored.
 SynthesisResult synthesize(const Model& model, const SynthOptions& options);
+
+// The floors `--noise-floor auto` tries: 0 and every distinct value of O(s, x) in (0, 1) over all
+// states, ascending. The floor enters the methods only through O(s, x) > floor, so every
+// floor in [0, 1) gives the same structure, hence the same result, as the largest candidate <= it:
+// the candidates are all the different results a floor can give.
+std::vector<double> noise_floor_candidates(const Model& model);
 
 // Throws InputError when an option is out of range or does not apply to the method.
 void validate(const SynthOptions& options);

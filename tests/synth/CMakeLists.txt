@@ -6,7 +6,7 @@ target_compile_definitions(mrsc_synth_fixtures PRIVATE MRSC_SOURCE_DIR="${PROJEC
 target_link_libraries(mrsc_synth_fixtures PUBLIC mrsc_synth mrsc_model mrsc_parse mrsc_analysis Catch2::Catch2)
 
 mrsc_add_test(test_synth
-  SOURCES baseline_test.cpp internal_state_test.cpp communication_test.cpp genetic_test.cpp gradient_test.cpp
+  SOURCES baseline_test.cpp internal_state_test.cpp communication_test.cpp genetic_test.cpp gradient_test.cpp noise_floor_test.cpp
   LIBS mrsc_synth mrsc_synth_fixtures mrsc_checks mrsc_analysis mrsc_parse mrsc_test_support)
 
 # The fine grid search: about 30 000 exact gradient evaluations (1 s in Release, far more under ASan).
@@ -17,3 +17,7 @@ mrsc_add_test(test_synth_cli SOURCES cli_test.cpp LIBS mrsc_test_support nlohman
 add_dependencies(test_synth_cli mrsc)
 mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(test_synth_cli_slow mrsc)
+
+# The order of the four classes on Task 1 with 8 robots and default options (--noise-floor auto runs
+# method 2 once per candidate floor: about a minute in Release).
+mrsc_add_test(test_synth_noise_floor_slow SOURCES noise_floor_slow_test.cpp LIBS mrsc_synth mrsc_synth_fixtures mrsc_analysis LABELS slow)

@@ -60,9 +60,43 @@ TEST_CASE("mrsc synth rejects invalid options with exit 2", "[cli][synth]") {
   for (const char* bad : {"--method nonsense", "--method pact-nois-nocomm --elite 80 --mutation 40", "--method dact-nois-nocomm --alpha 2",
                           "--method pact-nois-nocomm --optimizer gradient --evaluator mc", "--method pact-nois-nocomm --objective within",
                           "--method dact-is-nocomm --objective within --horizon 5", "--method dact-nois-comm --coloring purple",
-                          "--method dact-nois-nocomm --robots 0", "--method pact-nois-nocomm --digits 9"}) {
+                          "--method dact-nois-nocomm --robots 0", "--method pact-nois-nocomm --digits 9",
+                          "--method dact-is-nocomm --noise-floor often", "--method dact-nois-comm --noise-floor 1",
+                          "--method dact-nois-comm --noise-floor 0.1x", "--method dact-nois-comm --noise-floor -0.1"}) {
     INFO(bad);
     CHECK(run_mrsc(std::string("synth ") + f + " " + bad).code == 2);
   }
   CHECK(run_mrsc("synth " + example("nonexistent.yaml") + " --method dact-nois-nocomm").code == 2);
+}
+
+TEST_CASE("mrsc synth chooses the noise floor by default and reports it in the text and in --json", "[cli][synth][noise-floor]") {
+  const std::string args = "synth " + example("construction/task1-world.yaml") + " --method dact-nois-comm --robots 3";
+  const Run j = run_mrsc(args + " --json");
+  REQUIRE(j.code == 0);
+  const nlohmann::json o = nlohmann::json::parse(j.out);
+  REQUIRE(o["noise_floor"].is_object());
+  CHECK(o["noise_floor"]["mode"] == "auto");
+  CHECK(o["noise_floor"]["chosen"].get<double>() > 0);
+  CHECK(o["noise_floor"]["candidates"].size() == 27);  // 0 and Task 1's 26 distinct O(s, x)
+  int chosen = 0;
+  double best = 0;
+  for (const auto& c : o["noise_floor"]["candidates"]) {
+    chosen += c["chosen"].get<bool>() ? 1 : 0;
+    if (c["chosen"].get<bool>()) best = c["p_success"].get<double>();
+  }
+  CHECK(chosen == 1);
+  for (const auto& c : o["noise_floor"]["candidates"]) CHECK(c["p_success"].get<double>() <= best);
+  CHECK(o["analysis"]["p_success"].get<double>() == Approx(best).epsilon(1e-9));
+  CHECK(o["decisions"].back()["kind"] == "noise-floor");
+  const Run t = run_mrsc(args);
+  CHECK(t.code == 0);
+  CHECK(t.out.find("noise floor: auto, chose ") != std::string::npos);
+  CHECK(t.out.find("[noise-floor]") != std::string::npos);
+  // A number is used as given.
+  const nlohmann::json given = nlohmann::json::parse(run_mrsc(args + " --noise-floor 0.06 --json").out);
+  CHECK(given["noise_floor"]["mode"] == "given");
+  CHECK(given["noise_floor"]["chosen"].get<double>() == 0.06);
+  const nlohmann::json explicit_auto = nlohmann::json::parse(run_mrsc(args + " --noise-floor auto --json").out);
+  CHECK(explicit_auto["noise_floor"]["mode"] == "auto");
+  CHECK(explicit_auto["noise_floor"]["chosen"] == o["noise_floor"]["chosen"]);  // deterministic
 }
