@@ -9,6 +9,7 @@
 #include "verifier/analysis/Analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 using namespace mrsc;
@@ -78,8 +79,10 @@ TEST_CASE("the noise floor candidates are 0 and every distinct O(s, x) below 1",
   CHECK(std::adjacent_find(floors.begin(), floors.end()) == floors.end());
   CHECK(floors.back() < 1.0);
   // The misreadings (at most 0.0575) and the true sites (at least 0.098) are both among them.
-  CHECK(std::find(floors.begin(), floors.end(), 0.0575) != floors.end());
-  CHECK(std::find(floors.begin(), floors.end(), 0.4425) != floors.end());
+  // (as doubles: the model's O values are products of the construction noise, 0.0575 is 0.057499999...)
+  auto has = [&](double x) { return std::any_of(floors.begin(), floors.end(), [&](double f) { return std::fabs(f - x) < 1e-12; }); };
+  CHECK(has(0.0575));
+  CHECK(has(0.4425));
 }
 
 TEST_CASE("a given noise floor is used as it is and reported as given", "[synth][noise-floor]") {
