@@ -2,6 +2,8 @@
 // same for every candidate, so that Monte Carlo comparisons use common random numbers).
 #include "synth/Evaluator.hpp"
 
+#include "parse/ModelWriter.hpp"
+
 #include "montecarlo/Simulate.hpp"
 #include "verifier/analysis/Analysis.hpp"
 
@@ -52,6 +54,14 @@ void Evaluator::account(long evaluations, double seconds) {
 
 Evaluation Evaluator::evaluate(const Model& model) {
   poll(options_.stop, "synthesis");
+  // The whole model's text is the key, so only an identical model is answered from the memo (exact
+  // and Monte Carlo alike: the Monte Carlo evaluation is a function of the model and the fixed seed).
+  std::string key = write_model_yaml(model);
+  if (auto it = memo_.find(key); it != memo_.end()) {
+    ++repeats_;
+    progress();
+    return it->second;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation e;
   if (options_.kind == EvaluatorKind::Exact) {
@@ -90,6 +100,7 @@ Evaluation Evaluator::evaluate(const Model& model) {
   }
   ++evaluations_;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  memo_.emplace(std::move(key), e);
   if (score_) offer(model, score_(e));
   progress();
   return e;

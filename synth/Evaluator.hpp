@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mrsc::synth {
@@ -54,6 +55,10 @@ public:
 
   const EvaluatorOptions& options() const { return options_; }
   long evaluations() const { return evaluations_; }
+  // Models evaluated before (the same model text: world, robots and controller), answered from the
+  // memo without a new evaluation: --noise-floor auto runs a method once per candidate floor, and
+  // neighbouring floors propose many of the same controllers.
+  long repeats() const { return repeats_; }
   double seconds() const { return seconds_; }
   std::string name() const;  // "exact" or "mc"
   std::string describe() const;  // "exact chain" / "Monte Carlo, 10000 trials, seed 1"
@@ -72,7 +77,9 @@ private:
 
   EvaluatorOptions options_;
   long evaluations_ = 0;
+  long repeats_ = 0;
   double seconds_ = 0.0;
+  std::unordered_map<std::string, Evaluation> memo_;  // by write_model_yaml of the model evaluated
   BestSoFar* best_ = nullptr;
   std::function<double(const Evaluation&)> score_;
   std::string score_name_ = "score";

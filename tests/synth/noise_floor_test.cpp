@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "synth/Fixtures.hpp"
+#include "synth/Evaluator.hpp"
 #include "synth/Synthesize.hpp"
 #include "verifier/analysis/Analysis.hpp"
 
@@ -117,4 +118,23 @@ TEST_CASE("with default options Task 1 keeps the dissertation's order: IS and Co
   CHECK(is > pact);
   CHECK(comm > pact);
   CHECK(pact > nois);
+}
+
+TEST_CASE("the evaluator answers an identical model from its memo and evaluates a changed one anew", "[synth][evaluator]") {
+  Model m = task1(3);
+  SynthOptions o = defaults(Method::DActNoISComm);
+  o.noise_floor = 0.06;
+  Model with = synthesize(m, o).model;
+  Evaluator e(EvaluatorOptions{});
+  const Evaluation first = e.evaluate(with);
+  const Evaluation again = e.evaluate(with);
+  CHECK(e.evaluations() == 1);
+  CHECK(e.repeats() == 1);
+  CHECK(again.p_success == first.p_success);  // the same Evaluation, not a recomputation
+  Model fewer = with;
+  fewer.robots = 2;  // a different model: evaluated, and its value differs
+  const Evaluation other = e.evaluate(fewer);
+  CHECK(e.evaluations() == 2);
+  CHECK(other.p_success != first.p_success);
+  CHECK(other.p_success == analyze(fewer, {}).p_success.value);
 }
