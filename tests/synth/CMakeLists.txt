@@ -19,6 +19,5 @@ mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS mrsc_test_suppo
 add_dependencies(test_synth_cli_slow mrsc)
 
 # The order of the four classes on Task 1 with 8 robots and default options (--noise-floor auto runs
-# method 2 once per candidate floor: one to three minutes in Release on 2 cores).
-# "long": minutes at the dissertation's size; make test-long runs it (make test checks the same order at 3 robots).
-mrsc_add_test(test_synth_noise_floor_slow SOURCES noise_floor_slow_test.cpp LIBS mrsc_synth mrsc_synth_fixtures mrsc_analysis LABELS slow long)
+# method 2 once per candidate floor, repeated controllers from the evaluator's memo: about 10 s in Release).
+mrsc_add_test(test_synth_noise_floor_slow SOURCES noise_floor_slow_test.cpp LIBS mrsc_synth mrsc_synth_fixtures mrsc_analysis LABELS slow)
