@@ -1,6 +1,13 @@
 // Task 1 with the noise off, solved exactly by `mrsc analyze --solver rational` (issue 6, part 4):
-// Tables 5.2 and 5.3 always complete it; Table 5.1 almost never does.
+// Tables 5.2 and 5.3 always complete it; Table 5.1 almost never does. Every expected value comes
+// from outside the exact engine (issue 12): a derivation by hand written beside it, or the
+// brute-force evaluator of docs/semantics.md (tests/support/BruteForce.hpp), which enumerates every
+// robot's draws and every order over the full tuple (m_1..m_N) and shares no code with the engine's
+// chain or solver.
 #include "TestLayouts.hpp"
+
+#include "parse/ModelReader.hpp"
+#include "support/BruteForce.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -47,14 +54,26 @@ std::string exact_success(const std::string& model, int robots) {
   return j.at("p_success_exact").get<std::string>();
 }
 
+// P(success) of the same model file by the brute force, as the rational's text.
+std::string brute_success(const std::string& model, int robots) {
+  mrsc::Model m = mrsc::read_model_file(model).model;
+  m.robots = robots;
+  mrsc::test::BruteForceOptions o;
+  o.max_branches = 20000000;
+  return mrsc::test::brute_force(m, o).success.get_str();
+}
+
 }  // namespace
 
 TEST_CASE("With the noise off, the Table 5.2 controller completes Task 1 with probability exactly 1") {
   const std::string m = noiseless_model("dact-is-nocomm");
+  // 1 is the dissertation's claim (Section 5.1.3.1: with no noise Table 5.2 always completes the
+  // task), not a number the engine printed; the brute force confirms it on its own at N = 2.
   for (int robots : {1, 2, 3}) {
     INFO(robots << " robots");
     CHECK(exact_success(m, robots) == "1");
   }
+  CHECK(brute_success(m, 2) == "1");
 }
 
 TEST_CASE("With the noise off, the Table 5.3 controller completes Task 1 with probability exactly 1") {
@@ -63,6 +82,7 @@ TEST_CASE("With the noise off, the Table 5.3 controller completes Task 1 with pr
     INFO(robots << " robots");
     CHECK(exact_success(m, robots) == "1");
   }
+  CHECK(brute_success(m, 2) == "1");
 }
 
 TEST_CASE("With the noise off, the Table 5.1 controller almost never completes Task 1") {
@@ -70,7 +90,14 @@ TEST_CASE("With the noise off, the Table 5.1 controller almost never completes T
   // One robot, worked by hand: in each state it acts on a uniformly random site; the sites whose
   // rule is a wrong placement end the trial, those without a rule do nothing. The chance that the
   // right site comes first is 1/2 (S1), 1/3 (S2 to S6), 1/2 (S7 to S9) and 1 (S10).
+  // The product: 1/2 * (1/3)^5 * (1/2)^3 * 1 = 1/(2 * 243 * 8) = 1/3888.
   CHECK(exact_success(m, 1) == "1/3888");
-  // Eight robots, as in the dissertation (the exact engine's value, about 3.8e-7).
-  CHECK(exact_success(m, 8) == "349676537049374691811629721/920658503132831181314414727659520");
+  CHECK(brute_success(m, 1) == "1/3888");
+  // Two and three robots: the brute force's value, which the exact engine must reproduce digit for
+  // digit. (Eight robots, the dissertation's number, are beyond the brute force; the value the
+  // engine printed for them is no independent check and is not pinned here.)
+  for (int robots : {2, 3}) {
+    INFO(robots << " robots");
+    CHECK(exact_success(m, robots) == brute_success(m, robots));
+  }
 }
