@@ -108,3 +108,24 @@ TEST_CASE("mrsc check /dev/zero stops at the input limit with exit 2, quickly (i
   CHECK_THAT(r.err, Catch::StartsWith("/dev/zero: error: the file is larger than the input limit of 64 MiB (--max-input-bytes raises it)"));
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
 }
+
+// The real check behind the examples smoke test's simulate runs (tests/cli/examples_test.cpp): the
+// estimate of `simulate --json` against a value derived by hand. examples/aliasing/stateless.yaml:
+// in S0 a robot sees <y> or <x> (1/2 each) and acts <a> (S0 -> S1) or <b>, which S0 does not list
+// (unlisted: fail). One robot: failure at once with 1/2; otherwise in S1 it sees <x> (1/2: <b>,
+// S1 -> S2, success) or <z> (no rule: nothing) until <x> comes, so P(success) = 1/2. Two robots:
+// both <y>: the second <a> is applied in S1, which does not list it: failure; both <x>: failure;
+// one of each (1/2): success exactly when <a> goes first (1/2), so P(success) = 1/4 in one round.
+TEST_CASE("simulate --json estimates the hand-derived P(success) of the stateless aliasing example", "[cli][simulate]") {
+  for (const auto& [robots, exact] : {std::pair{1, 0.5}, std::pair{2, 0.25}}) {
+    INFO(robots << " robots");
+    auto r = run_mrsc("simulate " + example("aliasing/stateless.yaml") + " --robots " + std::to_string(robots) +
+                      " --trials 20000 --seed 11 --quiet --json");
+    REQUIRE(r.code == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["timeouts"] == 0);
+    // 20 000 trials: a standard deviation of at most 0.0036; 0.015 is more than 4 of them.
+    CHECK(j["p_success"]["estimate"].get<double>() == Approx(exact).margin(0.015));
+    CHECK(j["p_failure"]["estimate"].get<double>() == Approx(1 - exact).margin(0.015));
+  }
+}

@@ -1,5 +1,14 @@
-// Every model file in examples/ goes through check, analyze and simulate without a crash, with
-// the exit codes and the probabilities a user can rely on (they sum to 1; the engines agree).
+// Smoke tests (tag [smoke], names "smoke: ..."): every model file in examples/ goes through check,
+// analyze and simulate without a crash, with plausible exit codes and outputs (the probabilities
+// sum to 1; the estimate is near the exact value). They are not where these behaviours are
+// checked; the real checks, with values derived independently, are elsewhere:
+//   - check's findings and exit codes: tests/verifier/checks/cli_test.cpp (the aliasing and
+//     checks/ examples, finding by finding) and controller_checks_test.cpp; foraging's
+//     dact-nois-comm never completing: tests/verifier/analysis/foraging_test.cpp;
+//   - analyze's numbers: tests/verifier/analysis/brute_force_agreement_test.cpp (against the brute
+//     force) and hand_values_test.cpp; analyze --json's fields: tests/cli/cli_test.cpp;
+//   - simulate's estimates: tests/lib/montecarlo/brute_force_agreement_test.cpp, and simulate
+//     --json against a hand value: tests/cli/cli_test.cpp.
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
@@ -41,9 +50,9 @@ bool has_controller(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST_CASE("there are example models to run", "[cli][examples]") { CHECK(model_files().size() >= 15); }
+TEST_CASE("smoke: there are example models to run", "[cli][examples][smoke]") { CHECK(model_files().size() >= 15); }
 
-TEST_CASE("mrsc check accepts every example model (exit 0, or 1 for the deliberate design errors)", "[cli][examples]") {
+TEST_CASE("smoke: mrsc check accepts every example model (exit 0, or 1 for the deliberate design errors)", "[cli][examples][smoke]") {
   for (const auto& f : model_files()) {
     INFO(f.string());
     auto r = run_mrsc("check " + quote(f.string()) + " --json");
@@ -57,7 +66,7 @@ TEST_CASE("mrsc check accepts every example model (exit 0, or 1 for the delibera
   }
 }
 
-TEST_CASE("mrsc analyze and simulate run on every example with a controller, and agree", "[cli][examples]") {
+TEST_CASE("smoke: mrsc analyze and simulate run on every example with a controller, and agree", "[cli][examples][smoke]") {
   for (const auto& f : model_files()) {
     if (!has_controller(f)) continue;
     INFO(f.string());

@@ -1,5 +1,11 @@
 // The synthesis CLI tests' shared steps (the binary run by tests/support/RunMrsc): every method on
 // one file with the written model checked by `mrsc check` (tests/synth/cli*_test.cpp).
+// every_method is a smoke test: it looks at exit codes and two words of the report, and the test
+// cases that use it are named "smoke: ..." and tagged [smoke]. The behaviours it touches are
+// checked for real elsewhere: what each method synthesizes in tests/synth/{baseline,
+// internal_state,communication,genetic,gradient}_test.cpp; the written file holding that
+// controller, and synth's findings being check's findings, in tests/synth/cli_test.cpp
+// ("the model synth writes is the controller it reports ...").
 #pragma once
 
 #include "support/RunMrsc.hpp"
@@ -23,7 +29,7 @@ inline std::string temp_file(const std::string& name) {
 inline const std::vector<std::string> kMethods = {"--method dact-nois-nocomm", "--method dact-is-nocomm", "--method dact-nois-comm",
                                            "--method pact-nois-nocomm", "--method pact-nois-nocomm --optimizer gradient"};
 
-// Runs every method on the file; each writes a model that `mrsc check` reads (exit 0 or 1, never 2).
+// Smoke: runs every method on the file; each writes a model that `mrsc check` reads (exit 0 or 1, never 2).
 inline void every_method(const std::string& file, const std::string& extra) {
   for (const auto& m : kMethods) {
     INFO(file << " " << m);

@@ -6,13 +6,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace mrsc::test;
 
-TEST_CASE("mrsc synth runs every method on an aliasing example and writes a model mrsc check reads", "[cli][synth]") {
+TEST_CASE("smoke: mrsc synth runs every method on an aliasing example and writes a model mrsc check reads", "[cli][synth][smoke]") {
   // The sweep over every example file is in cli_slow_test.cpp (label slow).
   every_method(example("aliasing/stateless.yaml"), "");
 }
@@ -65,4 +67,44 @@ TEST_CASE("mrsc synth rejects invalid options with exit 2", "[cli][synth]") {
     CHECK(run_mrsc(std::string("synth ") + f + " " + bad).code == 2);
   }
   CHECK(run_mrsc("synth " + example("nonexistent.yaml") + " --method dact-nois-nocomm").code == 2);
+}
+
+// The real check behind the smoke test every_method (CliRun.hpp): for every method, the file synth
+// writes holds the rules synth reports, is the controller synth evaluated (analyze on the file gives
+// synth's P(success)), and check on the file finds what synth reported.
+TEST_CASE("the model synth writes is the controller it reports, and synth's findings are check's findings", "[cli][synth]") {
+  const std::string f = example("aliasing/stateless.yaml");
+  for (const auto& m : kMethods) {
+    INFO(m);
+    const std::string out = temp_file("real.yaml");
+    const Run r = run_mrsc("synth --json " + f + " " + m + " -o " + out);
+    REQUIRE((r.code == 0 || r.code == 1));
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    // The rules in the file, in order: the quoted Act/IState/Comm entries.
+    std::vector<std::string> written;
+    {
+      std::ifstream in(out);
+      for (std::string line; std::getline(in, line);) {
+        const auto q = line.find('"');
+        if (q == std::string::npos) continue;
+        const auto e = line.find('"', q + 1);
+        const std::string rule = line.substr(q + 1, e - q - 1);
+        if (rule.rfind("Act(", 0) == 0 || rule.rfind("IState(", 0) == 0 || rule.rfind("Comm(", 0) == 0) written.push_back(rule);
+      }
+    }
+    std::vector<std::string> reported = j["table"].get<std::vector<std::string>>();
+    std::sort(written.begin(), written.end());
+    std::sort(reported.begin(), reported.end());
+    CHECK(written == reported);
+    CHECK_FALSE(written.empty());
+    const Run a = run_mrsc("analyze --json " + out);
+    REQUIRE(a.code == 0);
+    CHECK(nlohmann::json::parse(a.out)["p_success"].get<double>() == Approx(j["analysis"]["p_success"].get<double>()).margin(1e-12));
+    const Run c = run_mrsc("check --json " + out);
+    CHECK(c.code == r.code);
+    const nlohmann::json cj = nlohmann::json::parse(c.out);
+    CHECK(cj["finding_counts"] == j["finding_counts"]);
+    CHECK(cj["findings"].size() == j["findings"].size());
+    std::filesystem::remove(out);
+  }
 }
