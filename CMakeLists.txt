@@ -14,6 +14,7 @@ endif()
 option(MRSC_BUILD_TESTS "Build the Catch2 tests" ON)
 option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -25,6 +26,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(MRSC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The fuzz build (build-fuzz, make fuzz): every library instrumented for libFuzzer and the sanitizers;
+# the targets of fuzz/ link the libFuzzer driver itself.
+if(MRSC_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "mrsc: MRSC_BUILD_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14; "
+                        "the compiler is ${CMAKE_CXX_COMPILER_ID}.")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -42,4 +54,7 @@ if(MRSC_BUILD_TESTS)
 endif()
 if(MRSC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MRSC_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

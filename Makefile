@@ -5,8 +5,12 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD   ?= build
 ASAN    ?= build-asan
 CMAKE   ?= cmake
+FUZZ    ?= build-fuzz
+FUZZ_CXX ?= clang++-14
+FUZZ_SECONDS ?= 60
+FUZZ_TEST_SECONDS ?= 10
 
-.PHONY: all deps build build-asan test test-fast test-asan demo demo-construction bench clean
+.PHONY: all deps build build-asan build-fuzz test test-fast test-asan fuzz demo demo-construction bench clean
 
 all: build
 
@@ -25,11 +29,29 @@ $(ASAN)/CMakeCache.txt: | deps
 build-asan: deps $(ASAN)/CMakeCache.txt
 	$(CMAKE) --build $(ASAN) -j $(JOBS)
 
-# Every test through ctest: once on the release build, once under AddressSanitizer + UBSan.
+# The libFuzzer targets of fuzz/ (clang only): the libraries instrumented, tests and benchmarks left out.
+$(FUZZ)/CMakeCache.txt: | deps
+	$(CMAKE) -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) \
+	  -DMRSC_BUILD_FUZZ=ON -DMRSC_BUILD_TESTS=OFF -DMRSC_BUILD_BENCH=OFF
+
+build-fuzz: deps $(FUZZ)/CMakeCache.txt
+	$(CMAKE) --build $(FUZZ) --target mrsc_fuzz -j $(JOBS)
+
+# Each fuzz target for FUZZ_SECONDS on its corpus in $(FUZZ)/fuzz-corpus (seeds from examples/ and docs/).
+fuzz: build-fuzz
+	./fuzz/run.sh $(FUZZ) $(FUZZ_SECONDS) $(JOBS)
+
+# Every test through ctest: once on the release build, once under AddressSanitizer + UBSan; then, when
+# clang++-14 and its libFuzzer runtime are installed, each fuzz target for FUZZ_TEST_SECONDS.
 test: build build-asan
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -LE slow
+	@if ./fuzz/run.sh --available $(FUZZ_CXX); then \
+	  $(MAKE) --no-print-directory build-fuzz && ./fuzz/run.sh $(FUZZ) $(FUZZ_TEST_SECONDS) $(JOBS); \
+	else \
+	  echo "mrsc: fuzz smoke run skipped ($(FUZZ_CXX) or its libFuzzer runtime, Debian package libclang-rt-14-dev, is missing)"; \
+	fi
 
 test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -56,4 +78,4 @@ bench: build
 	./$(BUILD)/bin/mrsc-bench-foraging
 
 clean:
-	rm -rf $(BUILD) $(ASAN)
+	rm -rf $(BUILD) $(ASAN) $(FUZZ)

@@ -5,12 +5,15 @@
 #include "parse/RuleText.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <optional>
 #include <set>
+#include <sstream>
 
 namespace mrsc::yaml {
 
@@ -91,6 +94,21 @@ std::optional<std::pair<std::size_t, std::size_t>> long_token_after(const std::s
   return std::nullopt;
 }
 
+// Counts the documents of a stream by yaml-cpp's events (no nodes built) and keeps where each starts.
+class DocumentStarts : public YAML::EventHandler {
+public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 YAML::Node load(const std::string& text, const std::string& file) {
@@ -104,9 +122,17 @@ YAML::Node load(const std::string& text, const std::string& file) {
     throw InputError(loc_of_offset(text, bad, file),
                      std::string("the file is not valid UTF-8: byte ") + byte + " does not start a well-formed character here");
   }
-  std::vector<YAML::Node> documents;
+  // Not YAML::LoadAll: in yaml-cpp 0.7 it never returns on a stray ',' after the first document
+  // ("  a: |\n ,", found by fuzz/layout_reader; jbeder/yaml-cpp#1040, fixed upstream by #1319), adding
+  // one null document per turn until memory runs out. YAML::Load builds the first document only; a
+  // second pass asks the parser for at most two documents' events.
+  YAML::Node first;
+  DocumentStarts starts;
   try {
-    documents = YAML::LoadAll(text);
+    first = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
                      "YAML nesting is deeper than " + std::to_string(e.depth()) + " levels (the reader's limit)");
@@ -123,7 +149,7 @@ YAML::Node load(const std::string& text, const std::string& file) {
     int col = e.mark.column >= 0 ? e.mark.column + 1 : 1;
     throw InputError(SourceLoc{file, line, col}, "YAML syntax: " + msg);
   }
-  if (documents.size() > 1) {
+  if (starts.starts.size() > 1) {
     // The second document starts at its "---" line; its node's mark is the fallback.
     SourceLoc at{file, 1, 1};
     std::size_t line_start = 0, seen = 0;
@@ -144,10 +170,13 @@ YAML::Node load(const std::string& text, const std::string& file) {
         line_start = i + 1;
       }
     }
-    if (!found && documents[1].Mark().line >= 0) at = SourceLoc{file, documents[1].Mark().line + 1, documents[1].Mark().column + 1};
-    throw InputError(at, "a second YAML document ('---'): a model file holds exactly one document");
+    const YAML::Mark& second = starts.starts[1];
+    if (found) throw InputError(at, "a second YAML document ('---'): a model file holds exactly one document");
+    // No "---": yaml-cpp stopped the first document at text it could not read (a stray ',' ...).
+    if (second.line >= 0) at = SourceLoc{file, second.line + 1, second.column + 1};
+    throw InputError(at, "YAML syntax: unexpected text after the end of the document (a model file holds exactly one document)");
   }
-  return documents.empty() ? YAML::Node() : documents.front();
+  return first;
 }
 
 SourceLoc Context::loc(const YAML::Node& n) const {

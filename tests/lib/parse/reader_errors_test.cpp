@@ -181,6 +181,19 @@ TEST_CASE("a second YAML document in a model file is refused at its marker", "[r
   CHECK_NOTHROW(read_model_string("---\n" + kValid, "m.yaml"));
 }
 
+// yaml-cpp 0.7's LoadAll never returns on these (a null document per turn until memory runs out);
+// found by fuzz/layout_reader (tests/fuzz-regressions).
+TEST_CASE("a stray comma after the document is a syntax error, not a hang", "[reader][document]") {
+  for (const std::string text : {std::string("  a: |\n ,"), std::string(",")}) {
+    try {
+      read_model_string(text, "m.yaml");
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("unexpected text after the end of the document"));
+    }
+  }
+}
+
 TEST_CASE("a name over the length limit gets a length message, as a key and as a value", "[reader][names]") {
   const std::string key(1030, 'S');
   try {
