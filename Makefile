@@ -10,7 +10,7 @@ FUZZ_CXX ?= clang++-14
 FUZZ_SECONDS ?= 60
 FUZZ_TEST_SECONDS ?= 10
 
-.PHONY: all deps build build-asan build-fuzz test test-fast test-asan fuzz demo demo-construction bench clean
+.PHONY: all deps build build-asan build-fuzz fuzz-available test test-fast test-asan fuzz demo demo-construction bench clean
 
 all: build
 
@@ -30,11 +30,15 @@ build-asan: deps $(ASAN)/CMakeCache.txt
 	$(CMAKE) --build $(ASAN) -j $(JOBS)
 
 # The libFuzzer targets of fuzz/ (clang only): the libraries instrumented, tests and benchmarks left out.
-$(FUZZ)/CMakeCache.txt: | deps
+fuzz-available:
+	@./fuzz/run.sh --available $(FUZZ_CXX) || { echo "mrsc: the fuzz build needs $(FUZZ_CXX) and its libFuzzer runtime" \
+	  "(Debian 12: apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 1; }
+
+$(FUZZ)/CMakeCache.txt: | deps fuzz-available
 	$(CMAKE) -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(FUZZ_CXX) \
 	  -DMRSC_BUILD_FUZZ=ON -DMRSC_BUILD_TESTS=OFF -DMRSC_BUILD_BENCH=OFF
 
-build-fuzz: deps $(FUZZ)/CMakeCache.txt
+build-fuzz: deps fuzz-available $(FUZZ)/CMakeCache.txt
 	$(CMAKE) --build $(FUZZ) --target mrsc_fuzz -j $(JOBS)
 
 # Each fuzz target for FUZZ_SECONDS on its corpus in $(FUZZ)/fuzz-corpus (seeds from examples/ and docs/).
