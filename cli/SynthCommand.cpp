@@ -202,7 +202,12 @@ nlohmann::json noise_floor_json(const synth::SynthesisResult& r) {
   if (!r.noise_floor) return nullptr;
   nlohmann::json tried = nlohmann::json::array();
   for (const auto& t : r.noise_floor->tried)
-    tried.push_back({{"floor", t.floor}, {"p_success", t.p_success}, {"evaluations", t.evaluations}, {"seconds", t.seconds}, {"chosen", t.chosen}});
+    tried.push_back({{"floor", t.floor},
+                     {"p_success", t.skipped.empty() ? nlohmann::json(t.p_success) : nlohmann::json(nullptr)},
+                     {"evaluations", t.evaluations},
+                     {"seconds", t.seconds},
+                     {"chosen", t.chosen},
+                     {"skipped", t.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.skipped)}});
   return {{"mode", r.noise_floor->automatic ? "auto" : "given"}, {"chosen", r.noise_floor->chosen}, {"candidates", tried}};
 }
 
@@ -211,10 +216,14 @@ std::string noise_floor_line(const synth::SynthesisResult& r) {
   const synth::NoiseFloorChoice& c = *r.noise_floor;
   if (!c.automatic) return "noise floor: " + short_num(c.chosen) + " (given)";
   double p = 0.0;
-  for (const auto& t : c.tried)
+  std::size_t skipped = 0;
+  for (const auto& t : c.tried) {
     if (t.chosen) p = t.p_success;
+    skipped += t.skipped.empty() ? 0 : 1;
+  }
+  const std::string guard = skipped == 0 ? "" : ", " + std::to_string(skipped) + " of them skipped by a guard such as --max-states";
   return "noise floor: auto, chose " + short_num(c.chosen) + " (P(success) " + short_num(p) + " by the evaluator, the best of " +
-         std::to_string(c.tried.size()) + " candidate floors; the [noise-floor] decision lists them)";
+         std::to_string(c.tried.size()) + " candidate floors" + guard + "; the [noise-floor] decision lists them)";
 }
 
 int run_synth(const SynthArgs& a) {

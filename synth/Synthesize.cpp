@@ -118,9 +118,20 @@ SynthesisResult choose_noise_floor(const Model& model, const SynthOptions& optio
     poll(options.evaluator.stop, "synthesis");
     SynthOptions o = options;
     o.noise_floor = floors[i];
-    SynthesisResult r = run_method(model, o, evaluator);
+    // A floor whose controllers outgrow a guard (--max-states, the memory budget) is skipped and
+    // reported: the others still answer. Only when every floor does is it the run's error.
+    std::optional<SynthesisResult> run;
+    try {
+      run = run_method(model, o, evaluator);
+    } catch (const LimitError& e) {
+      if (i + 1 == floors.size() && !best) throw;
+      NoiseFloorChoice::Tried t{floors[i], 0.0, 0, 0.0, false, e.what()};
+      choice.tried.push_back(std::move(t));
+      continue;
+    }
+    SynthesisResult& r = *run;
     const double p = r.evaluation ? r.evaluation->p_success : 0.0;
-    choice.tried.push_back({floors[i], p, r.evaluations, r.seconds, false});
+    choice.tried.push_back({floors[i], p, r.evaluations, r.seconds, false, {}});
     if (!best || (p > best->evaluation->p_success && !same_score(p, best->evaluation->p_success))) {
       best = std::move(r);
       best_index = i;
@@ -136,7 +147,8 @@ SynthesisResult choose_noise_floor(const Model& model, const SynthOptions& optio
            "candidate below it) and the result with the highest P(success) is kept, ties to the lower floor: " +
            floor_text(choice.chosen) + ". The best among these results, not a global optimum of the controller.";
   d.score = "P(success)";
-  for (const auto& t : choice.tried) d.candidates.push_back({"floor " + floor_text(t.floor), t.p_success, std::nullopt, t.chosen});
+  for (const auto& t : choice.tried)
+    d.candidates.push_back({"floor " + floor_text(t.floor) + (t.skipped.empty() ? "" : " (skipped: " + t.skipped + ")"), t.p_success, std::nullopt, t.chosen});
   best->decisions.push_back(std::move(d));
   best->noise_floor = std::move(choice);
   best->evaluations = evaluator.evaluations() - evaluations0;

@@ -108,6 +108,7 @@ struct NoiseFloorChoice {
     long evaluations = 0;    // that floor's synthesis (its final evaluation included)
     double seconds = 0.0;
     bool chosen = false;
+    std::string skipped;     // not empty: that floor's run hit a guard (--max-states, memory) and has no result
   };
   bool automatic = false;     // --noise-floor auto
   double chosen = 0.0;        // the floor the result was made with

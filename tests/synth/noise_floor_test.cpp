@@ -138,3 +138,32 @@ TEST_CASE("the evaluator answers an identical model from its memo and evaluates 
   CHECK(other.p_success != first.p_success);
   CHECK(other.p_success == analyze(fewer, {}).p_success.value);
 }
+
+TEST_CASE("a floor whose run hits --max-states is skipped and reported, and the best of the others is kept", "[synth][noise-floor]") {
+  const Model m = task1(3);
+  SynthOptions unlimited = defaults(Method::DActISNoComm);
+  const SynthesisResult all = synthesize(m, unlimited);
+  SynthOptions guarded = unlimited;
+  guarded.evaluator.max_states = 40;  // the larger controllers of the low floors need more chain states
+  const SynthesisResult r = synthesize(m, guarded);
+  REQUIRE(r.noise_floor);
+  REQUIRE(r.noise_floor->tried.size() == all.noise_floor->tried.size());
+  int skipped = 0;
+  double best = -1;
+  for (std::size_t i = 0; i < r.noise_floor->tried.size(); ++i) {
+    const auto& t = r.noise_floor->tried[i];
+    INFO("floor " << t.floor);
+    if (!t.skipped.empty()) {
+      ++skipped;
+      CHECK_THAT(t.skipped, Catch::Contains("--max-states 40"));
+      CHECK_FALSE(t.chosen);
+      continue;
+    }
+    // A floor that fitted gave what it gives without the guard.
+    CHECK(t.p_success == all.noise_floor->tried[i].p_success);
+    best = std::max(best, t.p_success);
+  }
+  CHECK(skipped > 0);
+  CHECK(skipped < static_cast<int>(r.noise_floor->tried.size()));
+  CHECK(r.evaluation->p_success == best);
+}
