@@ -84,42 +84,37 @@ double parse_real(const std::string& option, const std::string& text, const std:
   return v;
 }
 
-CLI::Option* add_integer(CLI::App* cmd, const std::string& name, std::optional<long long>& value, long long min, long long max,
-                         const std::string& help) {
+namespace {
+
+// The three forms below differ only in where the checked value goes.
+template <class Store>
+CLI::Option* integer_option(CLI::App* cmd, const std::string& name, long long min, long long max, const std::string& help, Store store) {
   return cmd
       ->add_option_function<std::string>(
           name,
-          [&value, name, min, max](const std::string& text) {
-            value = static_cast<long long>(parse_integer(name, text, static_cast<std::uint64_t>(min),
-                                                         static_cast<std::uint64_t>(max), range_text(min, max)));
+          [store, name, min, max](const std::string& text) {
+            store(static_cast<long long>(parse_integer(name, text, static_cast<std::uint64_t>(min), static_cast<std::uint64_t>(max),
+                                                       range_text(min, max))));
           },
           help)
       ->type_name("INT");
 }
 
+}  // namespace
+
+CLI::Option* add_integer(CLI::App* cmd, const std::string& name, std::optional<long long>& value, long long min, long long max,
+                         const std::string& help) {
+  return integer_option(cmd, name, min, max, help, [&value](long long v) { value = v; });
+}
+
 CLI::Option* add_integer(CLI::App* cmd, const std::string& name, long long& value, long long min, long long max,
                          const std::string& help) {
-  return cmd
-      ->add_option_function<std::string>(
-          name,
-          [&value, name, min, max](const std::string& text) {
-            value = static_cast<long long>(parse_integer(name, text, static_cast<std::uint64_t>(min),
-                                                         static_cast<std::uint64_t>(max), range_text(min, max)));
-          },
-          help + " (default " + std::to_string(value) + ")")
-      ->type_name("INT");
+  return integer_option(cmd, name, min, max, help + " (default " + std::to_string(value) + ")", [&value](long long v) { value = v; });
 }
 
 CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int min, int max, const std::string& help) {
-  return cmd
-      ->add_option_function<std::string>(
-          name,
-          [&value, name, min, max](const std::string& text) {
-            value = static_cast<int>(parse_integer(name, text, static_cast<std::uint64_t>(min), static_cast<std::uint64_t>(max),
-                                                   range_text(min, max)));
-          },
-          help + " (default " + std::to_string(value) + ")")
-      ->type_name("INT");
+  return integer_option(cmd, name, min, max, help + " (default " + std::to_string(value) + ")",
+                        [&value](long long v) { value = static_cast<int>(v); });
 }
 
 void add_exit_codes(CLI::App* cmd) {
