@@ -1,6 +1,7 @@
 // Issue 12 end to end: what a user sees of the defects fixed (the exit codes 2, 3 and 130, never 4),
 // of --time-limit and Ctrl-C on long runs, of --json errors, and of the one rule for integer options.
 #include "support/LargeModels.hpp"
+#include "LongRunHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,6 +17,8 @@
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
+using mrsc::test::Scratch;
+using mrsc::test::seconds_since;
 using mrsc::test::run_mrsc_interrupted;
 using mrsc::test::run_mrsc_limited;
 
@@ -24,24 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A scratch directory for the files a test writes, removed with it.
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("mrsc-long-runs-" + std::to_string(::getpid()));
-  Scratch() { fs::create_directories(dir); }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return (dir / name).string();
-  }
-  int entries() const {
-    int n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
-    return n;
-  }
-};
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // One robot observes <x> with probability 1e-400 and then succeeds: P(success) = 1 exactly, but a
 // double holds 1e-400 as 0.
@@ -49,12 +35,12 @@ const char* kTiny = "format: mrsc/1\nrobots: 1\nworld:\n  states:\n    S0:\n    
                     "      act:\n        \"<a>\": {S1: 1}\ntask:\n  start: S0\n  terminal: [S1]\n  edges: [[S0, S1]]\n"
                     "controller:\n  act:\n    - \"Act(<x>, *, {}, <a>) = 1\"\n";
 
-const std::string kHuge = example("construction/task1-dact-is-nocomm.yaml") + " --robots 1000000";
+const std::string kHuge = mrsc::test::huge_model();
 
 }  // namespace
 
 TEST_CASE("a name that is not UTF-8 is invalid input with --json too: exit 2 and a JSON error, never 4 (defect 2)", "[cli][json]") {
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   const std::string bad = s.file("bad.yaml", "format: mrsc/1\nname: \"caf\xe9\"\n");
   for (const char* cmd : {"check --json", "analyze --json", "simulate --json"}) {
     INFO(cmd);
@@ -98,7 +84,7 @@ TEST_CASE("simulate --threads 1024 is clamped, and under a memory limit it runs 
 }
 
 TEST_CASE("check on sums within the tolerance and on 1e-400 never reports an internal error (defect 3)", "[cli][exact]") {
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   const std::string stuck = "format: mrsc/1\nrobots: 2\nworld:\n  states:\n    S0:\n      observe: {\"<x>\": 1}\n      act:\n        \"<a>\": ";
   const std::string rest = "\n    S1:\n      observe: {\"<z>\": 1}\n      act:\n        \"<b>\": {S2: 1}\ntask:\n  start: S0\n  terminal: [S2]\n"
                            "  edges: [[S0, S1], [S1, S2]]\ncontroller:\n  act:\n    - \"Act(<x>, *, {}, <a>) = 1\"\n";
@@ -113,7 +99,7 @@ TEST_CASE("check on sums within the tolerance and on 1e-400 never reports an int
 }
 
 TEST_CASE("a probability of 1e-400 is reported by analyze, crosscheck and simulate, never silently 0 (defect 4)", "[cli][underflow]") {
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   const std::string tiny = quote(s.file("tiny.yaml", kTiny));
   auto a = run_mrsc("analyze --json " + tiny);
   REQUIRE(a.code == 0);
@@ -156,7 +142,7 @@ TEST_CASE("a write that fails is exit 3 with the reason, and nothing half-writte
   auto nodir = run_mrsc("export " + example("aliasing/stateless.yaml") + " --prism /nonexistent-dir/x");
   CHECK(nodir.code == 2);
   CHECK_THAT(nodir.err, Catch::Contains("/nonexistent-dir/x.tra"));
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   CHECK(run_mrsc("synth " + example("aliasing/stateless.yaml") + " --method dact-nois-nocomm -o " + quote((s.dir / "c.yaml").string())).code == 0);
   CHECK(s.entries() == 1);  // the file, no temporary beside it
 }
@@ -198,7 +184,7 @@ TEST_CASE("Ctrl-C stops simulate at the next trials with the estimate so far, ex
 }
 
 TEST_CASE("synth stopped by Ctrl-C or --time-limit writes the best controller so far to -o, whole", "[cli][interrupt]") {
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   const std::string out = (s.dir / "best.yaml").string();
   const std::string args = "synth " + example("construction/task1-world.yaml") +
                            " --method pact-nois-nocomm --optimizer gradient --starts 2000 -o " + quote(out);
@@ -236,7 +222,7 @@ TEST_CASE("integer options follow one rule: digits with an optional exponent, an
 }
 
 TEST_CASE("export --json says what it wrote and how big", "[cli][export]") {
-  Scratch s;
+  Scratch s("mrsc-long-runs");
   const std::string prefix = (s.dir / "chain").string();
   auto r = run_mrsc("export --json " + example("aliasing/stateless.yaml") + " --prism " + quote(prefix));
   REQUIRE(r.code == 0);

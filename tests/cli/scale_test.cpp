@@ -1,6 +1,7 @@
 // Issue 12 end to end, the slow part (label slow: the release run only): a task of 40 000 states in a
 // line through the commands that crashed on it, and --time-limit on a chain build that never ends.
 #include "support/LargeModels.hpp"
+#include "LongRunHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,31 +16,21 @@
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
+using mrsc::test::Scratch;
+using mrsc::test::seconds_since;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("mrsc-scale-" + std::to_string(::getpid()));
-  Scratch() { fs::create_directories(dir); }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return (dir / name).string();
-  }
-};
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
-const std::string kHuge = example("construction/task1-dact-is-nocomm.yaml") + " --robots 1000000";
+const std::string kHuge = mrsc::test::huge_model();
 
 }  // namespace
 
 TEST_CASE("a 40 000-state task in a line goes through check, analyze and simulate (defect 1)", "[cli][scale]") {
-  Scratch s;
+  Scratch s("mrsc-scale");
   const std::string line = quote(s.file("line.yaml", mrsc::test::linear_task_yaml(40000)));
   CHECK(run_mrsc("check --no-chain " + line).code == 0);  // was SIGSEGV: -1
   auto a = run_mrsc("analyze --json " + line);
