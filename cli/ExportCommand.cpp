@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 namespace mrsc::cli {
@@ -23,6 +24,7 @@ struct ExportOptions {
   bool no_lumping = false;
   bool exact = false;
   bool mid_round = false;
+  std::vector<std::string> sent;  // --sent: messages whose sending the moment chain labels
   bool json = false;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
@@ -38,6 +40,15 @@ int write(const Model& m, const ExportOptions& opt, RunContext& ctx) {
   b.lump = !opt.no_lumping;
   b.track_rules = opt.mid_round;  // the moment chain needs the task states each round passes through
   b.stop = ctx.stop();
+  for (const std::string& c : opt.sent) {
+    auto id = m.controller->messages.find(c);
+    if (!id) {
+      std::string known;
+      for (int k = 0; k < m.controller->messages.size() && k < 12; ++k) known += (k ? ", " : "") + m.controller->messages.name(k);
+      throw InputError("--sent " + c + ": not a message of the controller" + (known.empty() ? std::string(" (it has no messages)") : " (its messages: " + known + ")"));
+    }
+    if (std::find(b.track_sent.begin(), b.track_sent.end(), *id) == b.track_sent.end()) b.track_sent.push_back(*id);
+  }
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(m, b);
   ctx.computed();
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
@@ -89,6 +100,7 @@ int write(const Model& m, const ExportOptions& opt, RunContext& ctx) {
 int run_export(const ExportOptions& opt) {
   if (opt.prism.empty() && opt.dot.empty()) throw InputError("nothing to export: give --prism PREFIX and/or --dot FILE");
   if (opt.prism.empty() && (opt.exact || opt.mid_round)) throw InputError("--exact and --mid-round shape the --prism files: give --prism PREFIX");
+  if (!opt.sent.empty() && !opt.mid_round) throw InputError("--sent labels the moments of the moment chain: give --mid-round too");
   RunContext ctx(*opt.run, "export", opt.json);
   ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
@@ -110,6 +122,9 @@ void register_export(CLI::App& app, Runner& run) {
   cmd->add_flag("--exact", opt->exact, "Probabilities as exact fractions n/d, for prism -exact (needs exact distributions, as --solver rational)");
   cmd->add_flag("--mid-round", opt->mid_round,
                 "Export the moment chain: a state for every task state entered mid-round, a label per task state, every round L steps");
+  cmd->add_option("--sent", opt->sent,
+                  "With --mid-round: label the moments where message C was sent in the latest round (label and variable sent_C), as query's sent(C); repeatable")
+      ->type_name("C");
   cmd->add_option("--dot", opt->dot, "Write a Graphviz picture of a small chain");
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");

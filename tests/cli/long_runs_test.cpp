@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -176,11 +177,23 @@ TEST_CASE("Ctrl-C stops simulate at the next trials with the estimate so far, ex
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["interrupted"] == true);
   CHECK_THAT(j["stopped_by"].get<std::string>(), Catch::StartsWith("interrupted while simulating"));
-  // Two signals: the chain build polls inside its one huge round, so the first may already have
-  // stopped it cooperatively; either way the run ends with 130 and says so.
-  auto twice = run_mrsc_interrupted("analyze " + kHuge, 1.0, 2);
-  CHECK(twice.code == 130);
-  CHECK_THAT(twice.err, Catch::Contains("interrupted twice") || Catch::Contains("interrupted while building the chain (inside one round)"));
+  // The chain build polls inside its one huge round, so a first signal stops it cooperatively.
+  auto huge = run_mrsc_interrupted("analyze " + kHuge, 1.0);
+  CHECK(huge.code == 130);
+  CHECK_THAT(huge.err, Catch::Contains("interrupted while building the chain (inside one round)"));
+}
+
+TEST_CASE("a second Ctrl-C stops at once a run that cannot stop where it is: waiting to open a FIFO no one writes", "[cli][interrupt]") {
+  // The main thread is blocked in open(2), where no stop condition is polled: the first signal can
+  // only be noted, the second ends the process from the supervisor thread (cli/RunControl.cpp).
+  Scratch s("mrsc-twice");
+  const std::string fifo = (s.dir / "model.yaml").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto r = run_mrsc_interrupted("analyze --json " + quote(fifo), 0.5, 2);
+  CHECK(r.code == 130);
+  CHECK_THAT(r.err, Catch::Contains("error: interrupted twice: stopped at once, without results"));
+  auto j = nlohmann::json::parse(r.out);  // --json: the error as one object on stdout, as for every error
+  CHECK(j["error"]["code"] == 130);
 }
 
 TEST_CASE("synth stopped by Ctrl-C or --time-limit writes the best controller so far to -o, whole", "[cli][interrupt]") {

@@ -120,3 +120,35 @@ TEST_CASE("export --exact writes fractions and --mid-round a label per task stat
   CHECK(run_mrsc("export " + example("aliasing/stateless.yaml") + " --exact").code == 2);  // nothing to export
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("sent(c) is answered exactly, refused at its column for an unknown message, and exported as a PRISM label", "[cli][query][sent]") {
+  const std::string model = example("aliasing/communication.yaml") + " --robots 3 --solver rational ";
+  auto r = run_mrsc("query " + model + "'P=? [ F (sent(c0) & S1) ]' 'P=? [ !sent(c0) U S2 ]' --json");
+  REQUIRE(r.code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["properties"][0]["exact"] == "3/49");  // property_check_test.cpp derives both by hand
+  CHECK(j["properties"][1]["exact"] == "18/49");
+  auto bad = run_mrsc("query " + model + "'P=? [ F sent(c7) ]'");
+  CHECK(bad.code == 2);
+  CHECK(bad.out.empty());
+  CHECK_THAT(bad.err, Catch::Contains("<property 1>:1:9: error: 'c7' in sent(c7) is not a message of the controller (its messages: c0)"));
+
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-query-sent";
+  std::filesystem::create_directories(dir);
+  const std::string prefix = (dir / "x").string();
+  auto e = run_mrsc("export " + example("aliasing/communication.yaml") + " --robots 3 --mid-round --sent c0 --prism " + quote(prefix));
+  REQUIRE(e.code == 0);
+  std::ifstream lab(prefix + ".lab"), sta(prefix + ".sta");
+  std::string header;
+  std::getline(lab, header);
+  CHECK(header == "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\" 4=\"S0\" 5=\"S1\" 6=\"S2\" 7=\"sent_c0\"");
+  std::getline(sta, header);
+  CHECK(header == "(task,end,stuck,n_m0,sent_c0)");
+  auto no_mid = run_mrsc("export " + example("aliasing/communication.yaml") + " --sent c0 --prism " + quote(prefix));
+  CHECK(no_mid.code == 2);
+  CHECK_THAT(no_mid.err, Catch::Contains("--sent labels the moments of the moment chain: give --mid-round too"));
+  auto unknown = run_mrsc("export " + example("aliasing/communication.yaml") + " --mid-round --sent c9 --prism " + quote(prefix));
+  CHECK(unknown.code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("--sent c9: not a message of the controller (its messages: c0)"));
+  std::filesystem::remove_all(dir);
+}

@@ -200,6 +200,7 @@ void for_each_combination(const std::vector<std::vector<Choice<T>>>& per_robot, 
 struct AfterAct {
   std::vector<IStateId> m;                    // the internal states of step 2
   std::vector<std::optional<ActionId>> act;   // nullopt: a competency action (changes nothing)
+  std::uint64_t sent = 0;                     // Cr, as a bit set over message ids
   friend auto operator<=>(const AfterAct&, const AfterAct&) = default;
 };
 
@@ -250,6 +251,7 @@ struct ApplyContext {
   const std::vector<int>& order;          // the acting robots in the drawn order
   const std::vector<std::optional<ActionId>>& act;  // by robot
   const std::vector<IStateId>& m_after;   // for step 6
+  std::uint64_t sent;                     // Cr
   Dist<RoundEnd>& out;
   Budget& budget;
 };
@@ -262,7 +264,7 @@ void apply_from(ApplyContext& ctx, std::size_t i, StateId s_cur, std::vector<Rol
   if (i == ctx.order.size()) {
     // Step 6: the next round starts from s_cur with the internal states of step 2 and the roles now.
     // A task-graph world has no roles to record (SystemState::roles stays empty).
-    ctx.out[RoundEnd{RoundEnd::Kind::Continue, SystemState{s_cur, ctx.m_after, ctx.world.roles_matter() ? roles : std::vector<RoleId>{}}, reached}] += p;
+    ctx.out[RoundEnd{RoundEnd::Kind::Continue, SystemState{s_cur, ctx.m_after, ctx.world.roles_matter() ? roles : std::vector<RoleId>{}}, reached, ctx.sent}] += p;
     return;
   }
   const int robot = ctx.order[i];
@@ -274,7 +276,7 @@ void apply_from(ApplyContext& ctx, std::size_t i, StateId s_cur, std::vector<Rol
     roles[static_cast<std::size_t>(robot)] = o.role;
     switch (o.kind) {
       case K::Stay: apply_from(ctx, i + 1, s_cur, roles, reached, q); break;  // the task state does not change
-      case K::Failure: ctx.out[RoundEnd{RoundEnd::Kind::Failure, SystemState{}, reached}] += q; break;
+      case K::Failure: ctx.out[RoundEnd{RoundEnd::Kind::Failure, SystemState{}, reached, ctx.sent}] += q; break;
       case K::Success:
       case K::Move: {
         const StateId t = o.task;
@@ -283,7 +285,7 @@ void apply_from(ApplyContext& ctx, std::size_t i, StateId s_cur, std::vector<Rol
         reached[static_cast<std::size_t>(t)] = 1;  // s_cur ← t: t is reached
         if (o.kind == K::Success) {
           if (!ctx.model.task.is_terminal(t)) throw InputError("brute force: success in a non-terminal state");
-          ctx.out[RoundEnd{RoundEnd::Kind::Success, SystemState{t, {}, {}}, reached}] += q;  // rest discarded
+          ctx.out[RoundEnd{RoundEnd::Kind::Success, SystemState{t, {}, {}}, reached, ctx.sent}] += q;  // rest discarded
         } else {
           apply_from(ctx, i + 1, t, roles, reached, q);
         }
@@ -309,7 +311,7 @@ void apply(const Model& model, const WorldFunctions& world, const AfterAct& acte
     std::vector<char> reached(static_cast<std::size_t>(model.state_count()), 0);
     reached[static_cast<std::size_t>(s)] = 1;  // s_cur = s at the start of step 5
     std::vector<RoleId> now = roles;
-    ApplyContext ctx{model, world, acting, acted.act, acted.m, out, budget};
+    ApplyContext ctx{model, world, acting, acted.act, acted.m, acted.sent, out, budget};
     apply_from(ctx, 0, s, now, reached, p_order);
   } while (std::next_permutation(acting.begin(), acting.end()));
 }
@@ -378,6 +380,7 @@ std::map<RoundEnd, mpq_class> round_distribution(const Model& model, const Syste
       AfterAct key;
       for (const auto& d : robots) key.m.push_back(d.m);
       key.act = a;
+      key.sent = received;
       acted[key] += q;
     };
     for_each_combination(acts, 0, chosen, p, after_step4);

@@ -8,6 +8,7 @@
 
 #include <compare>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
@@ -39,6 +40,8 @@ struct RoundEnd {
   SystemState next;
   // Indexed by StateId: 1 if s_cur took that value during the round, the round's s included.
   std::vector<char> reached;
+  // Cr: bit c set when message c was sent in this round by some robot (for sent(c) properties).
+  std::uint64_t sent = 0;
   friend auto operator<=>(const RoundEnd&, const RoundEnd&) = default;
 };
 

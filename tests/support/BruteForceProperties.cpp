@@ -20,6 +20,7 @@ struct Course {
   StateId end_task = -1;  // Success: the terminal state; Failure: s_cur when it failed
   std::size_t next = 0;   // Continue: the system state the next round starts from
   mpq_class p;
+  std::uint64_t sent = 0;  // Cr of the round: its moments (and the next round start) see it
 };
 
 struct Moment {
@@ -29,6 +30,7 @@ struct Moment {
   const std::vector<IStateId>* robots = nullptr;  // the internal states at the start of the round
   bool first = false;                              // the trial's first moment
   bool stuck = false;                              // no continuation of the trial from here ends
+  std::uint64_t sent = 0;  // the messages sent in the latest round whose step 3 came before this moment
 };
 
 bool holds(const StateFormula& f, const Moment& m) {
@@ -46,6 +48,7 @@ bool holds(const StateFormula& f, const Moment& m) {
       for (IStateId r : *m.robots) c += r == f.id ? 1 : 0;
       return compare(c, f.cmp, f.count);
     }
+    case K::Sent: return (m.sent >> f.id & 1u) != 0;
     case K::Not: return !holds(f.args[0], m);
     case K::And:
       for (const auto& a : f.args)
@@ -79,8 +82,10 @@ std::vector<int> dag_rank(const Model& model) {
   return rank;
 }
 
+// A round start is a system state together with what the previous round sent (sent(c) looks at it).
 struct Explored {
   std::vector<SystemState> states;
+  std::vector<std::uint64_t> sent;  // per round start: Cr of the round before (0 at the first)
   std::vector<std::vector<Course>> rounds;
   std::vector<char> can_end;
   std::size_t start = 0;
@@ -89,10 +94,11 @@ struct Explored {
 Explored explore(const Model& model, const BruteForceOptions& options) {
   Explored ex;
   const std::vector<int> rank = dag_rank(model);
-  std::map<SystemState, std::size_t> index;
+  std::map<std::pair<SystemState, std::uint64_t>, std::size_t> index;
   SystemState initial{model.task.start, std::vector<IStateId>(static_cast<std::size_t>(model.robots), model.controller->initial), {}};
-  index[initial] = 0;
+  index[{initial, 0}] = 0;
   ex.states.push_back(initial);
+  ex.sent.push_back(0);
   for (std::size_t k = 0; k < ex.states.size(); ++k) {
     const SystemState sigma = ex.states[k];
     std::vector<Course> round;
@@ -100,6 +106,7 @@ Explored explore(const Model& model, const BruteForceOptions& options) {
       Course c;
       c.p = p;
       c.end = e.kind;
+      c.sent = e.sent;
       for (StateId t = 0; t < model.state_count(); ++t)
         if (e.reached[static_cast<std::size_t>(t)] && t != sigma.task) c.mids.push_back(t);
       std::sort(c.mids.begin(), c.mids.end(), [&](StateId a, StateId b) { return rank[static_cast<std::size_t>(a)] < rank[static_cast<std::size_t>(b)]; });
@@ -109,10 +116,11 @@ Explored explore(const Model& model, const BruteForceOptions& options) {
       } else if (e.kind == RoundEnd::Kind::Failure) {
         c.end_task = c.mids.empty() ? sigma.task : c.mids.back();
       } else {
-        auto [it, fresh] = index.try_emplace(e.next, ex.states.size());
+        auto [it, fresh] = index.try_emplace({e.next, e.sent}, ex.states.size());
         if (fresh) {
           if (ex.states.size() >= options.max_states) throw LimitError("brute force: too many system states");
           ex.states.push_back(e.next);
+          ex.sent.push_back(e.sent);
         }
         c.next = it->second;
       }
@@ -147,7 +155,7 @@ bool mid_stuck(const Explored& ex, std::size_t s, const Course& c, std::size_t d
 }
 
 Moment start_moment(const Explored& ex, std::size_t s, bool first) {
-  return Moment{Moment::Kind::Start, ex.states[s].task, &ex.states[s].robots, first, !ex.can_end[s]};
+  return Moment{Moment::Kind::Start, ex.states[s].task, &ex.states[s].robots, first, !ex.can_end[s], ex.sent[s]};
 }
 
 // What a course does for `left U right` after its round start satisfied left and not right: decided
@@ -155,12 +163,12 @@ Moment start_moment(const Explored& ex, std::size_t s, bool first) {
 std::optional<int> walk(const Explored& ex, std::size_t s, const Course& c, const StateFormula& left, const StateFormula& right) {
   const auto* robots = &ex.states[s].robots;
   for (std::size_t d = 0; d < c.mids.size(); ++d) {
-    Moment m{Moment::Kind::Mid, c.mids[d], robots, false, mid_stuck(ex, s, c, d)};
+    Moment m{Moment::Kind::Mid, c.mids[d], robots, false, mid_stuck(ex, s, c, d), c.sent};
     if (holds(right, m)) return 1;
     if (!holds(left, m)) return 0;
   }
   if (c.end == RoundEnd::Kind::Continue) return std::nullopt;
-  Moment e{c.end == RoundEnd::Kind::Success ? Moment::Kind::Success : Moment::Kind::Failure, c.end_task, robots, false, false};
+  Moment e{c.end == RoundEnd::Kind::Success ? Moment::Kind::Success : Moment::Kind::Failure, c.end_task, robots, false, false, c.sent};
   return holds(right, e) ? 1 : 0;  // an end repeats for ever: right now or never
 }
 

@@ -41,6 +41,9 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
 
 // The PRISM label of each task state in write_prism_moments.
 std::vector<std::string> prism_task_labels(const Model& model);
+// The PRISM label of each message the chain records as sent (AbsorbingChain::tracked_messages):
+// "sent_c0", or "sent_<bit>" when the name is no PRISM identifier; none taken by task_labels.
+std::vector<std::string> prism_sent_labels(const Model& model, const std::vector<MessageId>& tracked, const std::vector<std::string>& task_labels);
 
 // A DOT graph of the chain; refuses (InputError) chains with more than max_states states. Returns the
 // bytes written.

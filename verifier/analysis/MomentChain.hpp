@@ -25,6 +25,14 @@ struct MomentChain {
   std::vector<StateId> task;  // s_cur: the task state entered; for Success the terminal, for Failure where it failed
   std::vector<int> round;     // the chain state whose round this moment is in (its robot counts apply)
   std::vector<int> depth;     // task states entered so far in this round (0 at a round start and at ends)
+  // sent(c) labels, when the chain tracks messages (AbsorbingChain::sent): the tracked messages sent
+  // in the latest round whose step 3 has happened (the previous round at a round start, this round
+  // in the middle of a round and at its end). Empty when the chain tracks none.
+  std::vector<std::uint32_t> sent;
+  // With sent labels, the mid-round moments of a round are told apart by what the round sent as
+  // well; coarse[i] is one node of i's class when they are not (the same round, the same task states
+  // entered), so that `stuck` means what it means without sent(c) (moment_stuck). Empty otherwise.
+  std::vector<int> coarse;
   SparseRows<Scalar> next;    // ended moments have no row here: they repeat for ever
   int initial = 0;            // the trial's first moment
   int round_starts = 0;       // = chain.size(): node i < round_starts is chain state i's round start

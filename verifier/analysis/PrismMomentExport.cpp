@@ -31,6 +31,21 @@ std::vector<std::string> prism_task_labels(const Model& model) {
   return out;
 }
 
+std::vector<std::string> prism_sent_labels(const Model& model, const std::vector<MessageId>& tracked, const std::vector<std::string>& task_labels) {
+  static const std::regex identifier("[_a-zA-Z][_a-zA-Z0-9]*");
+  std::set<std::string> taken{"init", "deadlock", "success", "failure", "stuck"};
+  taken.insert(task_labels.begin(), task_labels.end());
+  std::vector<std::string> out;
+  for (std::size_t b = 0; b < tracked.size(); ++b) {
+    const std::string& c = model.controller->messages.name(tracked[b]);
+    std::string name = std::regex_match(c, identifier) ? "sent_" + c : "sent_" + std::to_string(b);
+    while (taken.count(name)) name += "_";
+    taken.insert(name);
+    out.push_back(name);
+  }
+  return out;
+}
+
 template <class Scalar>
 PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>& chain, const MomentChain<Scalar>& mc, const std::string& prefix) {
   using Kind = typename MomentChain<Scalar>::Kind;
@@ -99,8 +114,10 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
   {
     const std::vector<std::string> names = prism_task_labels(model);
     std::FILE* f = l.stream();
+    const std::vector<std::string> sent = prism_sent_labels(model, chain.tracked_messages, names);
     std::fprintf(f, "0=\"init\" 1=\"success\" 2=\"failure\" 3=\"stuck\"");
     for (std::size_t s = 0; s < names.size(); ++s) std::fprintf(f, " %zu=\"%s\"", s + 4, names[s].c_str());
+    for (std::size_t b = 0; b < sent.size(); ++b) std::fprintf(f, " %zu=\"%s\"", names.size() + 4 + b, sent[b].c_str());
     std::fprintf(f, "\n");
     for (int i = 0; i < states; ++i) {
       const int v = moment_of[static_cast<std::size_t>(i)];
@@ -109,7 +126,10 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
       if (mc.kind[static_cast<std::size_t>(v)] == Kind::Success) std::fprintf(f, " 1");
       if (mc.kind[static_cast<std::size_t>(v)] == Kind::Failure) std::fprintf(f, " 2");
       if (stuck[static_cast<std::size_t>(v)]) std::fprintf(f, " 3");
-      std::fprintf(f, " %d\n", mc.task[static_cast<std::size_t>(v)] + 4);
+      std::fprintf(f, " %d", mc.task[static_cast<std::size_t>(v)] + 4);
+      for (std::size_t b = 0; b < sent.size(); ++b)
+        if (mc.sent[static_cast<std::size_t>(v)] >> b & 1u) std::fprintf(f, " %zu", names.size() + 4 + b);
+      std::fprintf(f, "\n");
     }
   }
   {
@@ -120,6 +140,7 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
     const Controller& c = *model.controller;
     std::fprintf(f, "(task,end,stuck");
     for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",n_%s", class_name(c, chain, m).c_str());
+    for (const std::string& v : prism_sent_labels(model, chain.tracked_messages, prism_task_labels(model))) std::fprintf(f, ",%s", v.c_str());
     std::fprintf(f, ")\n");
     for (int i = 0; i < states; ++i) {
       const int v = moment_of[static_cast<std::size_t>(i)];
@@ -128,6 +149,7 @@ PrismFiles write_prism_moments(const Model& model, const AbsorbingChain<Scalar>&
                    stuck[static_cast<std::size_t>(v)] ? 1 : 0);
       const std::uint32_t* counts = chain.counts_of(mc.round[static_cast<std::size_t>(v)]);
       for (int m = 0; m < chain.classes(); ++m) std::fprintf(f, ",%u", counts[m]);
+      for (std::size_t b = 0; b < chain.tracked_messages.size(); ++b) std::fprintf(f, ",%u", mc.sent[static_cast<std::size_t>(v)] >> b & 1u);
       std::fprintf(f, ")\n");
     }
   }

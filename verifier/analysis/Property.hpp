@@ -22,16 +22,17 @@ bool compare(const mpq_class& a, Comparison c, const mpq_class& b);
 // so a long chain `a & b & c ...` is one level deep; only parentheses and `!` nest, and the parser
 // bounds how deeply (kMaxPropertyNesting).
 struct StateFormula {
-  enum class Kind { True, False, Success, Failure, Stuck, Init, TaskState, Count, Not, And, Or, Implies };
+  enum class Kind { True, False, Success, Failure, Stuck, Init, TaskState, Count, Sent, Not, And, Or, Implies };
   Kind kind = Kind::True;
   int column = 0;            // 1-based column in the property text where the formula starts
-  std::string name;          // TaskState, Count: the name as written
-  int id = -1;               // after bind_property: the StateId (TaskState) or IStateId (Count)
+  std::string name;          // TaskState, Count, Sent: the name as written
+  int id = -1;               // after bind_property: the StateId (TaskState), IStateId (Count) or MessageId (Sent)
   Comparison cmp = Comparison::GreaterEqual;  // Count: n(name) cmp count
   long long count = 0;
   std::vector<StateFormula> args;  // Not: one; And, Or: two or more; Implies: two
 
   bool uses_counts() const;
+  void messages_sent(std::vector<MessageId>& out) const;  // the bound ids of its sent(c) atoms, appended once each
 };
 
 // F, G and U, each optionally bounded by a number of rounds (`F<=K`).
@@ -59,6 +60,14 @@ struct Property {
 
   bool is_query() const { return !cmp.has_value(); }
   bool uses_counts() const { return path.left.uses_counts() || path.right.uses_counts() || (condition && condition->uses_counts()); }
+  // The messages its sent(c) atoms ask about (bound ids, each once): the chain must record them.
+  std::vector<MessageId> messages_sent() const {
+    std::vector<MessageId> out;
+    path.left.messages_sent(out);
+    path.right.messages_sent(out);
+    if (condition) condition->messages_sent(out);
+    return out;
+  }
 };
 
 // Deepest nesting of parentheses and negations the parser accepts; deeper input is an InputError.

@@ -6,6 +6,7 @@
 #include "verifier/solver/RationalSolver.hpp"
 #include "verifier/solver/SolverFactory.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -146,6 +147,15 @@ private:
           return compare(static_cast<long long>(robots_in(chain_, mc_.round[static_cast<std::size_t>(i)], f.id)), f.cmp, f.count);
         });
         break;
+      case K::Sent: {
+        const auto& tracked = chain_.tracked_messages;
+        auto it = std::find(tracked.begin(), tracked.end(), f.id);
+        if (it == tracked.end() || mc_.sent.size() != static_cast<std::size_t>(n))
+          throw AnalysisError("internal error: sent(" + f.name + ") on a chain that does not record it; please report this");
+        const std::uint32_t bit = 1u << (it - tracked.begin());
+        each([&](int i) { return (mc_.sent[static_cast<std::size_t>(i)] & bit) != 0; });
+        break;
+      }
       case K::Not:
         out = sat(f.args[0]);
         for (auto& v : out) v = !v;
@@ -348,8 +358,11 @@ QueryResult run(const Model& model, const std::vector<Property>& properties, con
   QueryResult out;
   BuildOptions b = options.build;
   b.track_rules = true;  // the chain records the task states each round passes through
-  for (const auto& p : properties)
+  for (const auto& p : properties) {
     if (p.uses_counts()) out.per_istate = b.lump, b.lump = false;  // n(m) needs every internal state's own count
+    for (MessageId c : p.messages_sent())  // sent(c): the chain records whether each round sent c
+      if (std::find(b.track_sent.begin(), b.track_sent.end(), c) == b.track_sent.end()) b.track_sent.push_back(c);
+  }
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(model, b);
   auto t0 = std::chrono::steady_clock::now();
   MomentChain<Scalar> mc = build_moment_chain(chain);

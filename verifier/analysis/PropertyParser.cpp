@@ -4,6 +4,7 @@
 
 #include "model/Errors.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -322,9 +323,10 @@ private:
       return f;
     }
     if (t.kind == Token::Kind::Ident && t.text == "n" && peek(1).kind == Token::Kind::LParen) return count();
+    if (t.kind == Token::Kind::Ident && t.text == "sent" && peek(1).kind == Token::Kind::LParen) return sent();
     if (t.kind == Token::Kind::Ident && peek(1).kind == Token::Kind::LParen)
-      fail(p_, t.column, "'" + t.text + "(...)' is not a predicate here: the only one is n(m) (robots in internal state m); "
-                                        "messages sent are not recorded by the chain");
+      fail(p_, t.column, "'" + t.text + "(...)' is not a predicate here: the predicates are n(m) (robots in internal state m) "
+                                        "and sent(c) (message c sent in the round)");
     if (t.kind == Token::Kind::Ident || t.kind == Token::Kind::String) {
       next();
       const bool quoted = t.kind == Token::Kind::String;
@@ -343,7 +345,7 @@ private:
       }
       return f;
     }
-    fail(p_, t.column, "expected a state formula (a task state, success, failure, stuck, init, n(m) >= k, '!', '('), found " + describe(t));
+    fail(p_, t.column, "expected a state formula (a task state, success, failure, stuck, init, n(m) >= k, sent(c), '!', '('), found " + describe(t));
   }
 
   StateFormula count() {
@@ -361,6 +363,20 @@ private:
     if (!c) fail(p_, op.column, "expected a comparison (< <= > >= = !=) after n(" + f.name + "), found " + describe(op));
     f.cmp = *c;
     f.count = whole(next(), 1'000'000'000, "a number of robots");
+    return f;
+  }
+
+  // sent(c): message c was sent in the latest round whose step 3 has happened (docs/exact-analysis.md).
+  StateFormula sent() {
+    StateFormula f;
+    f.kind = StateFormula::Kind::Sent;
+    f.column = next().column;  // sent
+    next();                    // (
+    const Token& name = next();
+    if (name.kind != Token::Kind::Ident && name.kind != Token::Kind::String)
+      fail(p_, name.column, "expected a message's name in sent(...), found " + describe(name));
+    f.name = name.text;
+    expect(Token::Kind::RParen, "')' after the message's name");
     return f;
   }
 
@@ -393,6 +409,18 @@ void bind(StateFormula& f, const Property& p, const Model& model) {
     std::optional<int> id;
     if (model.controller) id = model.controller->istates.find(f.name);
     if (!id) fail(p, f.column, "'" + f.name + "' in n(" + f.name + ") is not an internal state of the controller");
+    f.id = *id;
+  }
+  if (f.kind == StateFormula::Kind::Sent) {
+    std::optional<int> id;
+    if (model.controller) id = model.controller->messages.find(f.name);
+    if (!id) {
+      std::string known;
+      if (model.controller)
+        for (int c = 0; c < model.controller->messages.size() && c < 12; ++c) known += (c ? ", " : "") + model.controller->messages.name(c);
+      fail(p, f.column, "'" + f.name + "' in sent(" + f.name + ") is not a message of the controller" +
+                            (known.empty() ? std::string(" (it has no messages)") : " (its messages: " + known + ")"));
+    }
     f.id = *id;
   }
 }
@@ -442,6 +470,11 @@ static bool compare_any(const T& a, Comparison c, const T& b) {
 }
 bool compare(long long a, Comparison c, long long b) { return compare_any(a, c, b); }
 bool compare(const mpq_class& a, Comparison c, const mpq_class& b) { return compare_any(a, c, b); }
+
+void StateFormula::messages_sent(std::vector<MessageId>& out) const {
+  if (kind == Kind::Sent && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  for (const auto& a : args) a.messages_sent(out);
+}
 
 bool StateFormula::uses_counts() const {
   if (kind == Kind::Count) return true;
@@ -506,6 +539,7 @@ std::string to_string(const StateFormula& f) {
     case K::Init: return "init";
     case K::TaskState: return name_text(f.name);
     case K::Count: return "n(" + name_text(f.name) + ") " + std::string(to_string(f.cmp)) + " " + std::to_string(f.count);
+    case K::Sent: return "sent(" + name_text(f.name) + ")";
     case K::Not: return "!" + operand(f.args[0]);
     case K::And: return join(" & ");
     case K::Or: return join(" | ");

@@ -37,6 +37,11 @@ struct AbsorbingChain {
   // IStateLumping: representative[s][m] is the internal state m's robots are counted under in task
   // state s; empty when nothing is lumped (then every count is that internal state's own).
   std::vector<std::vector<IStateId>> representative;
+  // sent(c) labels (BuildOptions::track_sent): bit k of sent[i] says message tracked_messages[k]
+  // was sent in the round that led to chain state i (0 for the initial state). Empty when untracked;
+  // when tracked, chain states that differ only in it are distinct states.
+  std::vector<MessageId> tracked_messages;
+  std::vector<std::uint32_t> sent;
   std::vector<Scalar> to_success;     // one-round probability of success
   std::vector<Scalar> to_failure;     // one-round probability of failure
 
@@ -81,6 +86,8 @@ struct BuildOptions {
   bool lump = true;                       // count robots per internal-state class (--no-lumping turns it off)
   const RuleParameters* parameters = nullptr;  // for build_chain<Dual>: the gradient's parameters
   const WorldFunctions* world = nullptr;       // world functions instead of the model's own (e.g. FreeRunning)
+  // Messages whose sending the chain records (AbsorbingChain::sent), for sent(c) in mrsc query; at most 16.
+  std::vector<MessageId> track_sent;
   // --time-limit and SIGINT/SIGTERM: polled as states are explored (StoppedError), with progress.
   const StopCondition* stop = nullptr;
 };

@@ -81,6 +81,7 @@ struct FailureSource {
   int act = -1;
   int segment = 0;
   Scalar p{};
+  std::uint32_t sent = 0;  // the round's tracked messages sent (RobotOutcomes::track_messages); set by the kernel
 };
 
 // A way the round can end: in task state `state` (still running, or the terminal reached), after
@@ -91,6 +92,7 @@ struct RoundEnd {
   int segment = 0;
   Scalar p{};
   int moves = 0;
+  std::uint32_t sent = 0;  // the round's tracked messages sent (RobotOutcomes::track_messages); set by the kernel
 };
 
 // The distribution of what the apply stage does to the task, for one start configuration and one

@@ -73,6 +73,11 @@ std::string describe_state(const Model& model, const AbsorbingChain<Scalar>& cha
     out += name + ":" + std::to_string(n[k]);
     first = false;
   }
+  if (!chain.sent.empty() && chain.sent[static_cast<std::size_t>(i)] != 0) {  // sent(c) labels: what the last round sent
+    out += "; sent";
+    for (std::size_t b = 0; b < chain.tracked_messages.size(); ++b)
+      if (chain.sent[static_cast<std::size_t>(i)] >> b & 1u) out += " " + c.messages.name(chain.tracked_messages[b]);
+  }
   return out + ")";
 }
 
@@ -83,6 +88,11 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   AbsorbingChain<Scalar> chain;
   chain.robots = model.robots;
   RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters, options.world);
+  const bool track_sent = !options.track_sent.empty();
+  if (options.track_sent.size() > 16)
+    throw LimitError("the chain can record at most 16 messages for sent(c); " + std::to_string(options.track_sent.size()) + " were asked for");
+  if (track_sent) kernel.track_messages(options.track_sent);
+  chain.tracked_messages = options.track_sent;
   const WorldFunctions& world = kernel.world();
   chain.istates = model.controller->istates.size();
   chain.roles = world.role_count();
@@ -92,8 +102,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   IStateLumping lumping;
   if (options.lump) lumping = kernel.lumping();
   chain.representative = lumping.representative;
-  FlatKeyMap<int> index;  // (task state, counts) -> chain state + 1
-  std::vector<std::uint32_t> key(M + 1);
+  FlatKeyMap<int> index;  // (task state, [messages sent,] counts) -> chain state + 1
+  const std::size_t head = track_sent ? 2 : 1;
+  std::vector<std::uint32_t> key(M + head);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
   // The --max-states message, with what was reached so far; `round_from` names the task state of a
@@ -117,15 +128,17 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   else
     kernel.set_guard(options.stop, 0, nullptr);
 
-  auto intern = [&](StateId s, const std::uint32_t* n) -> int {
+  auto intern = [&](StateId s, const std::uint32_t* n, std::uint32_t sent) -> int {
     key[0] = static_cast<std::uint32_t>(s);
-    lumping.canonicalize(s, n, key.data() + 1, M);
+    if (track_sent) key[1] = sent;
+    lumping.canonicalize(s, n, key.data() + head, M);
     int& slot = index[key];
     if (slot == 0) {
       if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) too_many(std::nullopt);
       slot = chain.size() + 1;
       chain.task_state.push_back(s);
-      chain.counts.insert(chain.counts.end(), key.begin() + 1, key.end());
+      if (track_sent) chain.sent.push_back(sent);
+      chain.counts.insert(chain.counts.end(), key.begin() + static_cast<std::ptrdiff_t>(head), key.end());
       ++per_task_state[static_cast<std::size_t>(s)];
     }
     return slot - 1;
@@ -135,7 +148,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::vector<std::uint32_t> initial_roles = world.initial_roles();
   for (RoleId r = 0; r < chain.roles; ++r)
     initial[static_cast<std::size_t>(r * chain.istates + model.controller->initial)] = initial_roles[static_cast<std::size_t>(r)];
-  chain.initial = intern(model.task.start, initial.data());
+  chain.initial = intern(model.task.start, initial.data(), 0u);
 
   RoundDistribution<Scalar> round;
   std::vector<std::uint32_t> n(M);
@@ -171,7 +184,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     std::map<int, Scalar> row;
     for (std::size_t k = 0; k < round.size(); ++k) {
       if (!is_positive(round.target_p[k])) continue;
-      int j = intern(round.target_state[k], &round.target_counts[k * M]);
+      int j = intern(round.target_state[k], &round.target_counts[k * M], round.target_sent[k]);
       row[j] += round.target_p[k];
       total += round.target_p[k];
       if (options.track_rules && round.target_segment[k] != 0)

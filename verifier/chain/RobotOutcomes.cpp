@@ -47,11 +47,14 @@ const TaskStateRules& RobotOutcomes<Scalar>::rules(StateId s) {
         if (!c.comm[static_cast<std::size_t>(i)].p.is_zero() || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
     }
   }
+  for (MessageId m : tracked_) needed[static_cast<std::size_t>(m)] = 1;
   t->local_of_message.assign(needed.size(), -1);
   for (MessageId m = 0; m < c.messages.size(); ++m)
     if (needed[static_cast<std::size_t>(m)] && sendable[static_cast<std::size_t>(m)]) {
       t->local_of_message[static_cast<std::size_t>(m)] = static_cast<int>(t->relevant.size());
       t->relevant.push_back(m);
+      auto it = std::find(tracked_.begin(), tracked_.end(), m);
+      t->tracked_bit.push_back(it == tracked_.end() ? -1 : static_cast<int>(it - tracked_.begin()));
     }
   if (static_cast<int>(t->relevant.size()) > kMaxRelevantMessages)
     throw LimitError("task state '" + model_.state_name(s) + "' has " + std::to_string(t->relevant.size()) +

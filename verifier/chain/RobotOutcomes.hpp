@@ -32,9 +32,13 @@ struct RobotOutcome {
 // The messages that can matter in one task state s: those some Act rule on an observation possible
 // in s needs AND some Comm rule can send on one. Only they can change what a robot does (semantics
 // step 4); any other message is as good as none. Local index i <-> global id relevant[i].
+// Messages a query asks about with sent(c) are relevant too wherever a Comm rule can send them: the
+// round is then split by whether they were sent (tracked_bit: local index -> bit of the chain's
+// `sent` mask, or -1), which changes no probability, only how finely the round is told apart.
 struct TaskStateRules {
   std::vector<MessageId> relevant;
   std::vector<int> local_of_message;  // global id -> local index or -1
+  std::vector<int> tracked_bit;       // local index -> bit in the round's sent mask, or -1
 };
 
 // Which rule probabilities are parameters of a gradient (Dual.hpp): index -> parameter or -1.
@@ -50,6 +54,9 @@ public:
   RobotOutcomes(const Model& model, const WorldFunctions& world, ActTypes& types, const RuleParameters* parameters = nullptr);
 
   const TaskStateRules& rules(StateId s);
+
+  // Messages to record as sent (bit i of a round's sent mask is tracked[i]); before the first rules().
+  void track_messages(std::vector<MessageId> tracked) { tracked_ = std::move(tracked); }
 
   // The observation context of a robot of role `own` when the task is in s and the role counts are
   // `roles`: what it observes depends on nothing else. In a task-graph world the context is s.
@@ -88,6 +95,7 @@ private:
   const WorldFunctions& world_;
   ActTypes& types_;
   const RuleParameters* parameters_;
+  std::vector<MessageId> tracked_;
   std::vector<RulesOn> rules_on_;  // by ObsId
   std::vector<std::unique_ptr<TaskStateRules>> rules_;
   std::vector<Context> contexts_;

@@ -65,6 +65,7 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
   key_buffer_.clear();
   key_buffer_.push_back(static_cast<std::uint32_t>(s));
   key_buffer_.push_back(static_cast<std::uint32_t>(segment));
+  key_buffer_.push_back(round_sent_);
   key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
@@ -72,6 +73,7 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
     slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
+    out.target_sent.push_back(round_sent_);
     out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
     out.target_p.push_back(p);
   } else {
@@ -84,21 +86,21 @@ void RoundKernel<Scalar>::add_failure(StateId at, int act, int segment, const Sc
   out.failure += p;
   if (!track_rules_) return;
   for (auto& f : out.failures)
-    if (f.at == at && f.act == act && f.segment == segment) {
+    if (f.at == at && f.act == act && f.segment == segment && f.sent == round_sent_) {
       f.p += p;
       return;
     }
-  out.failures.push_back(FailureSource<Scalar>{at, act, segment, p});
+  out.failures.push_back(FailureSource<Scalar>{at, act, segment, p, round_sent_});
 }
 
 template <class Scalar>
 void RoundKernel<Scalar>::add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out) {
   for (auto& e : out.success)
-    if (e.state == terminal && e.segment == segment) {
+    if (e.state == terminal && e.segment == segment && e.sent == round_sent_) {
       e.p += p;
       return;
     }
-  out.success.push_back(RoundEnd<Scalar>{terminal, segment, p});
+  out.success.push_back(RoundEnd<Scalar>{terminal, segment, p, 0, round_sent_});
 }
 
 template <class Scalar>
@@ -106,6 +108,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   out.classes = classes();
   out.target_state.clear();
   out.target_segment.clear();
+  out.target_sent.clear();
   out.target_counts.clear();
   out.target_p.clear();
   out.success.clear();
@@ -132,6 +135,9 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   // Every subset S of the relevant messages, as the round's exact Cr (restricted to them).
   const bool iid = active.empty() || (active.size() == 1 && iid_path_);
   for (std::uint32_t S = 0;; S = (S - relevant_mask) & relevant_mask) {
+    round_sent_ = 0;  // Cr = S exactly: the tracked messages of S are those the round sent
+    for (std::size_t i = 0; i < rules.tracked_bit.size(); ++i)
+      if ((S >> i & 1u) && rules.tracked_bit[i] >= 0) round_sent_ |= 1u << rules.tracked_bit[i];
     if (iid) {
       IStateId m = active.empty() ? 0 : active[0];
       iid_path(s, m, active.empty() ? 0u : n[m], n, S, out);

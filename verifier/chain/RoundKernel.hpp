@@ -26,6 +26,7 @@ struct RoundDistribution {
   int classes = 0;                     // length of each count vector: roles x internal states
   std::vector<StateId> target_state;   // one per target
   std::vector<int> target_segment;     // the round's moves to get there (0 unless rules are tracked)
+  std::vector<std::uint32_t> target_sent;  // the tracked messages sent in the round (0 unless tracked)
   std::vector<std::uint32_t> target_counts;  // flat, istates per target
   std::vector<Scalar> target_p;
   std::vector<RoundEnd<Scalar>> success;  // terminal state reached, with the round's moves
@@ -62,6 +63,10 @@ public:
     max_targets_ = max_targets;
     too_many_ = std::move(too_many);
   }
+
+  // Record which of `tracked` each round sent (bit i of target_sent, RoundEnd::sent and
+  // FailureSource::sent is tracked[i]), for the sent(c) labels of mrsc query. Before the first round.
+  void track_messages(std::vector<MessageId> tracked) { outcomes_.track_messages(std::move(tracked)); }
 
   // One round from task state s with count vector n (n[c] robots in class c = role * istates + m).
   void round(StateId s, const std::uint32_t* n, RoundDistribution<Scalar>& out);
@@ -110,6 +115,7 @@ private:
   std::uint64_t max_targets_ = 0;  // 0: no bound
   std::uint64_t work_ = 0;         // enumeration steps, for polling stop_ every few thousand
   StateId round_state_ = 0;
+  std::uint32_t round_sent_ = 0;  // the tracked messages of the message set S being summed over
   void poll_work() {
     if (stop_ && (++work_ & 0x3fff) == 0) stop_->check("building the chain (inside one round)");
   }

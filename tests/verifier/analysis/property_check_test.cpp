@@ -260,3 +260,136 @@ TEST_CASE("a condition that cannot hold is an error, and one after anything but 
   CHECK_THROWS_WITH(parse_property("R=? [ F success {S1} ]", "p"), Catch::Contains("follows an unbounded F only"));
   CHECK_THROWS_WITH(parse_property("P=? [ F success {S1 ]", "p"), Catch::Contains("'}' to close the condition"));
 }
+
+namespace {
+
+// sent(c) properties over a random model's first and last messages (one may be needed by no Act
+// rule: the chain must record it anyway), with task states, ends, stuck, counts and bounds.
+std::vector<std::string> sent_properties_for(const Model& m, std::uint64_t seed) {
+  const Controller& c = *m.controller;
+  const std::string c0 = c.messages.name(0), c1 = c.messages.name(c.messages.size() - 1);
+  const int n = m.state_count();
+  const std::string a = m.state_name(static_cast<StateId>(seed % static_cast<std::uint64_t>(n)));
+  const std::string b = m.state_name(static_cast<StateId>((seed / 3 + 1) % static_cast<std::uint64_t>(n)));
+  return {"P=? [ F sent(" + c0 + ") ]",
+          "P=? [ F sent(" + c1 + ") ]",
+          "P=? [ !sent(" + c0 + ") U success ]",
+          "P=? [ F (sent(" + c0 + ") & " + a + ") ]",
+          "P=? [ F (success & sent(" + c1 + ")) ]",
+          "P=? [ F (failure & !sent(" + c0 + ")) ]",
+          "P=? [ G (sent(" + c1 + ") => !" + b + ") ]",
+          "P=? [ F<=3 (sent(" + c0 + ") & sent(" + c1 + ")) ]",
+          "P=? [ sent(" + c0 + ") | init U<=4 " + b + " ]",
+          "P=? [ F (stuck & !sent(" + c1 + ")) ]",
+          "R=? [ F sent(" + c0 + ") | success | failure | stuck ]"};
+}
+
+}  // namespace
+
+TEST_CASE("sent(c) agrees exactly with the brute force on 40 random models, which records Cr robot by robot", "[property][brute][sent]") {
+  int with_messages = 0, sent_positive = 0;
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    Model m = test::random_model(seed);
+    if (m.controller->messages.size() == 0) continue;
+    ++with_messages;
+    INFO("seed " << seed << ", " << m.robots << " robots");
+    const auto props = bound(m, sent_properties_for(m, seed));
+    agree_with_brute_force(m, props);
+    if (sgn(*test::brute_force_property(m, props[0])) > 0) ++sent_positive;
+    if (m.controller->istates.size() > 1) {  // with counts: the chain per internal state and per message sent
+      const std::string m1 = m.controller->istates.name(m.controller->istates.size() - 1);
+      agree_with_brute_force(m, bound(m, {"P=? [ F (n(" + m1 + ") >= 1 & sent(" + m.controller->messages.name(0) + ")) ]"}));
+    }
+  }
+  CHECK(with_messages >= 10);
+  CHECK(sent_positive >= 5);  // messages were really sent, not only asked about
+}
+
+TEST_CASE("asking about sent(c) changes no other property's value: the chain is split, not changed", "[property][sent]") {
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    Model m = test::random_model(seed);
+    if (m.controller->messages.size() == 0) continue;
+    INFO("seed " << seed);
+    const std::vector<std::string> plain = properties_for(m, seed, false);
+    std::vector<std::string> with = plain;
+    with.push_back("P=? [ F sent(" + m.controller->messages.name(0) + ") ]");
+    QueryResult alone = run(m, bound(m, plain));
+    QueryResult together = run(m, bound(m, with));
+    CHECK(together.states >= alone.states);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      INFO(plain[i]);
+      CHECK(alone.values[i].infinite == together.values[i].infinite);
+      if (!alone.values[i].infinite) CHECK(*alone.values[i].value.exact == *together.values[i].value.exact);
+    }
+  }
+}
+
+TEST_CASE("sent(c) by hand on the communication example: S2 is never entered unless c0 was sent that round", "[property][sent]") {
+  // 3 robots (the model file's 3/7). From S1 each round sends c0 unless all three see <x> (1/8); it
+  // succeeds unless all see <x> or all see <z> (6/8), and all <z> sends c0 without moving (1/8).
+  // So from S1: P(F (sent(c0) & S1)) = (1/8)/(7/8) = 1/7, P(!sent(c0) U S2) = 6/7. The trial goes on
+  // from S1 with 3/7 (exactly one robot acts in S0), and nothing is sent in S0 (no robot sees <z>).
+  Model m = example("communication.yaml", 3);
+  auto props = bound(m, {"P=? [ F success ]", "P=? [ F (sent(c0) & S1) ]", "P=? [ !sent(c0) U S2 ]", "P=? [ F (success & !sent(c0)) ]",
+                         "P=? [ F (S0 & sent(c0)) ]"});
+  QueryResult q = run(m, props);
+  CHECK(*q.values[0].value.exact == mpq_class(3, 7));
+  CHECK(*q.values[1].value.exact == mpq_class(3, 49));
+  CHECK(*q.values[2].value.exact == mpq_class(18, 49));
+  CHECK(*q.values[3].value.exact == 0);
+  CHECK(*q.values[4].value.exact == 0);
+  QueryResult d = run(m, props, solver::SolverKind::Topological);
+  CHECK(d.values[2].value.value == Approx(18.0 / 49).margin(1e-12));
+}
+
+TEST_CASE("stuck does not look at what the round sent: a mid-round moment is stuck when every course through it is", "[property][sent]") {
+  // Two robots in S0 both act (S0 -> S1 -> S2 in one round); one that sees <z> becomes dead, one that
+  // sees <x> sends c. With no c sent (both saw <z>, 1/4) the trial is stuck from S2 on. Told apart by
+  // sent, that course's S1 would be stuck mid-round already; by the definition of stuck it is not
+  // (the other courses through S1 go on), so !stuck U S2 holds surely, with or without sent(c) asked.
+  Model m = read_model_string(R"(format: mrsc/1
+name: "stuck is told without sent"
+robots: 2
+world:
+  unlisted: fail
+  states:
+    S0:
+      observe: {"<x>": 0.5, "<z>": 0.5}
+      act:
+        "<a>": {S1: 1}
+    S1:
+      observe: {"<y>": 1}
+      act:
+        "<a>": {S2: 1}
+    S2:
+      observe: {"<y>": 1}
+      act:
+        "<b>": {T: 1}
+task:
+  start: S0
+  terminal: [T]
+  edges: [[S0, S1], [S1, S2], [S2, T]]
+controller:
+  class: DAct-IS-Comm
+  initial: m0
+  istate:
+    - "IState(m0, <z>, dead) = 1"
+  comm:
+    - "Comm(<x>, c) = 1"
+  act:
+    - "Act(<x>, *, {}, <a>) = 1"
+    - "Act(<z>, *, {}, <a>) = 1"
+    - "Act(<y>, m0, {}, <b>) = 1"
+)").model;
+  QueryResult plain = run(m, bound(m, {"P=? [ !stuck U S2 ]", "P=? [ F stuck ]"}));
+  QueryResult with = run(m, bound(m, {"P=? [ !stuck U S2 ]", "P=? [ F stuck ]", "P=? [ F sent(c) ]", "P=? [ F (stuck & !sent(c)) ]"}));
+  CHECK(*plain.values[0].value.exact == 1);
+  CHECK(*with.values[0].value.exact == 1);
+  CHECK(*with.values[1].value.exact == mpq_class(1, 4));
+  CHECK(*with.values[2].value.exact == mpq_class(3, 4));
+  CHECK(*with.values[3].value.exact == mpq_class(1, 4));
+  const auto props = bound(m, {"P=? [ !stuck U S2 ]", "P=? [ F (stuck & !sent(c)) ]", "P=? [ F (S1 & !sent(c)) ]"});
+  const auto brute = test::brute_force_properties(m, props);
+  QueryResult q = run(m, props);
+  for (std::size_t i = 0; i < props.size(); ++i) CHECK(*q.values[i].value.exact == *brute[i]);
+}

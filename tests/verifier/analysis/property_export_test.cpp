@@ -195,3 +195,34 @@ TEST_CASE("task state labels are the state's name when PRISM accepts it as a lab
   for (const char* s : {"S0", "success", "a.b", "task_2", "_ok"}) m.world.states.intern(s);
   CHECK(prism_task_labels(m) == std::vector<std::string>{"S0", "task_1", "task_2_", "task_2", "_ok"});
 }
+
+TEST_CASE("the --mid-round export with --sent labels the moments as query's sent(c), read as PRISM reads it", "[export][property][sent]") {
+  int checked = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Model m = test::random_model(seed);
+    if (m.controller->messages.size() == 0) continue;
+    INFO("seed " << seed);
+    BuildOptions b;
+    b.track_rules = true;
+    b.track_sent = {0};
+    auto chain = build_chain<double>(m, b);
+    MomentChain<double> mc = build_moment_chain(chain);
+    const std::string prefix = dir() + "/sent" + std::to_string(seed);
+    PrismFiles f = write_prism_moments(m, chain, mc, prefix);
+    Explicit e = read_files(prefix);
+    const std::string label = prism_sent_labels(m, {0}, prism_task_labels(m))[0];
+    REQUIRE(e.labels.count(label));
+    const std::string c = m.controller->messages.name(0);
+    std::vector<Property> props;
+    for (const std::string& t : {"P=? [ F sent(" + c + ") ]", "P=? [ F<=2 sent(" + c + ") ]"}) {
+      props.push_back(parse_property(t, "test"));
+      bind_property(props.back(), m);
+    }
+    QueryResult q = query(m, props, {});
+    CHECK(reach(e, e.labels.at(label), -1) == Approx(q.values[0].value.value).margin(1e-9));
+    CHECK(reach(e, e.labels.at(label), 2LL * f.steps_per_round) == Approx(q.values[1].value.value).margin(1e-12));
+    ++checked;
+  }
+  CHECK(checked >= 5);
+  std::filesystem::remove_all(dir());
+}

@@ -52,6 +52,8 @@ TEST_CASE("each documented form parses and prints back in normal form", "[proper
   CHECK(normal("P=? [ F true ]") == "P=? [ F true ]");
   CHECK(normal("P=? [ F \"a b\" ]") == "P=? [ F \"a b\" ]");
   CHECK(normal("P=? [ F \"F\" ]") == "P=? [ F \"F\" ]");
+  CHECK(normal("P=? [ !sent(c0) U sent(\"c 1\") & S1 ]") == "P=? [ !sent(c0) U (sent(\"c 1\") & S1) ]");
+  CHECK(normal("P=? [ F sent ]") == "P=? [ F sent ]");  // a task state named sent: a predicate only before '('
 }
 
 TEST_CASE("! binds tighter than &, & tighter than |, | tighter than =>", "[property]") {
@@ -100,7 +102,9 @@ TEST_CASE("a property outside the grammar is refused at its column, with the tex
   CHECK_THAT(error_of("P=? [ F a => b => c ]"), Catch::Contains("a chain of '=>' is ambiguous"));
   CHECK(error_of("P=? [ F success {S1} ]").empty());  // a condition (property_check_test.cpp)
   CHECK_THAT(error_of("P=? [ G success {S1} ]"), Catch::StartsWith("<property 1>:1:17: error: a condition {psi} follows an unbounded F only"));
-  CHECK_THAT(error_of("P=? [ F sent(c1) ]"), Catch::StartsWith("<property 1>:1:9: error: 'sent(...)' is not a predicate here"));
+  CHECK_THAT(error_of("P=? [ F got(c1) ]"), Catch::StartsWith("<property 1>:1:9: error: 'got(...)' is not a predicate here: the predicates are n(m)"));
+  CHECK_THAT(error_of("P=? [ F sent() ]"), Catch::StartsWith("<property 1>:1:14: error: expected a message's name in sent(...)"));
+  CHECK_THAT(error_of("P=? [ F sent(c1 ]"), Catch::StartsWith("<property 1>:1:17: error: expected ')' after the message's name"));
   CHECK_THAT(error_of("P=? [ F P>0.5 [ F success ] ]"), Catch::StartsWith("<property 1>:1:9: error: expected a state formula, found the operator 'P'"));
   CHECK_THAT(error_of("S=? [ F success ]"), Catch::StartsWith("<property 1>:1:1: error: a property starts with P"));
   CHECK_THAT(error_of("P=? [ F>=3 success ]"), Catch::StartsWith("<property 1>:1:8: error: only '<=K' bounds a path operator"));
@@ -116,6 +120,15 @@ TEST_CASE("names are bound to the model's task and internal states, and unknown 
   CHECK(p.uses_counts());
   CHECK_THAT(error_of("P=? [ F S7 ]"), Catch::StartsWith("<property 1>:1:9: error: 'S7' is not a task state of the model (its task states: S0, S1, S2)"));
   CHECK_THAT(error_of("P=? [ F n(m9) > 0 ]"), Catch::StartsWith("<property 1>:1:9: error: 'm9' in n(m9) is not an internal state"));
+  // The internal-state example has no Comm rules and no messages.
+  CHECK_THAT(error_of("P=? [ F sent(c0) ]"), Catch::StartsWith("<property 1>:1:9: error: 'c0' in sent(c0) is not a message of the controller (it has no messages)"));
+  Model comm = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/aliasing/communication.yaml").model;
+  Property q = parse_property("P=? [ F sent(c0) & !sent(c0) | sent(c0) ]", "<property 1>");
+  bind_property(q, comm);
+  CHECK(q.messages_sent() == std::vector<MessageId>{*comm.controller->messages.find("c0")});
+  CHECK_FALSE(q.uses_counts());
+  Property r = parse_property("P=? [ F sent(c9) ]", "<property 1>");
+  CHECK_THROWS_WITH(bind_property(r, comm), Catch::StartsWith("<property 1>:1:9: error: 'c9' in sent(c9) is not a message of the controller (its messages: c0)"));
 }
 
 TEST_CASE("a task state named like a built-in label is refused where the label is used", "[property]") {
