@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(MRSC_BUILD_TESTS "Build the Catch2 tests" ON)
+option(MRSC_BUILD_SLOW_TESTS "Also build the tests labelled slow (the example sweep, scale and grid tests)" ON)
 option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)

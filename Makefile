@@ -24,7 +24,7 @@ build: deps $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
 
 $(ASAN)/CMakeCache.txt: | deps
-	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF
+	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF -DMRSC_BUILD_SLOW_TESTS=OFF
 
 build-asan: deps $(ASAN)/CMakeCache.txt
 	$(CMAKE) --build $(ASAN) -j $(JOBS)

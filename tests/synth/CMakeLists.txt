@@ -16,7 +16,6 @@ mrsc_add_test(test_synth_slow SOURCES gradient_grid_test.cpp LIBS mrsc_synth mrs
 mrsc_add_test(test_synth_cli SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
 add_dependencies(test_synth_cli mrsc)
 mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
-add_dependencies(test_synth_cli_slow mrsc)
 
 # The order of the four classes on Task 1 with 8 robots and default options (--noise-floor auto runs
 # method 2 once per candidate floor, repeated controllers from the evaluator's memo: about 10 s in Release).

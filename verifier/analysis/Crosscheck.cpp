@@ -15,8 +15,8 @@ bool CrosscheckResult::agree() const {
 
 namespace {
 
-Comparison compare(std::string quantity, double exact, const mc::ProportionInterval& est, std::uint64_t trials) {
-  Comparison c;
+CrosscheckComparison compare(std::string quantity, double exact, const mc::ProportionInterval& est, std::uint64_t trials) {
+  CrosscheckComparison c;
   c.quantity = std::move(quantity);
   c.exact = exact;
   c.estimate = est;

@@ -16,7 +16,9 @@ struct CrosscheckOptions {
   mc::SimulationOptions simulation;
 };
 
-struct Comparison {
+// One quantity compared (named apart from Property.hpp's Comparison, the operator of a bound: one
+// name for two types in one namespace is an ODR violation, found by a unity build).
+struct CrosscheckComparison {
   std::string quantity;          // "p_success_within_K", "p_failure_within_K"
   double exact = 0.0;
   mc::ProportionInterval estimate;
@@ -27,7 +29,7 @@ struct Comparison {
 struct CrosscheckResult {
   AnalysisResult exact;
   mc::SimulationResult simulation;
-  std::vector<Comparison> comparisons;
+  std::vector<CrosscheckComparison> comparisons;
   // A probability of the model below the smallest normal double: Monte Carlo (and a double solver)
   // read it as 0. The comparisons within K rounds move by less than about 1e-290 from it, far below
   // any interval; the exact side's values over all rounds are wrong unless --solver rational.
