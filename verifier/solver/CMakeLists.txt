@@ -7,6 +7,8 @@ add_library(mrsc_solver STATIC
   SystemBlock.cpp
   Components.cpp
   SolveSteps.cpp
+  DenseBlock.cpp
+  ComponentSweep.cpp
   Umfpack.cpp
   SlipLu.cpp
   TopologicalSolver.cpp

@@ -101,7 +101,8 @@ void tarjan(const CsrView<Scalar>& Q, SccResult& out, SccWorkspace& ws) {
 // Whether the members (ascending) of component c are strongly connected by Q's edges among them: one
 // depth-first search from the first with Tarjan's low links, which fails as soon as a second
 // component closes. Local numbers come from the sorted members (no scratch of size n).
-bool strongly_connected(const CsrMatrix<double>& Q, const SccResult& scc, int c, SccWorkspace& ws) {
+template <class Scalar>
+bool strongly_connected(const CsrMatrix<Scalar>& Q, const SccResult& scc, int c, SccWorkspace& ws) {
   const auto members = scc.members(c);
   const int m = static_cast<int>(members.size());
   ws.index.assign(m, -1);
@@ -120,7 +121,7 @@ bool strongly_connected(const CsrMatrix<double>& Q, const SccResult& scc, int c,
     int descend = -1;
     for (; e < Q.row_begin[i + 1]; ++e) {
       const int j = Q.col[e];
-      if (j == i || Q.val[e] == 0.0 || scc.component[j] != c) continue;
+      if (j == i || is_zero(Q.val[e]) || scc.component[j] != c) continue;
       const int w = static_cast<int>(std::lower_bound(members.begin(), members.end(), j) - members.begin());
       if (ws.index[w] == -1) {
         descend = w;
@@ -192,7 +193,8 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
   return out;
 }
 
-std::optional<std::string> components_misfit(const CsrMatrix<double>& Q, const SccResult& scc) {
+template <class Scalar>
+std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc) {
   const int n = Q.n;
   if (scc.component.size() != static_cast<std::size_t>(n) || scc.states.size() != static_cast<std::size_t>(n) ||
       scc.count < 0 || scc.begin.size() != static_cast<std::size_t>(scc.count) + 1 || scc.begin[0] != 0 ||
@@ -210,7 +212,7 @@ std::optional<std::string> components_misfit(const CsrMatrix<double>& Q, const S
   for (int i = 0; i < n; ++i) {
     const int ci = scc.component[i];
     for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
-      if (scc.component[Q.col[e]] > ci && Q.val[e] != 0.0)
+      if (scc.component[Q.col[e]] > ci && !is_zero(Q.val[e]))
         return "the components given do not fit Q: the edge " + std::to_string(i) + " -> " +
                std::to_string(Q.col[e]) + " goes to a later component";
   }
@@ -257,6 +259,8 @@ template SccResult transient_components(const CsrMatrix<double>&);
 template SccResult transient_components(const CsrMatrix<mpq_class>&);
 template void transient_components(const CsrView<double>&, SccResult&, SccWorkspace&);
 template void transient_components(const CsrView<mpq_class>&, SccResult&, SccWorkspace&);
+template std::optional<std::string> components_misfit(const CsrMatrix<double>&, const SccResult&);
+template std::optional<std::string> components_misfit(const CsrMatrix<mpq_class>&, const SccResult&);
 template int find_closed_component(const CsrMatrix<double>&, const std::vector<double>&, const SccResult&);
 template int find_closed_component(const CsrMatrix<mpq_class>&, const std::vector<mpq_class>&, const SccResult&);
 

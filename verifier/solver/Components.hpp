@@ -70,7 +70,8 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
 // listed component of two or more states strongly connected (so it is one), by a search inside it.
 // Exact, O(n + nnz); for a task DAG, where every component is one state, one look at every entry.
 // Q must be well formed (find_input_problem, SystemChecks.hpp).
-std::optional<std::string> components_misfit(const CsrMatrix<double>& Q, const SccResult& scc);
+template <class Scalar>
+std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc);
 
 // The first closed component, or -1 when there is none. A component is closed when no probability
 // ever leaves it: every member has exit 0 and every transition of every member stays inside. Its rows

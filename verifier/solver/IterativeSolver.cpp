@@ -39,14 +39,15 @@ CsrMatrix<double> off_diagonal(const CsrMatrix<double>& Q, bool transposed) {
 }  // namespace
 
 SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                 const Columns<double>& B, Columns<double>& X, bool transposed) const {
+                                 const SccResult* components, const Columns<double>& B, Columns<double>& X,
+                                 bool transposed) {
   if (!(options_.tolerance >= 0) || !std::isfinite(options_.tolerance) || options_.max_iterations < 0) {
     X.clear();
     return SolveResult{SolveStatus::InvalidInput, 0.0, 0,
                        "the iterative solver needs a tolerance >= 0 and an iteration limit >= 0"};
   }
-  SccResult scc;
-  if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
+  SolveComponents found;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
   X.assign(B.size(), std::vector<double>(static_cast<std::size_t>(Q.n), 0.0));
   if (Q.n == 0) return finish_solve(SolveStatus::Converged, "empty system", 0, Q, exit, B, X, transposed, options_);
 
@@ -89,16 +90,6 @@ SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<d
                 converged ? "" : " not reached");
   return finish_solve(converged ? SolveStatus::Converged : SolveStatus::NotConverged, detail, sweeps, Q, exit, B, X,
                       transposed, options_);
-}
-
-SolveResult IterativeSolver::solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                   const Columns<double>& B, Columns<double>& X) {
-  return run(Q, exit, B, X, false);
-}
-
-SolveResult IterativeSolver::solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                              const Columns<double>& C, Columns<double>& Y) {
-  return run(Q, exit, C, Y, true);
 }
 
 }  // namespace mrsc::solver

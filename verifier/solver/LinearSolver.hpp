@@ -2,6 +2,7 @@
 // picks the backend. The exact rational interface is RationalSolver.hpp.
 #pragma once
 
+#include "verifier/solver/Components.hpp"
 #include "verifier/solver/SolveResult.hpp"
 #include "verifier/solver/SparseSystem.hpp"
 
@@ -21,13 +22,36 @@ public:
   // side: for absorption probabilities, expected times, ... . X gets B's shape. Its values are the
   // answer only when the result is Converged; after NotConverged or ResidualTooLarge X holds the
   // rejected attempt (to inspect, never to use), after Singular or InvalidInput X is empty.
-  virtual SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                            const Columns<double>& B, Columns<double>& X) = 0;
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                    Columns<double>& X) {
+    return run(Q, exit, nullptr, B, X, false);
+  }
 
   // Solves Aᵀ Y = C, the adjoint system: with C = e_start, Y holds the expected number of visits to
   // every transient state. Same conventions as solve().
-  virtual SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                       const Columns<double>& C, Columns<double>& Y) = 0;
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const Columns<double>& C, Columns<double>& Y) {
+    return run(Q, exit, nullptr, C, Y, true);
+  }
+
+  // The same two solves with the components of Q already known to the caller (the chain's closed-class
+  // search finds them, TransientSystem.hpp), so that one search serves every solve of a chain instead
+  // of one per solve. They must be Q's components in a successors-first numbering (Components.hpp);
+  // they are checked exactly (components_misfit), and a misfit is InvalidInput, never a wrong answer.
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& components,
+                    const Columns<double>& B, Columns<double>& X) {
+    return run(Q, exit, &components, B, X, false);
+  }
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const SccResult& components, const Columns<double>& C, Columns<double>& Y) {
+    return run(Q, exit, &components, C, Y, true);
+  }
+
+private:
+  // What each backend implements: A X = B, or Aᵀ X = B when transposed; components is null when the
+  // caller does not know them. A backend may keep workspaces between calls (not for concurrent use).
+  virtual SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                          const Columns<double>& B, Columns<double>& X, bool transposed) = 0;
 };
 
 }  // namespace mrsc::solver

@@ -11,10 +11,10 @@
 
 namespace mrsc::solver {
 
-SolveResult LuSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                          Columns<double>& X, bool transposed) const {
-  SccResult scc;
-  if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
+SolveResult LuSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                          const Columns<double>& B, Columns<double>& X, bool transposed) {
+  SolveComponents found;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
   X.assign(B.size(), std::vector<double>(Q.n, 0.0));
   if (Q.n == 0) return finish_solve(SolveStatus::Converged, "empty system", 0, Q, exit, B, X, transposed, options_);
 
@@ -32,16 +32,6 @@ SolveResult LuSolver::run(const CsrMatrix<double>& Q, const std::vector<double>&
   std::snprintf(detail, sizeof detail, "one UMFPACK LU of %d states (reciprocal condition estimate %.2g)", Q.n,
                 lu.rcond());
   return finish_solve(SolveStatus::Converged, detail, 0, Q, exit, B, X, transposed, options_);
-}
-
-SolveResult LuSolver::solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                            Columns<double>& X) {
-  return run(Q, exit, B, X, false);
-}
-
-SolveResult LuSolver::solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                       const Columns<double>& C, Columns<double>& Y) {
-  return run(Q, exit, C, Y, true);
 }
 
 }  // namespace mrsc::solver

@@ -12,14 +12,10 @@ public:
   explicit LuSolver(const SolverOptions& options) : options_(options) {}
 
   std::string_view name() const override { return "lu"; }
-  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                    Columns<double>& X) override;
-  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                               const Columns<double>& C, Columns<double>& Y) override;
 
 private:
-  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                  Columns<double>& X, bool transposed) const;
+  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                  const Columns<double>& B, Columns<double>& X, bool transposed) override;
   SolverOptions options_;
 };
 

@@ -27,16 +27,20 @@ double nearest(const mpq_class& q) {
 }  // namespace
 
 SolveResult RationalDoubleSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                      const Columns<double>& B, Columns<double>& X, bool transposed) const {
-  SccResult scc;  // the double checks first: NaN and infinity have no rational value
-  if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
+                                      const SccResult* components, const Columns<double>& B, Columns<double>& X,
+                                      bool transposed) {
+  SolveComponents found;  // the double checks first: NaN and infinity have no rational value
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
 
   CsrMatrix<mpq_class> exact_Q{Q.n, Q.row_begin, Q.col, exact(Q.val)};
   Columns<mpq_class> exact_B, exact_X;
   for (const auto& b : B) exact_B.push_back(exact(b));
   const RationalSolver rational(options_);
-  const SolveResult inner = transposed ? rational.solve_transposed(exact_Q, exact(exit), exact_B, exact_X)
-                                       : rational.solve(exact_Q, exact(exit), exact_B, exact_X);
+  // The components found or checked above are the exact matrix's too: a double is 0 exactly when its
+  // rational is.
+  const SccResult& scc = *found.used;
+  const SolveResult inner = transposed ? rational.solve_transposed(exact_Q, exact(exit), scc, exact_B, exact_X)
+                                       : rational.solve(exact_Q, exact(exit), scc, exact_B, exact_X);
   X.assign(exact_X.size(), {});
   for (std::size_t r = 0; r < exact_X.size(); ++r)
     for (const mpq_class& v : exact_X[r]) X[r].push_back(nearest(v));
@@ -46,16 +50,6 @@ SolveResult RationalDoubleSolver::run(const CsrMatrix<double>& Q, const std::vec
                                     exit, B, X, transposed, options_);
   result.exact = true;
   return result;
-}
-
-SolveResult RationalDoubleSolver::solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                        const Columns<double>& B, Columns<double>& X) {
-  return run(Q, exit, B, X, false);
-}
-
-SolveResult RationalDoubleSolver::solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                                   const Columns<double>& C, Columns<double>& Y) {
-  return run(Q, exit, C, Y, true);
 }
 
 }  // namespace mrsc::solver

@@ -14,14 +14,10 @@ public:
   std::string_view name() const override { return "rational"; }
   // exact = true in the result means the rational solution was verified exactly before rounding;
   // residual is that of the rounded doubles, checked against options.residual_limit like any backend.
-  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                    Columns<double>& X) override;
-  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                               const Columns<double>& C, Columns<double>& Y) override;
 
 private:
-  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                  Columns<double>& X, bool transposed) const;
+  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                  const Columns<double>& B, Columns<double>& X, bool transposed) override;
   SolverOptions options_;
 };
 

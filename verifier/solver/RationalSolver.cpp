@@ -10,12 +10,22 @@
 namespace mrsc::solver {
 
 SolveResult RationalSolver::run(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
-                                const Columns<mpq_class>& B, Columns<mpq_class>& X, bool transposed) const {
+                                const SccResult* components, const Columns<mpq_class>& B, Columns<mpq_class>& X,
+                                bool transposed) const {
   if (auto problem = find_input_problem(Q, exit, B, options_.row_sum_tolerance)) {
     X.clear();
     return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
   }
-  const SccResult scc = transient_components(Q);
+  SccResult found;
+  if (components) {
+    if (auto misfit = components_misfit(Q, *components)) {
+      X.clear();
+      return SolveResult{SolveStatus::InvalidInput, 0.0, 0, "the components given are wrong: " + *misfit};
+    }
+  } else {
+    found = transient_components(Q);
+  }
+  const SccResult& scc = components ? *components : found;
   if (const int c = find_closed_component(Q, exit, scc); c >= 0) {
     X.clear();
     return SolveResult{SolveStatus::Singular, 0.0, 0,
@@ -43,12 +53,24 @@ SolveResult RationalSolver::run(const CsrMatrix<mpq_class>& Q, const std::vector
 
 SolveResult RationalSolver::solve(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
                                   const Columns<mpq_class>& B, Columns<mpq_class>& X) const {
-  return run(Q, exit, B, X, false);
+  return run(Q, exit, nullptr, B, X, false);
+}
+
+SolveResult RationalSolver::solve(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
+                                  const SccResult& components, const Columns<mpq_class>& B,
+                                  Columns<mpq_class>& X) const {
+  return run(Q, exit, &components, B, X, false);
 }
 
 SolveResult RationalSolver::solve_transposed(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
                                              const Columns<mpq_class>& C, Columns<mpq_class>& Y) const {
-  return run(Q, exit, C, Y, true);
+  return run(Q, exit, nullptr, C, Y, true);
+}
+
+SolveResult RationalSolver::solve_transposed(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
+                                             const SccResult& components, const Columns<mpq_class>& C,
+                                             Columns<mpq_class>& Y) const {
+  return run(Q, exit, &components, C, Y, true);
 }
 
 }  // namespace mrsc::solver

@@ -2,6 +2,7 @@
 // components by SLIP_LU, every answer verified to satisfy A x − b = 0 exactly (docs/exact-analysis.md).
 #pragma once
 
+#include "verifier/solver/Components.hpp"
 #include "verifier/solver/SolveResult.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 #include "verifier/solver/SparseSystem.hpp"
@@ -26,10 +27,17 @@ public:
   // Aᵀ Y = C exactly (expected visits with C = e_start).
   SolveResult solve_transposed(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
                                const Columns<mpq_class>& C, Columns<mpq_class>& Y) const;
+  // The same with Q's components known to the caller, as LinearSolver's overloads: checked exactly
+  // (components_misfit), a misfit is InvalidInput.
+  SolveResult solve(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const SccResult& components,
+                    const Columns<mpq_class>& B, Columns<mpq_class>& X) const;
+  SolveResult solve_transposed(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
+                               const SccResult& components, const Columns<mpq_class>& C,
+                               Columns<mpq_class>& Y) const;
 
 private:
-  SolveResult run(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const Columns<mpq_class>& B,
-                  Columns<mpq_class>& X, bool transposed) const;
+  SolveResult run(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const SccResult* components,
+                  const Columns<mpq_class>& B, Columns<mpq_class>& X, bool transposed) const;
   SolverOptions options_;
 };
 

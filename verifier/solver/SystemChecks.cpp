@@ -39,6 +39,13 @@ std::optional<std::string> rhs_problem(const mpq_class& v) {
   return std::nullopt;
 }
 
+// Cheap tests in front of the ones that explain (a million entries are checked per solve; the sentence
+// is only built for the one that fails).
+bool plain_entry(double v) { return v >= 0 && v <= std::numeric_limits<double>::max(); }
+bool plain_entry(const mpq_class& v) { return !entry_problem(v); }
+bool plain_rhs(double v) { return std::isfinite(v); }
+bool plain_rhs(const mpq_class& v) { return !rhs_problem(v); }
+
 double magnitude(double v) { return std::fabs(v); }
 mpq_class magnitude(const mpq_class& v) { return abs(v); }
 
@@ -71,12 +78,14 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
   for (int i = 0; i < n; ++i) {
     const auto row = [i] { return "row " + std::to_string(i) + " of Q: "; };  // only built for a message
     Scalar sum = exit[i];
-    if (auto why = entry_problem(exit[i])) return "exit[" + std::to_string(i) + "] " + *why;
+    if (!plain_entry(exit[i]))
+      if (auto why = entry_problem(exit[i])) return "exit[" + std::to_string(i) + "] " + *why;
     for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
       const int j = Q.col[e];
       if (j < 0 || j >= n)
         return row() + "column " + std::to_string(j) + " is outside [0, " + std::to_string(n) + ")";
-      if (auto why = entry_problem(Q.val[e])) return row() + "the entry in column " + std::to_string(j) + " " + *why;
+      if (!plain_entry(Q.val[e]))
+        if (auto why = entry_problem(Q.val[e])) return row() + "the entry in column " + std::to_string(j) + " " + *why;
       sum += Q.val[e];
     }
     if (magnitude(Scalar(sum - 1)) > row_sum_tolerance)
@@ -89,7 +98,8 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
       return "right-hand side " + std::to_string(k) + " has " + std::to_string(rhs[k].size()) +
              " entries, expected n = " + std::to_string(n);
     for (int i = 0; i < n; ++i)
-      if (auto why = rhs_problem(rhs[k][i]))
+      if (!plain_rhs(rhs[k][i]))
+        if (auto why = rhs_problem(rhs[k][i]))
         return "right-hand side " + std::to_string(k) + ", entry " + std::to_string(i) + " " + *why;
   }
   return std::nullopt;
@@ -145,17 +155,81 @@ std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
 
 double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed) {
+  std::vector<double> scratch;
+  return residual_inf(Q, exit, X, B, transposed, scratch);
+}
+
+namespace {
+
+// ‖A X − B‖∞ row by row, each row of Q read once for all columns: r_i = (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j,
+// with A_ii summed in the same pass. K > 0 columns known at compile time (sums in registers), 0 any.
+template <std::size_t K>
+double forward_residual(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                        const Columns<double>& B, std::vector<double>& scratch) {
+  const std::size_t columns = K > 0 ? K : X.size();
+  double fixed[K > 0 ? K : 1];
+  scratch.resize(columns);
+  double* sums = K > 0 ? fixed : scratch.data();
+  std::vector<const double*> x(columns);
+  for (std::size_t k = 0; k < columns; ++k) x[k] = X[k].data();
+  double worst = 0.0;
+  for (int i = 0; i < Q.n; ++i) {
+    double d = exit[i];
+    for (std::size_t k = 0; k < columns; ++k) sums[k] = 0.0;
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      for (std::size_t k = 0; k < columns; ++k) sums[k] += q * x[k][j];
+    }
+    for (std::size_t k = 0; k < columns; ++k) {
+      const double r = (d * x[k][i] - B[k][i]) - sums[k];
+      if (!std::isfinite(r)) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, std::fabs(r));
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+// The double residual without a matrix of residuals: A X − B row by row (forward_residual); for
+// Aᵀ X − B, whose rows gather from every row of Q, one scratch vector per column, with the arithmetic
+// of system_residual: (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j in entry order.
+double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed, std::vector<double>& scratch) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (!has_shape(X, B, Q.n)) return kInfinity;
   for (const auto& x : X)
     for (double v : x)
       if (!std::isfinite(v)) return kInfinity;
-  double worst = 0.0;
-  for (const auto& r : system_residual(Q, exit, X, B, transposed))
-    for (double v : r) {
-      if (!std::isfinite(v)) return kInfinity;
-      worst = std::max(worst, std::fabs(v));
+  const std::size_t columns = X.size();
+  const std::size_t n = static_cast<std::size_t>(Q.n);
+  if (!transposed) {
+    switch (columns) {
+      case 1: return forward_residual<1>(Q, exit, X, B, scratch);
+      case 3: return forward_residual<3>(Q, exit, X, B, scratch);
+      default: return forward_residual<0>(Q, exit, X, B, scratch);
     }
+  }
+  double worst = 0.0;
+  const auto take = [&worst](double v) {
+    if (!std::isfinite(v)) worst = kInfinity;
+    else worst = std::max(worst, std::fabs(v));
+  };
+  scratch.resize(columns * n);
+  for (int i = 0; i < Q.n; ++i) {
+    const double d = system_diagonal(Q, exit, i);
+    for (std::size_t k = 0; k < columns; ++k) scratch[k * n + i] = d * X[k][i] - B[k][i];
+  }
+  for (int i = 0; i < Q.n; ++i)
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      for (std::size_t k = 0; k < columns; ++k) scratch[k * n + j] -= Q.val[e] * X[k][i];
+    }
+  for (double v : scratch) take(v);
   return worst;
 }
 

@@ -28,6 +28,9 @@ std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
 // SparseSystem.hpp; +infinity when X has the wrong shape or a value that is not finite.
 double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed);
+// The same value, with the storage it needs in scratch (kept by a caller that measures many solves).
+double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed, std::vector<double>& scratch);
 // The same in exact arithmetic: 0 exactly when X solves the system exactly; -1 for a wrong shape.
 mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
                        const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed);

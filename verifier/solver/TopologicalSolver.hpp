@@ -1,26 +1,30 @@
 // The default backend: components of the transient graph successors first, single states in closed
-// form, each larger component by its own UMFPACK LU. Near-linear for task DAGs (Storm's "topological").
+// form, small components by dense LU, larger ones by UMFPACK. Near-linear for task DAGs (Storm's
+// "topological").
 #pragma once
 
+#include "verifier/solver/ComponentSweep.hpp"
 #include "verifier/solver/LinearSolver.hpp"
+#include "verifier/solver/SolveSteps.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 
 namespace mrsc::solver {
 
+// Keeps its components, sweep scratch and residual scratch between solves (one solver per chain serves
+// the forward and the adjoint solve without allocating again); not for concurrent use.
 class TopologicalSolver final : public LinearSolver {
 public:
   explicit TopologicalSolver(const SolverOptions& options) : options_(options) {}
 
   std::string_view name() const override { return "topological"; }
-  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                    Columns<double>& X) override;
-  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                               const Columns<double>& C, Columns<double>& Y) override;
 
 private:
-  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
-                  Columns<double>& X, bool transposed) const;
+  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                  const Columns<double>& B, Columns<double>& X, bool transposed) override;
   SolverOptions options_;
+  SolveComponents components_;
+  SweepWorkspace sweep_;
+  std::vector<double> residual_scratch_;
 };
 
 }  // namespace mrsc::solver

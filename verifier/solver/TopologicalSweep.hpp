@@ -1,5 +1,5 @@
-// The block back-substitution over strongly connected components shared by the double topological
-// solver and the rational one: single states in closed form, larger components by a given block solver.
+// The block back-substitution over strongly connected components of the rational solver: single states
+// in closed form, larger components by a given block solver (the double one is ComponentSweep.hpp).
 #pragma once
 
 #include "model/StopCondition.hpp"

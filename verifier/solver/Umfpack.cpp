@@ -4,6 +4,7 @@
 
 #include <umfpack.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace mrsc::solver {
@@ -30,25 +31,41 @@ std::string umfpack_failure(const char* step, SuiteSparse_long status) {
 }
 }  // namespace
 
-UmfpackLu::UmfpackLu(const CsrMatrix<double>& A) : factors_(std::make_unique<Factors>()) {
-  Factors& f = *factors_;
-  f.n = A.n;
-  f.pointers.assign(A.row_begin.begin(), A.row_begin.end());
-  f.indices.assign(A.col.begin(), A.col.end());
-  f.values = A.val;
-  umfpack_dl_defaults(f.control);
-  double info[UMFPACK_INFO];
+UmfpackLu::UmfpackLu() : factors_(std::make_unique<Factors>()) {
+  umfpack_dl_defaults(factors_->control);
+}
 
-  SuiteSparse_long status = umfpack_dl_symbolic(f.n, f.n, f.pointers.data(), f.indices.data(), f.values.data(),
-                                                &f.symbolic, f.control, info);
-  if (status != UMFPACK_OK) {
-    status_ = SolveStatus::NotConverged;
-    detail_ = umfpack_failure("symbolic analysis", status);
-    return;
+UmfpackLu::UmfpackLu(const CsrMatrix<double>& A) : UmfpackLu() { factorize(A); }
+
+void UmfpackLu::factorize(const CsrMatrix<double>& A) {
+  Factors& f = *factors_;
+  double info[UMFPACK_INFO];
+  const bool same_pattern = f.symbolic && f.n == A.n && std::equal(A.row_begin.begin(), A.row_begin.end(),
+                                                                    f.pointers.begin(), f.pointers.end()) &&
+                            std::equal(A.col.begin(), A.col.end(), f.indices.begin(), f.indices.end());
+  if (f.numeric) umfpack_dl_free_numeric(&f.numeric);
+  reused_symbolic_ = same_pattern;
+  if (!same_pattern) {
+    if (f.symbolic) umfpack_dl_free_symbolic(&f.symbolic);
+    f.n = A.n;
+    f.pointers.assign(A.row_begin.begin(), A.row_begin.end());
+    f.indices.assign(A.col.begin(), A.col.end());
   }
-  status = umfpack_dl_numeric(f.pointers.data(), f.indices.data(), f.values.data(), f.symbolic, &f.numeric,
-                              f.control, info);
+  f.values.assign(A.val.begin(), A.val.end());
+  if (!same_pattern) {
+    const SuiteSparse_long status = umfpack_dl_symbolic(f.n, f.n, f.pointers.data(), f.indices.data(),
+                                                        f.values.data(), &f.symbolic, f.control, info);
+    if (status != UMFPACK_OK) {
+      f.symbolic = nullptr;
+      status_ = SolveStatus::NotConverged;
+      detail_ = umfpack_failure("symbolic analysis", status);
+      return;
+    }
+  }
+  const SuiteSparse_long status = umfpack_dl_numeric(f.pointers.data(), f.indices.data(), f.values.data(),
+                                                     f.symbolic, &f.numeric, f.control, info);
   rcond_ = info[UMFPACK_RCOND];
+  detail_.clear();
   if (status == UMFPACK_WARNING_singular_matrix) {
     status_ = SolveStatus::Singular;
     detail_ = "UMFPACK found the matrix singular (a zero pivot)";

@@ -73,7 +73,7 @@ TEST_CASE("The topological solver reports its components and a residual within t
   const Columns<double> B = testing::test_columns(200, 5);
   const Solved solved = solve_with(SolverKind::Topological, system, B, false);
   REQUIRE(solved.result.ok());
-  CHECK_THAT(solved.result.detail, Catch::Contains("20 components") && Catch::Contains("UMFPACK"));
+  CHECK_THAT(solved.result.detail, Catch::Contains("20 components") && Catch::Contains("20 by dense LU"));
   REQUIRE(solved.result.residual > 0.0);  // a real measurement: doubles leave some rounding
   REQUIRE(solved.result.residual <= 1e-12);
   REQUIRE(solved.X.size() == 3);

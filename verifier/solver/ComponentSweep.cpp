@@ -1,0 +1,218 @@
+// The component sweep of the double topological solver: closed form, dense LU or UMFPACK per component,
+// successors first (predecessors first for the adjoint). See ComponentSweep.hpp.
+#include "verifier/solver/ComponentSweep.hpp"
+
+#include "verifier/solver/SystemBlock.hpp"
+
+#include <algorithm>
+
+namespace mrsc::solver {
+
+namespace {
+
+// Pointers to the columns, so that the inner loops index plain arrays.
+struct ColumnPointers {
+  std::vector<const double*> b;
+  std::vector<double*> x;
+};
+
+// A single state: x_i = (b_i + Σ_{j≠i} Q_ij x_j) / A_ii, the diagonal A_ii = exit_i + Σ_{j≠i} Q_ij
+// summed in the same pass and in the same order as system_diagonal, so the result is bit for bit that
+// of the generic sweep. Transposed, x_i already holds its accumulated right-hand side. K > 0 is the
+// number of columns known at compile time (the sums then live in registers), K = 0 any number.
+template <std::size_t K>
+bool solve_single(const CsrMatrix<double>& Q, const std::vector<double>& exit, int i, const ColumnPointers& p,
+                  std::size_t columns, bool transposed, std::vector<double>& scratch) {
+  double d = exit[i];
+  const std::int64_t begin = Q.row_begin[i], end = Q.row_begin[i + 1];
+  if (transposed) {
+    for (std::int64_t e = begin; e < end; ++e)
+      if (Q.col[e] != i) d += Q.val[e];
+    if (d == 0) return false;
+    for (std::size_t r = 0; r < columns; ++r) p.x[r][i] /= d;
+    return true;
+  }
+  if constexpr (K > 0) {
+    double sums[K];
+    const double* x[K];
+    for (std::size_t r = 0; r < K; ++r) {
+      sums[r] = p.b[r][i];
+      x[r] = p.x[r];
+    }
+    for (std::int64_t e = begin; e < end; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      for (std::size_t r = 0; r < K; ++r) sums[r] += q * x[r][j];
+    }
+    if (d == 0) return false;
+    for (std::size_t r = 0; r < K; ++r) p.x[r][i] = sums[r] / d;
+  } else {
+    for (std::size_t r = 0; r < columns; ++r) scratch[r] = p.b[r][i];
+    for (std::int64_t e = begin; e < end; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      for (std::size_t r = 0; r < columns; ++r) scratch[r] += q * p.x[r][j];
+    }
+    if (d == 0) return false;
+    for (std::size_t r = 0; r < columns; ++r) p.x[r][i] = scratch[r] / d;
+  }
+  return true;
+}
+
+// A component of 2 .. kDenseLimit states as a dense m×m system (Aᵀ when transposed), its right-hand
+// side b_C + Σ_{j∉C} Q_Cj x_j read in the same pass over the rows.
+SolveStatus solve_dense(const CsrMatrix<double>& Q, const std::vector<double>& exit, std::span<const int> members,
+                        const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
+                        std::string& why) {
+  const int m = static_cast<int>(members.size());
+  for (int li = 0; li < m; ++li) ws.local[members[li]] = li;
+  DenseBlock& block = ws.dense;
+  block.clear(m, static_cast<int>(columns));
+  for (int li = 0; li < m; ++li) {
+    const int i = members[li];
+    double d = exit[i];
+    for (std::size_t r = 0; r < columns; ++r) ws.sums[r] = transposed ? p.x[r][i] : p.b[r][i];
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      const int lj = ws.local[j];
+      if (lj >= 0) {
+        (transposed ? block.at(lj, li) : block.at(li, lj)) -= q;
+      } else if (!transposed) {
+        for (std::size_t r = 0; r < columns; ++r) ws.sums[r] += q * p.x[r][j];
+      }
+    }
+    block.at(li, li) += d;
+    for (std::size_t r = 0; r < columns; ++r) block.rhs(li, static_cast<int>(r)) = ws.sums[r];
+  }
+  for (int i : members) ws.local[i] = -1;
+  const SolveStatus status = block.solve(why);
+  if (status != SolveStatus::Converged) return status;
+  for (int li = 0; li < m; ++li)
+    for (std::size_t r = 0; r < columns; ++r) p.x[r][members[li]] = block.rhs(li, static_cast<int>(r));
+  return SolveStatus::Converged;
+}
+
+// A larger component by UMFPACK on A_CC in sorted CSR (SystemBlock.hpp).
+SolveStatus solve_sparse(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc, int c,
+                         const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
+                         SweepCounts& counts, std::string& why) {
+  const auto members = scc.members(c);
+  const std::size_t m = members.size();
+  ws.sparse.factorize(system_block(Q, exit, members, ws.local));
+  if (ws.sparse.status() != SolveStatus::Converged) {
+    why = ws.sparse.detail() + " on a component of " + std::to_string(m) + " states";
+    return ws.sparse.status();
+  }
+  if (ws.sparse.reused_symbolic()) ++counts.sparse_reused;
+  ws.block_rhs.resize(columns);
+  ws.block_x.resize(m);
+  for (std::size_t r = 0; r < columns; ++r) {
+    std::vector<double>& rhs = ws.block_rhs[r];
+    rhs.resize(m);
+    for (std::size_t li = 0; li < m; ++li) {
+      const int i = members[li];
+      if (transposed) {
+        rhs[li] = p.x[r][i];
+        continue;
+      }
+      double s = p.b[r][i];
+      for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
+        if (scc.component[Q.col[e]] != c) s += Q.val[e] * p.x[r][Q.col[e]];
+      rhs[li] = s;
+    }
+    if (const SolveStatus status = ws.sparse.solve(rhs.data(), ws.block_x.data(), transposed);
+        status != SolveStatus::Converged) {
+      why = "UMFPACK could not solve on a component of " + std::to_string(m) + " states";
+      return status;
+    }
+    for (std::size_t li = 0; li < m; ++li) p.x[r][members[li]] = ws.block_x[li];
+  }
+  return SolveStatus::Converged;
+}
+
+// The sweep proper, for K right-hand sides known at compile time (0: any number).
+template <std::size_t K>
+SolveStatus sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+                  const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
+                  SweepCounts& counts, std::string& why, const StopCondition* stop) {
+  for (int step = 0; step < scc.count; ++step) {
+    if ((step & 1023) == 0) poll(stop, "solving the chain");
+    const int c = transposed ? scc.count - 1 - step : step;
+    const auto members = scc.members(c);
+    const int m = static_cast<int>(members.size());
+
+    if (m == 1) {
+      ++counts.single;
+      if (!solve_single<K>(Q, exit, members[0], p, columns, transposed, ws.sums)) {
+        why = "the diagonal of transient state " + std::to_string(members[0]) + " is 0 (it never leaves)";
+        return SolveStatus::Singular;
+      }
+    } else {
+      counts.largest = std::max(counts.largest, m);
+      const SolveStatus status =
+          m <= kDenseLimit ? solve_dense(Q, exit, members, p, columns, transposed, ws, why)
+                           : solve_sparse(Q, exit, scc, c, p, columns, transposed, ws, counts, why);
+      if (status != SolveStatus::Converged) return status;
+      ++(m <= kDenseLimit ? counts.dense : counts.sparse);
+    }
+
+    if (transposed)  // push the solved values into the successors' right-hand sides
+      for (const int i : members)
+        for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+          const int j = Q.col[e];
+          if (j != i && (m == 1 || scc.component[j] != c))
+            for (std::size_t r = 0; r < columns; ++r) p.x[r][j] += Q.val[e] * p.x[r][i];
+        }
+  }
+  return SolveStatus::Converged;
+}
+
+}  // namespace
+
+SolveStatus component_sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+                            const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
+                            SweepCounts& counts, std::string& why, const StopCondition* stop) {
+  const std::size_t columns = B.size();
+  const auto n = static_cast<std::size_t>(Q.n);
+  if (ws.local.size() != n) ws.local.assign(n, -1);  // kept all −1 between components and solves
+  ws.sums.resize(columns);
+  // Forward, every x_i is written before it is read (successors first), so X needs no zeros;
+  // transposed, X starts as B and gathers the pushed values. Existing storage is reused.
+  X.resize(columns);
+  ColumnPointers p;
+  for (std::size_t r = 0; r < columns; ++r) {
+    if (transposed) X[r].assign(B[r].begin(), B[r].end());
+    else X[r].resize(n);
+    p.b.push_back(B[r].data());
+    p.x.push_back(X[r].data());
+  }
+  counts = SweepCounts{};
+  counts.largest = scc.count > 0 ? 1 : 0;
+  switch (columns) {
+    case 1: return sweep<1>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);
+    case 3: return sweep<3>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);  // analyze's
+    default: return sweep<0>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);
+  }
+}
+
+std::string describe_sweep(const SweepCounts& counts) {
+  const long total = counts.single + counts.dense + counts.sparse;
+  std::string text = std::to_string(total) + (total == 1 ? " component: " : " components: ") +
+                     std::to_string(counts.single) + " single states in closed form";
+  if (counts.dense > 0) text += ", " + std::to_string(counts.dense) + " by dense LU";
+  if (counts.sparse > 0) {
+    text += ", " + std::to_string(counts.sparse) + " by UMFPACK";
+    if (counts.sparse_reused > 0) text += " (" + std::to_string(counts.sparse_reused) + " reusing its symbolic analysis)";
+  }
+  if (counts.dense + counts.sparse > 0) text += "; the largest " + std::to_string(counts.largest) + " states";
+  return text;
+}
+
+}  // namespace mrsc::solver

@@ -1,0 +1,47 @@
+// The double topological solve: one sweep over the strongly connected components, each solved as it
+// comes, by the cheapest exact method for its size, with every scratch kept between solves.
+#pragma once
+
+#include "model/StopCondition.hpp"
+#include "verifier/solver/Components.hpp"
+#include "verifier/solver/DenseBlock.hpp"
+#include "verifier/solver/SolveResult.hpp"
+#include "verifier/solver/SparseSystem.hpp"
+#include "verifier/solver/Umfpack.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mrsc::solver {
+
+// What a sweep needs besides its input, kept by the solver between solves: page faults on fresh
+// scratch cost more here than the arithmetic (about 16 µs per 4 KiB page on the development machine).
+struct SweepWorkspace {
+  std::vector<int> local;    // state → its index inside the component being solved, −1 elsewhere
+  std::vector<double> sums;  // one accumulator per right-hand side
+  DenseBlock dense;          // components of 2 .. kDenseLimit states
+  UmfpackLu sparse;          // larger ones; keeps its symbolic analysis while their pattern repeats
+  Columns<double> block_rhs; // the larger component's right-hand sides
+  std::vector<double> block_x;
+};
+
+// How many components each method solved, for the result's detail line.
+struct SweepCounts {
+  long single = 0, dense = 0, sparse = 0, sparse_reused = 0;
+  int largest = 0;
+};
+
+// Solves A X = B (transposed: Aᵀ X = B), A = I − Q, given Q's components in a successors-first
+// numbering (Components.hpp), in the scheme of TopologicalSweep.hpp (the same equations, the same
+// order of components): a single state in closed form, x_i = (b_i + Σ_{j≠i} Q_ij x_j) / A_ii, read in
+// one pass over its row for every column at once; a component of up to kDenseLimit states by dense LU
+// (DenseBlock.hpp); a larger one by UMFPACK (Umfpack.hpp), whose symbolic analysis is reused while
+// consecutive large components have one pattern. Returns Converged, or the failure with why.
+SolveStatus component_sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+                            const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
+                            SweepCounts& counts, std::string& why, const StopCondition* stop);
+
+// "7 components: 5 single states in closed form, 1 by dense LU, 1 (the largest 80 states) by UMFPACK".
+std::string describe_sweep(const SweepCounts& counts);
+
+}  // namespace mrsc::solver
