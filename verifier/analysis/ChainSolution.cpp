@@ -20,8 +20,11 @@ struct Solver;
 template <>
 struct Solver<double> {
   explicit Solver(const solver::SolverOptions& o) : impl(solver::make_solver(o)) {}
-  solver::SolveResult forward(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X) {
-    return impl->solve(Q, exit, B, X);
+  solver::SolveResult forward(const TransientSystem<double>& s, const Columns<double>& B, Columns<double>& X) {
+    return impl->solve(s.Q, s.exit, s.components, B, X);
+  }
+  solver::SolveResult adjoint(const TransientSystem<double>& s, const Columns<double>& C, Columns<double>& Y) {
+    return impl->solve_transposed(s.Q, s.exit, s.components, C, Y);
   }
   solver::SolveResult adjoint(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& C, Columns<double>& Y) {
     return impl->solve_transposed(Q, exit, C, Y);
@@ -38,13 +41,11 @@ struct Solver<mpq_class> {
     return o;
   }
   explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
-  solver::SolveResult forward(const solver::CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const Columns<mpq_class>& B,
-                              Columns<mpq_class>& X) {
-    return impl.solve(Q, exit, B, X);
+  solver::SolveResult forward(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& B, Columns<mpq_class>& X) {
+    return impl.solve(s.Q, s.exit, s.components, B, X);
   }
-  solver::SolveResult adjoint(const solver::CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit, const Columns<mpq_class>& C,
-                              Columns<mpq_class>& Y) {
-    return impl.solve_transposed(Q, exit, C, Y);
+  solver::SolveResult adjoint(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
+    return impl.solve_transposed(s.Q, s.exit, s.components, C, Y);
   }
   std::string name() const { return "rational"; }
   solver::RationalSolver impl;
@@ -81,11 +82,13 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
     B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
     B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
   }
-  auto r = solver.forward(sys.Q, sys.exit, B, out.forward);
+  // One solver for both solves, and the components of the chain's own search (TransientSystem.cpp):
+  // the chain is searched once, and the solver's scratch serves the adjoint solve again.
+  auto r = solver.forward(sys, B, out.forward);
   require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
   Columns<Scalar> C(1, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0))), Y;
   C[0][static_cast<std::size_t>(out.start)] = Scalar(1);
-  auto r2 = solver.adjoint(sys.Q, sys.exit, C, Y);
+  auto r2 = solver.adjoint(sys, C, Y);
   require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
   out.visits = std::move(Y[0]);
   out.residual = std::max(r.residual, r2.residual);

@@ -83,6 +83,8 @@ TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
     sys.exit.push_back(e);
     sys.to_trapped.push_back(trapped);
   }
+  // Removing the closed classes (whole components) leaves the others intact and in order.
+  sys.components = solver::restrict_components(scc, closed_comp);
   return sys;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "verifier/chain/AbsorbingChain.hpp"
+#include "verifier/solver/Components.hpp"
 #include "verifier/solver/SparseSystem.hpp"
 
 #include <vector>
@@ -18,6 +19,9 @@ struct TransientSystem {
   std::vector<Scalar> to_trapped;   // one-round probability of moving into a closed class
   std::vector<std::vector<int>> closed_classes;  // chain states of each closed class
   std::vector<char> can_end;        // per chain state: success or failure is reachable from it
+  // The strongly connected components of Q (successors first), from the one search over the chain
+  // that also finds the closed classes: every solve of this system takes them instead of searching.
+  solver::SccResult components;
 
   int size() const { return static_cast<int>(chain_of.size()); }
   int trapped_states() const;
