@@ -13,4 +13,5 @@ mrsc_add_test(test_solver
     BackendsAgreeTest.cpp
     RationalSolverTest.cpp
     SolverEdgeCasesTest.cpp
+    ComponentSweepTest.cpp
   LIBS mrsc_solver Eigen3::Eigen ${MRSC_TEST_BOOST})

@@ -52,6 +52,50 @@ TestSystem random_system(int n, int block, std::uint64_t seed) {
   return system;
 }
 
+TestSystem random_blocks(const std::vector<int>& sizes, std::uint64_t seed, std::uint64_t pattern_seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> weight(0.05, 1.0);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  int n = 0;
+  for (int size : sizes) n += size;
+
+  TestSystem system;
+  system.Q.n = n;
+  system.Q.row_begin.push_back(0);
+  system.exit.resize(n);
+  int first = 0;
+  for (int size : sizes) {
+    std::mt19937_64 shape(pattern_seed + static_cast<std::uint64_t>(size));  // the same for equal sizes
+    std::uniform_int_distribution<int> member(0, size - 1);
+    const int later = first + size;
+    for (int i = first; i < later; ++i) {
+      std::vector<std::pair<int, double>> row;  // in entry order; repeated columns on purpose
+      if (shape() % 2 == 0) row.emplace_back(i, 4.0 * weight(rng));  // a self-loop
+      if (size > 1) {
+        row.emplace_back(first + (i - first + 1) % size, weight(rng));  // the ring
+        for (int chord = 0; chord < 2; ++chord) row.emplace_back(first + member(shape), weight(rng));
+      }
+      for (int edge = 0; edge < 2; ++edge) {  // drawn also where unused, so that the pattern repeats
+        const auto draw = shape();
+        const double w = weight(rng);
+        if (later < n) row.emplace_back(later + static_cast<int>(draw % static_cast<unsigned>(std::min(n - later, 130))), w);
+      }
+      double exit_weight = coin(rng) < 0.7 || later >= n ? weight(rng) : 0.0;
+      if (i == n - 1) exit_weight += 0.5;
+      double total = exit_weight;
+      for (const auto& entry : row) total += entry.second;
+      for (const auto& [j, w] : row) {
+        system.Q.col.push_back(j);
+        system.Q.val.push_back(w / total);
+      }
+      system.exit[i] = exit_weight / total;
+      system.Q.row_begin.push_back(system.Q.nonzeros());
+    }
+    first = later;
+  }
+  return system;
+}
+
 Columns<double> test_columns(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> value(0.0, 1.0);

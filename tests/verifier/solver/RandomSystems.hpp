@@ -20,6 +20,13 @@ struct TestSystem {
 // so no block is closed. Rows sum to 1 with exit up to rounding.
 TestSystem random_system(int n, int block, std::uint64_t seed);
 
+// Consecutive blocks of the given sizes, each strongly connected as above (a size-1 block is a single
+// state, with or without a self-loop), with edges to later blocks only; the pattern of a block is
+// drawn from `pattern_seed` and its weights from `seed`, so with the same pattern_seed blocks of one
+// size repeat their structure (for UMFPACK's reused symbolic analysis) while their values differ.
+// Some entries are repeated (i, j) pairs, which must add up.
+TestSystem random_blocks(const std::vector<int>& sizes, std::uint64_t seed, std::uint64_t pattern_seed);
+
 // Three right-hand sides: all ones (expected steps), random in [0, 1), and the unit vector e_0.
 Columns<double> test_columns(int n, std::uint64_t seed);
 

@@ -1,0 +1,221 @@
+// The topological solver's component sweep (closed form, dense LU up to kDenseLimit states, UMFPACK
+// above) against a dense LU of the whole system and the lu backend, across the dense threshold.
+#include "RandomSystems.hpp"
+#include "verifier/solver/DenseBlock.hpp"
+#include "verifier/solver/RationalSolver.hpp"
+#include "verifier/solver/SolverFactory.hpp"
+#include "verifier/solver/SystemChecks.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+using namespace mrsc::solver;
+using mrsc::solver::testing::TestSystem;
+
+namespace {
+std::unique_ptr<LinearSolver> solver_of(SolverKind kind) {
+  SolverOptions options;
+  options.kind = kind;
+  return make_solver(options);
+}
+
+SolveResult run(LinearSolver& solver, const TestSystem& s, const Columns<double>& B, Columns<double>& X,
+                bool transposed) {
+  return transposed ? solver.solve_transposed(s.Q, s.exit, B, X) : solver.solve(s.Q, s.exit, B, X);
+}
+
+// `columns` right-hand sides: the three of test_columns, then more random ones.
+Columns<double> columns_of(int n, int columns, std::uint64_t seed) {
+  Columns<double> B = testing::test_columns(n, seed);
+  std::mt19937_64 rng(seed + 1);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  B.resize(static_cast<std::size_t>(columns), std::vector<double>(static_cast<std::size_t>(n)));
+  for (std::size_t r = 3; r < B.size(); ++r)
+    for (double& v : B[r]) v = value(rng);
+  return B;
+}
+
+// Component sizes 1, 2, 63, 64, 65 and 100 (the threshold on both sides), singles in between, in an
+// order drawn from the seed.
+std::vector<int> sizes_across_the_threshold(std::uint64_t seed) {
+  std::vector<int> sizes{1, 2, 63, 64, 65, 100, 1, 1, 3, 1, 20, 1};
+  std::mt19937_64 rng(seed);
+  std::shuffle(sizes.begin(), sizes.end(), rng);
+  return sizes;
+}
+
+int count_of(const std::string& detail, const std::string& what) {  // "3 by dense LU" → 3
+  const auto at = detail.find(what);
+  if (at == std::string::npos) return 0;
+  const auto start = detail.rfind(' ', at - 2);
+  return std::stoi(detail.substr(start + 1, at - start - 1));
+}
+}  // namespace
+
+TEST_CASE("The component sweep agrees with a dense LU of the whole system across the dense threshold") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(1, 2, 3));
+  const bool transposed = GENERATE(false, true);
+  const int columns = GENERATE(1, 3, 5);  // the sweep has code for 1 and 3 columns and for any number
+  INFO("seed " << seed << (transposed ? ", transposed" : "") << ", " << columns << " columns");
+  const TestSystem s = testing::random_blocks(sizes_across_the_threshold(seed), seed, seed * 31);
+  const Columns<double> B = columns_of(s.Q.n, columns, seed);
+
+  Columns<double> X, by_lu;
+  const SolveResult result = run(*solver_of(SolverKind::Topological), s, B, X, transposed);
+  INFO(result.detail);
+  REQUIRE(result.status == SolveStatus::Converged);
+  REQUIRE(result.residual <= 1e-12);
+  REQUIRE(result.residual == residual_inf(s.Q, s.exit, X, B, transposed));
+  // 12 components: the five singles in closed form, 2, 3, 20, 63 and 64 states dense, 65 and 100 sparse.
+  CHECK(count_of(result.detail, "single states") == 5);
+  CHECK(count_of(result.detail, "by dense LU") == 5);
+  CHECK(count_of(result.detail, "by UMFPACK") == 2);
+  CHECK_THAT(result.detail, Catch::Contains("the largest 100 states"));
+
+  REQUIRE(testing::relative_difference(X, testing::dense_reference(s, B, transposed)) <= 1e-12);
+  REQUIRE(run(*solver_of(SolverKind::Lu), s, B, by_lu, transposed).ok());
+  REQUIRE(testing::relative_difference(X, by_lu) <= 1e-12);
+}
+
+TEST_CASE("The component sweep agrees with exact rationals on small components with self-loops") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(4, 5));
+  const bool transposed = GENERATE(false, true);
+  const TestSystem s = testing::random_blocks({1, 4, 1, 7, 2, 1, 5}, seed, seed);
+  const Columns<double> B = testing::test_columns(s.Q.n, seed);
+  Columns<double> X, exact;
+  REQUIRE(run(*solver_of(SolverKind::Topological), s, B, X, transposed).ok());
+  const SolveResult rational = run(*solver_of(SolverKind::Rational), s, B, exact, transposed);
+  REQUIRE(rational.exact);
+  REQUIRE(testing::relative_difference(X, exact) <= 1e-14);
+}
+
+TEST_CASE("Large components of one pattern reuse UMFPACK's symbolic analysis and still agree") {
+  const bool transposed = GENERATE(false, true);
+  const TestSystem s = testing::random_blocks({70, 70, 1, 70, 70}, 8, 8);  // one pattern, other values
+  const Columns<double> B = testing::test_columns(s.Q.n, 8);
+  Columns<double> X;
+  const SolveResult result = run(*solver_of(SolverKind::Topological), s, B, X, transposed);
+  INFO(result.detail);
+  REQUIRE(result.ok());
+  CHECK_THAT(result.detail, Catch::Contains("4 by UMFPACK (3 reusing its symbolic analysis)"));
+  REQUIRE(testing::relative_difference(X, testing::dense_reference(s, B, transposed)) <= 1e-12);
+}
+
+TEST_CASE("One topological solver reused across systems of other sizes gives what fresh ones give") {
+  const auto solver = solver_of(SolverKind::Topological);
+  const std::vector<TestSystem> systems{testing::random_blocks(sizes_across_the_threshold(6), 6, 6),
+                                        testing::random_system(50, 1, 7), testing::random_system(300, 10, 8),
+                                        testing::random_blocks({65, 65}, 9, 9)};
+  Columns<double> X;  // kept too: its old values must not leak into the next answer
+  for (int round = 0; round < 2; ++round)
+    for (const TestSystem& s : systems)
+      for (const bool transposed : {false, true}) {
+        const Columns<double> B = testing::test_columns(s.Q.n, 10);
+        Columns<double> fresh;
+        REQUIRE(run(*solver, s, B, X, transposed).ok());
+        REQUIRE(run(*solver_of(SolverKind::Topological), s, B, fresh, transposed).ok());
+        REQUIRE(X == fresh);
+      }
+}
+
+TEST_CASE("Components given by the caller are used when they fit and refused when they do not") {
+  const TestSystem s = testing::random_blocks(sizes_across_the_threshold(11), 11, 11);
+  const Columns<double> B = testing::test_columns(s.Q.n, 11);
+  const SccResult scc = transient_components(s.Q);
+  const bool transposed = GENERATE(false, true);
+  const SolverKind kind = GENERATE(SolverKind::Topological, SolverKind::Lu, SolverKind::Iterative);
+  INFO(to_string(kind) << (transposed ? ", transposed" : ""));
+  const auto solver = solver_of(kind);
+  Columns<double> found, given;
+  REQUIRE(run(*solver, s, B, found, transposed).ok());
+  const SolveResult with = transposed ? solver->solve_transposed(s.Q, s.exit, scc, B, given)
+                                      : solver->solve(s.Q, s.exit, scc, B, given);
+  REQUIRE(with.ok());
+  REQUIRE(given == found);
+
+  SECTION("components in the wrong order") {
+    SccResult reversed = scc;
+    for (int c = 0; c < scc.count; ++c) {
+      const int to = scc.count - 1 - c;
+      reversed.begin[static_cast<std::size_t>(to) + 1] = 0;  // rebuilt below
+      for (int i : scc.members(c)) reversed.component[static_cast<std::size_t>(i)] = to;
+    }
+    reversed.states.clear();
+    reversed.begin.assign(1, 0);
+    for (int c = scc.count - 1; c >= 0; --c) {
+      for (int i : scc.members(c)) reversed.states.push_back(i);
+      reversed.begin.push_back(static_cast<std::int64_t>(reversed.states.size()));
+    }
+    Columns<double> X{{1.0}};
+    const SolveResult refused = transposed ? solver->solve_transposed(s.Q, s.exit, reversed, B, X)
+                                           : solver->solve(s.Q, s.exit, reversed, B, X);
+    REQUIRE(refused.status == SolveStatus::InvalidInput);
+    CHECK_THAT(refused.detail, Catch::Contains("the components given are wrong"));
+    REQUIRE(X.empty());
+  }
+}
+
+TEST_CASE("The rational solver takes given components and gives the same exact answer") {
+  const TestSystem s = testing::random_blocks({1, 3, 1, 2}, 12, 12);
+  CsrMatrix<mpq_class> Q{s.Q.n, s.Q.row_begin, s.Q.col, std::vector<mpq_class>(s.Q.val.begin(), s.Q.val.end())};
+  std::vector<mpq_class> exit(s.exit.begin(), s.exit.end());
+  for (int i = 0; i < Q.n; ++i) {  // exact row sums: exit = 1 − Σ_j Q_ij in rationals
+    mpq_class sum = 0;
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) sum += Q.val[e];
+    exit[i] = 1 - sum;
+  }
+  const Columns<mpq_class> B{std::vector<mpq_class>(static_cast<std::size_t>(Q.n), 1)};
+  const RationalSolver solver;
+  Columns<mpq_class> found, given;
+  REQUIRE(solver.solve(Q, exit, B, found).exact);
+  REQUIRE(solver.solve(Q, exit, transient_components(Q), B, given).exact);
+  REQUIRE(given == found);
+  SccResult merged = transient_components(Q);  // all states as one component: not strongly connected
+  merged.count = 1;
+  merged.begin = {0, Q.n};
+  std::fill(merged.component.begin(), merged.component.end(), 0);
+  std::sort(merged.states.begin(), merged.states.end());
+  REQUIRE(solver.solve(Q, exit, merged, B, given).status == SolveStatus::InvalidInput);
+}
+
+TEST_CASE("A dense block solves a small system and reports a zero pivot as Singular") {
+  DenseBlock block;
+  std::string why;
+  SECTION("a 3-state system, two right-hand sides") {
+    block.clear(3, 2);
+    const double A[3][3] = {{2, -1, 0}, {-1, 2, -1}, {0, -1, 2}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) block.at(i, j) += A[i][j];
+    for (int i = 0; i < 3; ++i) {
+      block.rhs(i, 0) = 1.0;
+      block.rhs(i, 1) = i;  // A x = (0, 1, 2): x = (1, 2, 2)
+    }
+    REQUIRE(block.solve(why) == SolveStatus::Converged);
+    CHECK(block.rhs(0, 0) == Approx(1.5));
+    CHECK(block.rhs(1, 0) == Approx(2.0));
+    CHECK(block.rhs(2, 0) == Approx(1.5));
+    CHECK(block.rhs(0, 1) == Approx(1.0));
+    CHECK(block.rhs(1, 1) == Approx(2.0));
+    CHECK(block.rhs(2, 1) == Approx(2.0));
+  }
+  SECTION("a singular one") {
+    block.clear(2, 1);
+    block.at(0, 0) = block.at(1, 1) = 1.0;
+    block.at(0, 1) = block.at(1, 0) = -1.0;  // rows sum to 0: a closed pair
+    REQUIRE(block.solve(why) == SolveStatus::Singular);
+    CHECK_THAT(why, Catch::Contains("zero pivot"));
+  }
+  SECTION("the largest dense size") {
+    block.clear(kDenseLimit, 1);
+    for (int i = 0; i < kDenseLimit; ++i) {
+      block.at(i, i) = 2.0;
+      if (i + 1 < kDenseLimit) block.at(i, i + 1) = -1.0;
+      block.rhs(i, 0) = 1.0;
+    }
+    REQUIRE(block.solve(why) == SolveStatus::Converged);
+    CHECK(block.rhs(kDenseLimit - 1, 0) == Approx(0.5));
+  }
+}
