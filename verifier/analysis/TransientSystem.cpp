@@ -65,6 +65,13 @@ TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
       sys.chain_of.push_back(i);
     }
   sys.Q.n = sys.size();
+  // Sized once: grown by doubling, the copy of a million transitions would hold up to twice its size
+  // at the peak of the analysis (the chain's transitions are an upper bound, exact without closed classes).
+  sys.Q.row_begin.reserve(static_cast<std::size_t>(sys.size()) + 1);
+  sys.Q.col.reserve(T.index.size());
+  sys.Q.val.reserve(T.value.size());
+  sys.exit.reserve(static_cast<std::size_t>(sys.size()));
+  sys.to_trapped.reserve(static_cast<std::size_t>(sys.size()));
   sys.Q.row_begin.push_back(0);
   for (int i : sys.chain_of) {
     Scalar trapped(0);

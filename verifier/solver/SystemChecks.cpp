@@ -139,9 +139,43 @@ bool has_shape(const Columns<Scalar>& X, const Columns<Scalar>& B, int n) {
 
 }  // namespace
 
+namespace {
+// The checks of find_problem for doubles as one tight pass that only answers "all well formed": a
+// chain has a million entries, and the pass that explains (find_problem) runs only when this says no.
+bool plainly_well_formed(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
+                         double row_sum_tolerance) {
+  const int n = Q.n;
+  if (n <= 0 || Q.row_begin.size() != static_cast<std::size_t>(n) + 1 || Q.col.size() != Q.val.size() ||
+      Q.row_begin[0] != 0 || Q.row_begin[n] != Q.nonzeros() || exit.size() != static_cast<std::size_t>(n))
+    return false;
+  const std::int64_t* begin = Q.row_begin.data();
+  const int* col = Q.col.data();
+  const double* val = Q.val.data();
+  const auto columns = static_cast<unsigned>(n);
+  for (int i = 0; i < n; ++i) {
+    if (begin[i + 1] < begin[i] || !plain_entry(exit[i])) return false;
+    double sum = exit[i];
+    bool plain = true;
+    for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
+      plain &= static_cast<unsigned>(col[e]) < columns && plain_entry(val[e]);
+      sum += val[e];
+    }
+    if (!plain || !(std::fabs(sum - 1) <= row_sum_tolerance)) return false;
+  }
+  for (const auto& b : rhs) {
+    if (b.size() != static_cast<std::size_t>(n)) return false;
+    bool finite = true;
+    for (double v : b) finite &= plain_rhs(v);
+    if (!finite) return false;
+  }
+  return true;
+}
+}  // namespace
+
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance) {
   if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
+  if (plainly_well_formed(Q, exit, rhs, row_sum_tolerance)) return std::nullopt;
   return find_problem(Q, exit, rhs, row_sum_tolerance);
 }
 
