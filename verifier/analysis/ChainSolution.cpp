@@ -42,10 +42,10 @@ struct Solver<mpq_class> {
   }
   explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
   solver::SolveResult forward(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& B, Columns<mpq_class>& X) {
-    return impl.solve(s.Q, s.exit, s.components, B, X);
+    return impl.solve(s.own, s.exit, s.components, B, X);
   }
   solver::SolveResult adjoint(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
-    return impl.solve_transposed(s.Q, s.exit, s.components, C, Y);
+    return impl.solve_transposed(s.own, s.exit, s.components, C, Y);
   }
   std::string name() const { return "rational"; }
   solver::RationalSolver impl;

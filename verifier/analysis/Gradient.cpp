@@ -102,7 +102,7 @@ GradientResult success_gradient(const Model& model, const std::vector<RuleRef>& 
   if (sys.closed_classes.empty()) {
     auto s = solver::make_solver(options.solver);
     solver::Columns<double> ones(1, std::vector<double>(static_cast<std::size_t>(sys.size()), 1.0)), X;
-    auto r = s->solve(sys.Q, sys.exit, ones, X);
+    auto r = s->solve(sys.Q, sys.exit, sys.components, ones, X);
     if (!r.ok()) throw AnalysisError("the " + std::string(s->name()) + " solver did not solve (I - Q) t = 1 for the expected rounds: " + r.detail);
     t = X[0];
     double e = 0;

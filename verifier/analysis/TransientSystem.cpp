@@ -5,6 +5,8 @@
 
 #include "verifier/solver/Components.hpp"
 
+#include <type_traits>
+
 namespace mrsc {
 
 template <class Scalar>
@@ -64,32 +66,39 @@ TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
       sys.block_of[static_cast<std::size_t>(i)] = sys.size();
       sys.chain_of.push_back(i);
     }
-  sys.Q.n = sys.size();
-  // Sized once: grown by doubling, the copy of a million transitions would hold up to twice its size
-  // at the peak of the analysis (the chain's transitions are an upper bound, exact without closed classes).
-  sys.Q.row_begin.reserve(static_cast<std::size_t>(sys.size()) + 1);
-  sys.Q.col.reserve(T.index.size());
-  sys.Q.val.reserve(T.value.size());
   sys.exit.reserve(static_cast<std::size_t>(sys.size()));
   sys.to_trapped.reserve(static_cast<std::size_t>(sys.size()));
-  sys.Q.row_begin.push_back(0);
+  const bool whole_chain = std::is_same_v<Scalar, double> && sys.size() == n;
+  solver::CsrMatrix<Scalar>& Q = sys.own;
+  if (!whole_chain) {
+    Q.n = sys.size();
+    // Sized once: grown by doubling, the copy would hold up to twice its size at the peak of the
+    // analysis (the chain's transitions are an upper bound).
+    Q.row_begin.reserve(static_cast<std::size_t>(sys.size()) + 1);
+    Q.col.reserve(T.index.size());
+    Q.val.reserve(T.value.size());
+    Q.row_begin.push_back(0);
+  }
   for (int i : sys.chain_of) {
     Scalar trapped(0);
     for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; k < T.begin[static_cast<std::size_t>(i) + 1]; ++k) {
       int j = sys.block_of[static_cast<std::size_t>(T.index[static_cast<std::size_t>(k)])];
       if (j < 0) {
         trapped += T.value[static_cast<std::size_t>(k)];
-      } else {
-        sys.Q.col.push_back(j);
-        sys.Q.val.push_back(T.value[static_cast<std::size_t>(k)]);
+      } else if (!whole_chain) {
+        Q.col.push_back(j);
+        Q.val.push_back(T.value[static_cast<std::size_t>(k)]);
       }
     }
-    sys.Q.row_begin.push_back(static_cast<std::int64_t>(sys.Q.col.size()));
+    if (!whole_chain) Q.row_begin.push_back(static_cast<std::int64_t>(Q.col.size()));
     Scalar e = chain.exit(i);
     e += trapped;
     sys.exit.push_back(e);
     sys.to_trapped.push_back(trapped);
   }
+  // Without closed classes every state is in the block, numbered as in the chain (block_of[i] = i):
+  // the block's Q is the chain's transitions themselves.
+  sys.Q = whole_chain ? full : solver::CsrView<Scalar>(Q);
   // Removing the closed classes (whole components) leaves the others intact and in order.
   sys.components = solver::restrict_components(scc, closed_comp);
   return sys;

@@ -14,7 +14,13 @@ template <class Scalar>
 struct TransientSystem {
   std::vector<int> chain_of;        // block index -> chain state
   std::vector<int> block_of;        // chain state -> block index, or -1 inside a closed class
-  solver::CsrMatrix<Scalar> Q;      // transient-to-transient within the block
+  // Q, transient-to-transient within the block, as a view: of the chain's own transitions when there is
+  // no closed class in doubles (the block is then the whole chain, and a copy of a million
+  // transitions costs 12 bytes each and the first touch of its pages), else of `own`, the block's
+  // copy (rationals: always the copy, which the rational solver takes). Valid while the chain lives;
+  // a TransientSystem can be moved (vectors keep their storage) but not copied.
+  solver::CsrView<Scalar> Q;
+  solver::CsrMatrix<Scalar> own;
   std::vector<Scalar> exit;         // 1 - sum_j Q_ij: absorption plus moves into closed classes
   std::vector<Scalar> to_trapped;   // one-round probability of moving into a closed class
   std::vector<std::vector<int>> closed_classes;  // chain states of each closed class
@@ -25,6 +31,12 @@ struct TransientSystem {
 
   int size() const { return static_cast<int>(chain_of.size()); }
   int trapped_states() const;
+
+  TransientSystem() = default;
+  TransientSystem(TransientSystem&&) noexcept = default;
+  TransientSystem& operator=(TransientSystem&&) noexcept = default;
+  TransientSystem(const TransientSystem&) = delete;  // Q would view the original's copy
+  TransientSystem& operator=(const TransientSystem&) = delete;
 };
 
 // A closed class is a strongly connected component of the transient graph that no probability ever

@@ -21,7 +21,7 @@ struct ColumnPointers {
 // of the generic sweep. Transposed, x_i already holds its accumulated right-hand side. K > 0 is the
 // number of columns known at compile time (the sums then live in registers), K = 0 any number.
 template <std::size_t K>
-bool solve_single(const CsrMatrix<double>& Q, const std::vector<double>& exit, int i, const ColumnPointers& p,
+bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int i, const ColumnPointers& p,
                   std::size_t columns, bool transposed, std::vector<double>& scratch) {
   double d = exit[i];
   const std::int64_t begin = Q.row_begin[i], end = Q.row_begin[i + 1];
@@ -65,7 +65,7 @@ bool solve_single(const CsrMatrix<double>& Q, const std::vector<double>& exit, i
 
 // A component of 2 .. kDenseLimit states as a dense m×m system (Aᵀ when transposed), its right-hand
 // side b_C + Σ_{j∉C} Q_Cj x_j read in the same pass over the rows.
-SolveStatus solve_dense(const CsrMatrix<double>& Q, const std::vector<double>& exit, std::span<const int> members,
+SolveStatus solve_dense(const CsrView<double>& Q, const std::vector<double>& exit, std::span<const int> members,
                         const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
                         std::string& why) {
   const int m = static_cast<int>(members.size());
@@ -100,7 +100,7 @@ SolveStatus solve_dense(const CsrMatrix<double>& Q, const std::vector<double>& e
 }
 
 // A larger component by UMFPACK on A_CC in sorted CSR (SystemBlock.hpp).
-SolveStatus solve_sparse(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc, int c,
+SolveStatus solve_sparse(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc, int c,
                          const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
                          SweepCounts& counts, std::string& why) {
   const auto members = scc.members(c);
@@ -139,7 +139,7 @@ SolveStatus solve_sparse(const CsrMatrix<double>& Q, const std::vector<double>& 
 
 // The sweep proper, for K right-hand sides known at compile time (0: any number).
 template <std::size_t K>
-SolveStatus sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                   const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
                   SweepCounts& counts, std::string& why, const StopCondition* stop) {
   for (int step = 0; step < scc.count; ++step) {
@@ -176,7 +176,7 @@ SolveStatus sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, c
 
 }  // namespace
 
-SolveStatus component_sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
                             SweepCounts& counts, std::string& why, const StopCondition* stop) {
   const std::size_t columns = B.size();

@@ -37,7 +37,7 @@ struct SweepCounts {
 // one pass over its row for every column at once; a component of up to kDenseLimit states by dense LU
 // (DenseBlock.hpp); a larger one by UMFPACK (Umfpack.hpp), whose symbolic analysis is reused while
 // consecutive large components have one pattern. Returns Converged, or the failure with why.
-SolveStatus component_sweep(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& scc,
+SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
                             SweepCounts& counts, std::string& why, const StopCondition* stop);
 

@@ -102,7 +102,7 @@ void tarjan(const CsrView<Scalar>& Q, SccResult& out, SccWorkspace& ws) {
 // depth-first search from the first with Tarjan's low links, which fails as soon as a second
 // component closes. Local numbers come from the sorted members (no scratch of size n).
 template <class Scalar>
-bool strongly_connected(const CsrMatrix<Scalar>& Q, const SccResult& scc, int c, SccWorkspace& ws) {
+bool strongly_connected(const CsrView<Scalar>& Q, const SccResult& scc, int c, SccWorkspace& ws) {
   const auto members = scc.members(c);
   const int m = static_cast<int>(members.size());
   ws.index.assign(m, -1);
@@ -194,7 +194,7 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
 }
 
 template <class Scalar>
-std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc) {
+std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
   const int n = Q.n;
   if (scc.component.size() != static_cast<std::size_t>(n) || scc.states.size() != static_cast<std::size_t>(n) ||
       scc.count < 0 || scc.begin.size() != static_cast<std::size_t>(scc.count) + 1 || scc.begin[0] != 0 ||
@@ -225,7 +225,7 @@ std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const S
 }
 
 template <class Scalar>
-int find_closed_component(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
+int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
   for (int c = 0; c < scc.count; ++c) {
     bool leaks = false;
     for (int i : scc.members(c)) {
@@ -259,9 +259,9 @@ template SccResult transient_components(const CsrMatrix<double>&);
 template SccResult transient_components(const CsrMatrix<mpq_class>&);
 template void transient_components(const CsrView<double>&, SccResult&, SccWorkspace&);
 template void transient_components(const CsrView<mpq_class>&, SccResult&, SccWorkspace&);
-template std::optional<std::string> components_misfit(const CsrMatrix<double>&, const SccResult&);
-template std::optional<std::string> components_misfit(const CsrMatrix<mpq_class>&, const SccResult&);
-template int find_closed_component(const CsrMatrix<double>&, const std::vector<double>&, const SccResult&);
-template int find_closed_component(const CsrMatrix<mpq_class>&, const std::vector<mpq_class>&, const SccResult&);
+template std::optional<std::string> components_misfit(const CsrView<double>&, const SccResult&);
+template std::optional<std::string> components_misfit(const CsrView<mpq_class>&, const SccResult&);
+template int find_closed_component(const CsrView<double>&, const std::vector<double>&, const SccResult&);
+template int find_closed_component(const CsrView<mpq_class>&, const std::vector<mpq_class>&, const SccResult&);
 
 }  // namespace mrsc::solver

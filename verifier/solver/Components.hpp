@@ -71,7 +71,11 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
 // Exact, O(n + nnz); for a task DAG, where every component is one state, one look at every entry.
 // Q must be well formed (find_input_problem, SystemChecks.hpp).
 template <class Scalar>
-std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc);
+std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc);
+template <class Scalar>
+std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc) {
+  return components_misfit(CsrView<Scalar>(Q), scc);
+}
 
 // The first closed component, or -1 when there is none. A component is closed when no probability
 // ever leaves it: every member has exit 0 and every transition of every member stays inside. Its rows
@@ -80,7 +84,11 @@ std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const S
 // in at least one row, hence nonsingular (Taussky's theorem), and so is the block-triangular A. The
 // test is exact: it compares entries with zero, nothing else.
 template <class Scalar>
-int find_closed_component(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc);
+int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc);
+template <class Scalar>
+int find_closed_component(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
+  return find_closed_component(CsrView<Scalar>(Q), exit, scc);
+}
 
 // "transient states {3, 4, 9} (3 states)", listing at most the first 10 states.
 std::string describe_component(const SccResult& scc, int c);

@@ -13,7 +13,7 @@ namespace mrsc::solver {
 namespace {
 
 // Q or Qᵀ in CSR, without diagonal entries (the diagonal of A is formed separately).
-CsrMatrix<double> off_diagonal(const CsrMatrix<double>& Q, bool transposed) {
+CsrMatrix<double> off_diagonal(const CsrView<double>& Q, bool transposed) {
   CsrMatrix<double> M;
   M.n = Q.n;
   M.row_begin.assign(static_cast<std::size_t>(Q.n) + 1, 0);
@@ -38,7 +38,7 @@ CsrMatrix<double> off_diagonal(const CsrMatrix<double>& Q, bool transposed) {
 
 }  // namespace
 
-SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+SolveResult IterativeSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                  const SccResult* components, const Columns<double>& B, Columns<double>& X,
                                  bool transposed) {
   if (!(options_.tolerance >= 0) || !std::isfinite(options_.tolerance) || options_.max_iterations < 0) {

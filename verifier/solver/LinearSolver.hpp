@@ -5,6 +5,7 @@
 #include "verifier/solver/Components.hpp"
 #include "verifier/solver/SolveResult.hpp"
 #include "verifier/solver/SparseSystem.hpp"
+#include "verifier/solver/SystemChecks.hpp"
 
 #include <string_view>
 #include <vector>
@@ -24,14 +25,14 @@ public:
   // rejected attempt (to inspect, never to use), after Singular or InvalidInput X is empty.
   SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
                     Columns<double>& X) {
-    return run(Q, exit, nullptr, B, X, false);
+    return checked(Q, exit, nullptr, B, X, false);
   }
 
   // Solves Aᵀ Y = C, the adjoint system: with C = e_start, Y holds the expected number of visits to
   // every transient state. Same conventions as solve().
   SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                const Columns<double>& C, Columns<double>& Y) {
-    return run(Q, exit, nullptr, C, Y, true);
+    return checked(Q, exit, nullptr, C, Y, true);
   }
 
   // The same two solves with the components of Q already known to the caller (the chain's closed-class
@@ -40,9 +41,20 @@ public:
   // they are checked exactly (components_misfit), and a misfit is InvalidInput, never a wrong answer.
   SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& components,
                     const Columns<double>& B, Columns<double>& X) {
-    return run(Q, exit, &components, B, X, false);
+    return checked(Q, exit, &components, B, X, false);
   }
   SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const SccResult& components, const Columns<double>& C, Columns<double>& Y) {
+    return checked(Q, exit, &components, C, Y, true);
+  }
+
+  // The same on a matrix the caller does not own (the chain's own transitions, TransientSystem.hpp),
+  // whose arrays have the sizes its offsets say (CsrView); everything else is checked as above.
+  SolveResult solve(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& components,
+                    const Columns<double>& B, Columns<double>& X) {
+    return run(Q, exit, &components, B, X, false);
+  }
+  SolveResult solve_transposed(const CsrView<double>& Q, const std::vector<double>& exit,
                                const SccResult& components, const Columns<double>& C, Columns<double>& Y) {
     return run(Q, exit, &components, C, Y, true);
   }
@@ -50,8 +62,18 @@ public:
 private:
   // What each backend implements: A X = B, or Aᵀ X = B when transposed; components is null when the
   // caller does not know them. A backend may keep workspaces between calls (not for concurrent use).
-  virtual SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+  virtual SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
                           const Columns<double>& B, Columns<double>& X, bool transposed) = 0;
+
+  // A matrix is viewed only once its arrays are known to fit (find_structure_problem).
+  SolveResult checked(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                      const Columns<double>& B, Columns<double>& X, bool transposed) {
+    if (auto problem = find_structure_problem(Q)) {
+      X.clear();
+      return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
+    }
+    return run(CsrView<double>(Q), exit, components, B, X, transposed);
+  }
 };
 
 }  // namespace mrsc::solver

@@ -11,7 +11,7 @@
 
 namespace mrsc::solver {
 
-SolveResult LuSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+SolveResult LuSolver::run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
                           const Columns<double>& B, Columns<double>& X, bool transposed) {
   SolveComponents found;
   if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;

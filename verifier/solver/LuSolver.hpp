@@ -14,7 +14,7 @@ public:
   std::string_view name() const override { return "lu"; }
 
 private:
-  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+  SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
                   const Columns<double>& B, Columns<double>& X, bool transposed) override;
   SolverOptions options_;
 };

@@ -26,13 +26,15 @@ double nearest(const mpq_class& q) {
 }
 }  // namespace
 
-SolveResult RationalDoubleSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+SolveResult RationalDoubleSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                       const SccResult* components, const Columns<double>& B, Columns<double>& X,
                                       bool transposed) {
   SolveComponents found;  // the double checks first: NaN and infinity have no rational value
   if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
 
-  CsrMatrix<mpq_class> exact_Q{Q.n, Q.row_begin, Q.col, exact(Q.val)};
+  const auto nnz = static_cast<std::size_t>(Q.nonzeros());
+  CsrMatrix<mpq_class> exact_Q{Q.n, std::vector<std::int64_t>(Q.row_begin, Q.row_begin + (Q.n > 0 ? Q.n + 1 : 0)),
+                               std::vector<int>(Q.col, Q.col + nnz), std::vector<mpq_class>(Q.val, Q.val + nnz)};
   Columns<mpq_class> exact_B, exact_X;
   for (const auto& b : B) exact_B.push_back(exact(b));
   const RationalSolver rational(options_);

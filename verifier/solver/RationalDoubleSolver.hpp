@@ -16,7 +16,7 @@ public:
   // residual is that of the rounded doubles, checked against options.residual_limit like any backend.
 
 private:
-  SolveResult run(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+  SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
                   const Columns<double>& B, Columns<double>& X, bool transposed) override;
   SolverOptions options_;
 };

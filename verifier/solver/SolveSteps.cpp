@@ -9,7 +9,7 @@
 
 namespace mrsc::solver {
 
-std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& B, const SolverOptions& options,
                                               const SccResult* given, SolveComponents& components,
                                               Columns<double>& X) {
@@ -30,7 +30,7 @@ std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const 
     }
     components.used = given;
   } else {
-    solve_order_components(view_of(Q), components.found, components.workspace);
+    solve_order_components(Q, components.found, components.workspace);
     components.used = &components.found;
   }
   const SccResult& scc = *components.used;
@@ -43,14 +43,14 @@ std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const 
   return std::nullopt;
 }
 
-SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrMatrix<double>& Q,
+SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options) {
   std::vector<double> scratch;
   return finish_solve(status, std::move(detail), iterations, Q, exit, B, X, transposed, options, scratch);
 }
 
-SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrMatrix<double>& Q,
+SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options, std::vector<double>& scratch) {
   SolveResult result{status, 0.0, iterations, std::move(detail)};

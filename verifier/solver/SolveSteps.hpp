@@ -24,7 +24,7 @@ struct SolveComponents {
 // InvalidInput or Singular (with X cleared) when the system cannot be solved, else nullopt, with
 // components.used pointing to Q's components: `given` after an exact check that they are Q's
 // (components_misfit: a misfit is InvalidInput), or, when given is null, found here.
-std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& B, const SolverOptions& options,
                                               const SccResult* given, SolveComponents& components,
                                               Columns<double>& X);
@@ -32,10 +32,10 @@ std::optional<SolveResult> check_before_solve(const CsrMatrix<double>& Q, const 
 // The result of a backend's attempt: measures ‖A X − B‖∞ (transposed: ‖Aᵀ X − B‖∞) and turns
 // Converged into ResidualTooLarge when it exceeds options.residual_limit or is not finite.
 // scratch is storage the measurement may use (kept by the backend between solves).
-SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrMatrix<double>& Q,
+SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options);
-SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrMatrix<double>& Q,
+SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options, std::vector<double>& scratch);
 

@@ -26,17 +26,28 @@ struct CsrMatrix {
 
 // The same matrix without owning it: the chain's own transitions, read in place rather than copied
 // (a copy of a million-transition matrix costs more than finding its components).
+// A view is well formed by contract: row_begin has n + 1 entries and col and val row_begin[n] each
+// (the rest, order, range and values, is what find_input_problem checks). A CsrMatrix converts to one
+// implicitly, so that a function taking a view takes either.
 template <class Scalar>
 struct CsrView {
   int n = 0;
   const std::int64_t* row_begin = nullptr;  // n + 1 offsets
   const int* col = nullptr;
   const Scalar* val = nullptr;
+
+  CsrView() = default;
+  CsrView(int n_, const std::int64_t* row_begin_, const int* col_, const Scalar* val_)
+      : n(n_), row_begin(row_begin_), col(col_), val(val_) {}
+  CsrView(const CsrMatrix<Scalar>& Q)  // NOLINT(google-explicit-constructor): a matrix is a view of itself
+      : n(Q.n), row_begin(Q.row_begin.data()), col(Q.col.data()), val(Q.val.data()) {}
+
+  std::int64_t nonzeros() const { return n > 0 ? row_begin[n] : 0; }
 };
 
 template <class Scalar>
 CsrView<Scalar> view_of(const CsrMatrix<Scalar>& Q) {
-  return {Q.n, Q.row_begin.data(), Q.col.data(), Q.val.data()};
+  return CsrView<Scalar>(Q);
 }
 
 // Several dense vectors of length n: right-hand sides, or solutions (one vector per column).
@@ -58,7 +69,7 @@ using Columns = std::vector<std::vector<Scalar>>;
 // With this diagonal A is a Z-matrix whose every row has diagonal surplus
 // A_ii − Σ_{j≠i} |A_ij| = exit_i ≥ 0, which is what the singularity test of Components.hpp uses.
 template <class Scalar>
-Scalar system_diagonal(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, int i) {
+Scalar system_diagonal(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, int i) {
   Scalar d = exit[i];
   for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
     if (Q.col[e] != i) d += Q.val[e];
@@ -66,10 +77,20 @@ Scalar system_diagonal(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& ex
 }
 
 template <class Scalar>
-std::vector<Scalar> system_diagonal(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit) {
+Scalar system_diagonal(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, int i) {
+  return system_diagonal(CsrView<Scalar>(Q), exit, i);
+}
+
+template <class Scalar>
+std::vector<Scalar> system_diagonal(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit) {
   std::vector<Scalar> d(Q.n);
   for (int i = 0; i < Q.n; ++i) d[i] = system_diagonal(Q, exit, i);
   return d;
+}
+
+template <class Scalar>
+std::vector<Scalar> system_diagonal(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit) {
+  return system_diagonal(CsrView<Scalar>(Q), exit);
 }
 
 }  // namespace mrsc::solver

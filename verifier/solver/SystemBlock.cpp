@@ -8,7 +8,7 @@
 namespace mrsc::solver {
 
 template <class Scalar>
-CsrMatrix<Scalar> system_block(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+CsrMatrix<Scalar> system_block(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
                                std::span<const int> states, std::vector<int>& local) {
   const int m = static_cast<int>(states.size());
   for (int li = 0; li < m; ++li) local[states[li]] = li;
@@ -43,9 +43,9 @@ CsrMatrix<Scalar> system_block(const CsrMatrix<Scalar>& Q, const std::vector<Sca
   return A;
 }
 
-template CsrMatrix<double> system_block(const CsrMatrix<double>&, const std::vector<double>&,
+template CsrMatrix<double> system_block(const CsrView<double>&, const std::vector<double>&,
                                         std::span<const int>, std::vector<int>&);
-template CsrMatrix<mpq_class> system_block(const CsrMatrix<mpq_class>&, const std::vector<mpq_class>&,
+template CsrMatrix<mpq_class> system_block(const CsrView<mpq_class>&, const std::vector<mpq_class>&,
                                            std::span<const int>, std::vector<int>&);
 
 }  // namespace mrsc::solver

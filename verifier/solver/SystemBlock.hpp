@@ -14,7 +14,12 @@ namespace mrsc::solver {
 // zeros dropped, and always the diagonal A_ii = exit_i + Σ_{j≠i} Q_ij, summed over *all* j (also
 // those outside `states`). `local` is scratch of size Q.n holding −1 everywhere; it is restored.
 template <class Scalar>
-CsrMatrix<Scalar> system_block(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+CsrMatrix<Scalar> system_block(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
                                std::span<const int> states, std::vector<int>& local);
+template <class Scalar>
+CsrMatrix<Scalar> system_block(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+                               std::span<const int> states, std::vector<int>& local) {
+  return system_block(CsrView<Scalar>(Q), exit, states, local);
+}
 
 }  // namespace mrsc::solver

@@ -49,17 +49,13 @@ bool plain_rhs(const mpq_class& v) { return !rhs_problem(v); }
 double magnitude(double v) { return std::fabs(v); }
 mpq_class magnitude(const mpq_class& v) { return abs(v); }
 
+// The arrays of a matrix: sizes that fit, offsets from 0 rising to the number of entries. What a view
+// (CsrView) takes for granted; the empty default matrix is accepted.
 template <class Scalar>
-std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
-                                        const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+std::optional<std::string> structure_problem(const CsrMatrix<Scalar>& Q) {
   const int n = Q.n;
   if (n < 0) return "the matrix has a negative size (" + std::to_string(n) + ")";
-  if (n == 0 && Q.row_begin.empty() && Q.col.empty() && Q.val.empty() && exit.empty()) {
-    // A default-constructed, empty system: accepted as the empty transient set.
-    for (std::size_t k = 0; k < rhs.size(); ++k)
-      if (!rhs[k].empty()) return "right-hand side " + std::to_string(k) + " is not empty but n = 0";
-    return std::nullopt;
-  }
+  if (n == 0 && Q.row_begin.empty() && Q.col.empty() && Q.val.empty()) return std::nullopt;
   if (Q.row_begin.size() != static_cast<std::size_t>(n) + 1)
     return "row_begin has " + std::to_string(Q.row_begin.size()) + " entries, expected n + 1 = " +
            std::to_string(n + 1);
@@ -72,6 +68,26 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
   if (Q.row_begin[n] != Q.nonzeros())
     return "row_begin[n] is " + std::to_string(Q.row_begin[n]) + " but there are " +
            std::to_string(Q.nonzeros()) + " entries";
+  return std::nullopt;
+}
+
+// Everything else, on a view: offsets, column range, entries, row sums, right-hand sides.
+template <class Scalar>
+std::optional<std::string> value_problem(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
+                                         const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+  const int n = Q.n;
+  if (n < 0) return "the matrix has a negative size (" + std::to_string(n) + ")";
+  if (n == 0 && exit.empty()) {
+    // The empty system: accepted as the empty transient set.
+    for (std::size_t k = 0; k < rhs.size(); ++k)
+      if (!rhs[k].empty()) return "right-hand side " + std::to_string(k) + " is not empty but n = 0";
+    return std::nullopt;
+  }
+  if (n > 0) {
+    if (Q.row_begin[0] != 0) return "row_begin[0] is " + std::to_string(Q.row_begin[0]) + ", expected 0";
+    for (int i = 0; i < n; ++i)
+      if (Q.row_begin[i + 1] < Q.row_begin[i]) return "row_begin decreases at row " + std::to_string(i);
+  }
   if (exit.size() != static_cast<std::size_t>(n))
     return "exit has " + std::to_string(exit.size()) + " entries, expected n = " + std::to_string(n);
 
@@ -105,9 +121,18 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
   return std::nullopt;
 }
 
+template <class Scalar>
+std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+                                        const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+  if (auto problem = structure_problem(Q)) return problem;
+  if (Q.n == 0 && Q.row_begin.empty() && !exit.empty())  // the empty matrix with an exit: no offsets
+    return "row_begin has 0 entries, expected n + 1 = 1";
+  return value_problem(CsrView<Scalar>(Q), exit, rhs, row_sum_tolerance);
+}
+
 // R = A X − B (transposed: Aᵀ X − B) for X and B of the same, correct shape.
 template <class Scalar>
-Columns<Scalar> system_residual(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+Columns<Scalar> system_residual(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
                                 const Columns<Scalar>& X, const Columns<Scalar>& B, bool transposed) {
   const std::vector<Scalar> diag = system_diagonal(Q, exit);
   Columns<Scalar> R(X.size());
@@ -142,15 +167,13 @@ bool has_shape(const Columns<Scalar>& X, const Columns<Scalar>& B, int n) {
 namespace {
 // The checks of find_problem for doubles as one tight pass that only answers "all well formed": a
 // chain has a million entries, and the pass that explains (find_problem) runs only when this says no.
-bool plainly_well_formed(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
+bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
                          double row_sum_tolerance) {
   const int n = Q.n;
-  if (n <= 0 || Q.row_begin.size() != static_cast<std::size_t>(n) + 1 || Q.col.size() != Q.val.size() ||
-      Q.row_begin[0] != 0 || Q.row_begin[n] != Q.nonzeros() || exit.size() != static_cast<std::size_t>(n))
-    return false;
-  const std::int64_t* begin = Q.row_begin.data();
-  const int* col = Q.col.data();
-  const double* val = Q.val.data();
+  if (n <= 0 || Q.row_begin[0] != 0 || exit.size() != static_cast<std::size_t>(n)) return false;
+  const std::int64_t* begin = Q.row_begin;
+  const int* col = Q.col;
+  const double* val = Q.val;
   const auto columns = static_cast<unsigned>(n);
   for (int i = 0; i < n; ++i) {
     if (begin[i + 1] < begin[i] || !plain_entry(exit[i])) return false;
@@ -175,9 +198,19 @@ bool plainly_well_formed(const CsrMatrix<double>& Q, const std::vector<double>& 
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance) {
   if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
-  if (plainly_well_formed(Q, exit, rhs, row_sum_tolerance)) return std::nullopt;
-  return find_problem(Q, exit, rhs, row_sum_tolerance);
+  if (auto problem = structure_problem(Q)) return problem;
+  if (Q.n == 0 && Q.row_begin.empty() && !exit.empty()) return "row_begin has 0 entries, expected n + 1 = 1";
+  return find_input_problem(CsrView<double>(Q), exit, rhs, row_sum_tolerance);
 }
+
+std::optional<std::string> find_input_problem(const CsrView<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& rhs, double row_sum_tolerance) {
+  if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
+  if (plainly_well_formed(Q, exit, rhs, row_sum_tolerance)) return std::nullopt;
+  return value_problem(Q, exit, rhs, row_sum_tolerance);
+}
+
+std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q) { return structure_problem(Q); }
 
 std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
                                               const std::vector<mpq_class>& exit,
@@ -187,7 +220,7 @@ std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
   return find_problem(Q, exit, rhs, mpq_class(row_sum_tolerance));
 }
 
-double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed) {
   std::vector<double> scratch;
   return residual_inf(Q, exit, X, B, transposed, scratch);
@@ -198,7 +231,7 @@ namespace {
 // ‖A X − B‖∞ row by row, each row of Q read once for all columns: r_i = (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j,
 // with A_ii summed in the same pass. K > 0 columns known at compile time (sums in registers), 0 any.
 template <std::size_t K>
-double forward_residual(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double forward_residual(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                         const Columns<double>& B, std::vector<double>& scratch) {
   const std::size_t columns = K > 0 ? K : X.size();
   double fixed[K > 0 ? K : 1];
@@ -231,7 +264,7 @@ double forward_residual(const CsrMatrix<double>& Q, const std::vector<double>& e
 // The double residual without a matrix of residuals: A X − B row by row (forward_residual); for
 // Aᵀ X − B, whose rows gather from every row of Q, one scratch vector per column, with the arithmetic
 // of system_residual: (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j in entry order.
-double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed, std::vector<double>& scratch) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (!has_shape(X, B, Q.n)) return kInfinity;
@@ -271,7 +304,7 @@ mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_clas
                        const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed) {
   if (!has_shape(X, B, Q.n)) return mpq_class(-1);
   mpq_class worst = 0;
-  for (const auto& r : system_residual(Q, exit, X, B, transposed))
+  for (const auto& r : system_residual(CsrView<mpq_class>(Q), exit, X, B, transposed))
     for (const mpq_class& v : r)
       if (abs(v) > worst) worst = abs(v);
   return worst;

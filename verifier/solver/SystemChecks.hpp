@@ -19,6 +19,13 @@ namespace mrsc::solver {
 // side of length n with finite entries. Linear in the size of the input.
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance);
+// The same of a view, whose arrays have the sizes its n and offsets say (CsrView): everything but
+// those sizes is checked.
+std::optional<std::string> find_input_problem(const CsrView<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& rhs, double row_sum_tolerance);
+// Only the sizes and offsets of Q's arrays, the part a view takes for granted: nullopt when Q can be
+// viewed (CsrView), else find_input_problem's sentence about them.
+std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q);
 // The row sums are checked in exact arithmetic against the exact value of row_sum_tolerance.
 std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
                                               const std::vector<mpq_class>& exit,
@@ -26,10 +33,10 @@ std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
 
 // ‖A X − B‖∞ over all columns (transposed: ‖Aᵀ X − B‖∞), A = I − Q with the diagonal of
 // SparseSystem.hpp; +infinity when X has the wrong shape or a value that is not finite.
-double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed);
 // The same value, with the storage it needs in scratch (kept by a caller that measures many solves).
-double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed, std::vector<double>& scratch);
 // The same in exact arithmetic: 0 exactly when X solves the system exactly; -1 for a wrong shape.
 mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,

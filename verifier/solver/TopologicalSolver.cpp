@@ -4,7 +4,7 @@
 
 namespace mrsc::solver {
 
-SolveResult TopologicalSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+SolveResult TopologicalSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                    const SccResult* components, const Columns<double>& B, Columns<double>& X,
                                    bool transposed) {
   if (auto refused = check_before_solve(Q, exit, B, options_, components, components_, X)) return *refused;

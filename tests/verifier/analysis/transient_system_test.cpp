@@ -21,6 +21,12 @@ Model model_of(const std::string& file, int robots) {
   return m;
 }
 
+solver::CsrMatrix<double> copy_of(const solver::CsrView<double>& Q) {
+  const auto nnz = static_cast<std::size_t>(Q.nonzeros());
+  return {Q.n, std::vector<std::int64_t>(Q.row_begin, Q.row_begin + Q.n + 1), std::vector<int>(Q.col, Q.col + nnz),
+          std::vector<double>(Q.val, Q.val + nnz)};
+}
+
 double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
   REQUIRE(a.size() == b.size());
   double worst = 0.0;
@@ -38,7 +44,14 @@ TEST_CASE("The transient block's components are exactly those of its Q, closed c
   const AbsorbingChain<double> chain = build_chain<double>(model_of(file, robots), BuildOptions{});
   const TransientSystem<double> sys = transient_system(chain);
   REQUIRE(solver::components_misfit(sys.Q, sys.components) == std::nullopt);
-  REQUIRE(sys.components.count == solver::transient_components(sys.Q).count);
+  REQUIRE(sys.components.count == solver::transient_components(copy_of(sys.Q)).count);
+  // Without closed classes the block is the chain itself, viewed in place rather than copied.
+  if (sys.closed_classes.empty()) {
+    CHECK(sys.Q.col == chain.transitions.index.data());
+    CHECK(sys.own.nonzeros() == 0);
+  } else {
+    CHECK(sys.Q.col == sys.own.col.data());
+  }
 }
 
 TEST_CASE("solve_chain with the chain's components gives what a solver searching by itself gives") {
@@ -62,8 +75,9 @@ TEST_CASE("solve_chain with the chain's components gives what a solver searching
   solver::Columns<double> C(1, std::vector<double>(static_cast<std::size_t>(sys.size()), 0.0));
   C[0][static_cast<std::size_t>(sol.start)] = 1.0;
   const auto fresh = solver::make_solver(options);
-  REQUIRE(fresh->solve(sys.Q, sys.exit, B, X).ok());
-  REQUIRE(solver::make_solver(options)->solve_transposed(sys.Q, sys.exit, C, Y).ok());
+  const solver::CsrMatrix<double> Q = copy_of(sys.Q);  // a plain matrix: the solver searches by itself
+  REQUIRE(fresh->solve(Q, sys.exit, B, X).ok());
+  REQUIRE(solver::make_solver(options)->solve_transposed(Q, sys.exit, C, Y).ok());
   for (std::size_t r = 0; r < 3; ++r) REQUIRE(largest_difference(sol.forward[r], X[r]) <= 1e-14);
   REQUIRE(largest_difference(sol.visits, Y[0]) <= 1e-12);
 }
