@@ -1,6 +1,7 @@
 // Finds the closed classes of the chain with the solver layer's SCC routine (Tarjan on the chain's
-// own arrays, not a copy), then gathers Q and exit over the other transient states; exit is summed
-// from non-negative parts.
+// own arrays, not a copy), keeps those components for the solves, and gathers Q (a view of the chain's
+// arrays when nothing is removed) and exit over the other transient states; exit is summed from
+// non-negative parts.
 #include "verifier/analysis/TransientSystem.hpp"
 
 #include "verifier/solver/Components.hpp"
