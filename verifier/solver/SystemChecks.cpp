@@ -175,8 +175,10 @@ bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& ex
   const int* col = Q.col;
   const double* val = Q.val;
   const auto columns = static_cast<unsigned>(n);
+  const std::int64_t entries = begin[n];
   for (int i = 0; i < n; ++i) {
-    if (begin[i + 1] < begin[i] || !plain_entry(exit[i])) return false;
+    // Offsets rising and within the entries before the row is read (a later fall would come too late).
+    if (begin[i + 1] < begin[i] || begin[i + 1] > entries || !plain_entry(exit[i])) return false;
     double sum = exit[i];
     bool plain = true;
     for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {

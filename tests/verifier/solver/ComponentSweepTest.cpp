@@ -135,6 +135,11 @@ TEST_CASE("Components given by the caller are used when they fit and refused whe
                                       : solver->solve(s.Q, s.exit, scc, B, given);
   REQUIRE(with.ok());
   REQUIRE(given == found);
+  Columns<double> viewed;  // the same matrix as a view (how analyze passes the chain's own arrays)
+  REQUIRE((transposed ? solver->solve_transposed(CsrView<double>(s.Q), s.exit, scc, B, viewed)
+                      : solver->solve(CsrView<double>(s.Q), s.exit, scc, B, viewed))
+              .ok());
+  REQUIRE(viewed == found);
 
   SECTION("components in the wrong order") {
     SccResult reversed = scc;

@@ -4,6 +4,7 @@
 #include "model/Errors.hpp"
 #include "verifier/solver/RationalSolver.hpp"
 #include "verifier/solver/SolverFactory.hpp"
+#include "verifier/solver/SystemChecks.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -64,6 +65,8 @@ TEST_CASE("Malformed input is InvalidInput with a message, for every backend") {
   const CsrMatrix<double> good{2, {0, 1, 2}, {1, 0}, {0.5, 0.5}};
   const Case bad = GENERATE_COPY(values<Case>({
       {"short row_begin", {2, {0, 1}, {1}, {0.5}}, {0.5, 0.5}, {{1, 1}}, "row_begin"},
+      {"row_begin beyond the entries, then back", {3, {0, 3, 1, 2}, {1, 0}, {0.5, 0.5}}, {0.5, 0.5, 0.5}, {{1, 1, 1}},
+       "row_begin"},
       {"column out of range", {2, {0, 1, 2}, {2, 0}, {0.5, 0.5}}, {0.5, 0.5}, {{1, 1}}, "outside [0, 2)"},
       {"negative probability", {2, {0, 1, 2}, {1, 0}, {-0.5, 0.5}}, {1.5, 0.5}, {{1, 1}}, "negative"},
       {"NaN probability", {2, {0, 1, 2}, {1, 0}, {nan, 0.5}}, {0.5, 0.5}, {{1, 1}}, "not finite"},
@@ -148,4 +151,15 @@ TEST_CASE("Solver names parse and print both ways") {
   REQUIRE_FALSE(try_parse_solver_kind("gauss").has_value());
   REQUIRE_THROWS_AS(parse_solver_kind("gauss"), mrsc::InputError);
   REQUIRE(to_string(SolveStatus::ResidualTooLarge) == "residual too large");
+}
+
+TEST_CASE("A view whose offsets rise past its entries and fall back is refused before a row is read") {
+  // row 0 would claim entries 0..2 of two: the offsets are checked against the entries first.
+  const std::vector<std::int64_t> row_begin{0, 3, 1, 2};
+  const std::vector<int> col{1, 0};
+  const std::vector<double> val{0.5, 0.5};
+  const CsrView<double> Q(3, row_begin.data(), col.data(), val.data());
+  const auto problem = find_input_problem(Q, {0.5, 0.5, 0.5}, {{1, 1, 1}}, 1e-9);
+  REQUIRE(problem.has_value());
+  CHECK_THAT(*problem, Catch::Contains("row_begin decreases at row 1"));
 }
