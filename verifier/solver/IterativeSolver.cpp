@@ -13,7 +13,7 @@ namespace mrsc::solver {
 namespace {
 
 // Q or Qᵀ in CSR, without diagonal entries (the diagonal of A is formed separately).
-CsrMatrix<double> off_diagonal(const CsrMatrix<double>& Q, bool transposed) {
+CsrMatrix<double> off_diagonal(const CsrView<double>& Q, bool transposed) {
   CsrMatrix<double> M;
   M.n = Q.n;
   M.row_begin.assign(static_cast<std::size_t>(Q.n) + 1, 0);
@@ -38,15 +38,16 @@ CsrMatrix<double> off_diagonal(const CsrMatrix<double>& Q, bool transposed) {
 
 }  // namespace
 
-SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                 const Columns<double>& B, Columns<double>& X, bool transposed) const {
+SolveResult IterativeSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
+                                 const SccResult* components, const Columns<double>& B, Columns<double>& X,
+                                 bool transposed) {
   if (!(options_.tolerance >= 0) || !std::isfinite(options_.tolerance) || options_.max_iterations < 0) {
     X.clear();
     return SolveResult{SolveStatus::InvalidInput, 0.0, 0,
                        "the iterative solver needs a tolerance >= 0 and an iteration limit >= 0"};
   }
-  SccResult scc;
-  if (auto refused = check_before_solve(Q, exit, B, options_, scc, X)) return *refused;
+  SolveComponents found;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
   X.assign(B.size(), std::vector<double>(static_cast<std::size_t>(Q.n), 0.0));
   if (Q.n == 0) return finish_solve(SolveStatus::Converged, "empty system", 0, Q, exit, B, X, transposed, options_);
 
@@ -89,16 +90,6 @@ SolveResult IterativeSolver::run(const CsrMatrix<double>& Q, const std::vector<d
                 converged ? "" : " not reached");
   return finish_solve(converged ? SolveStatus::Converged : SolveStatus::NotConverged, detail, sweeps, Q, exit, B, X,
                       transposed, options_);
-}
-
-SolveResult IterativeSolver::solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                   const Columns<double>& B, Columns<double>& X) {
-  return run(Q, exit, B, X, false);
-}
-
-SolveResult IterativeSolver::solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                              const Columns<double>& C, Columns<double>& Y) {
-  return run(Q, exit, C, Y, true);
 }
 
 }  // namespace mrsc::solver

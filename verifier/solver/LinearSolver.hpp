@@ -2,8 +2,10 @@
 // picks the backend. The exact rational interface is RationalSolver.hpp.
 #pragma once
 
+#include "verifier/solver/Components.hpp"
 #include "verifier/solver/SolveResult.hpp"
 #include "verifier/solver/SparseSystem.hpp"
+#include "verifier/solver/SystemChecks.hpp"
 
 #include <string_view>
 #include <vector>
@@ -21,13 +23,57 @@ public:
   // side: for absorption probabilities, expected times, ... . X gets B's shape. Its values are the
   // answer only when the result is Converged; after NotConverged or ResidualTooLarge X holds the
   // rejected attempt (to inspect, never to use), after Singular or InvalidInput X is empty.
-  virtual SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                            const Columns<double>& B, Columns<double>& X) = 0;
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& B,
+                    Columns<double>& X) {
+    return checked(Q, exit, nullptr, B, X, false);
+  }
 
   // Solves Aᵀ Y = C, the adjoint system: with C = e_start, Y holds the expected number of visits to
   // every transient state. Same conventions as solve().
-  virtual SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
-                                       const Columns<double>& C, Columns<double>& Y) = 0;
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const Columns<double>& C, Columns<double>& Y) {
+    return checked(Q, exit, nullptr, C, Y, true);
+  }
+
+  // The same two solves with the components of Q already known to the caller (the chain's closed-class
+  // search finds them, TransientSystem.hpp), so that one search serves every solve of a chain instead
+  // of one per solve. They must be Q's components in a successors-first numbering (Components.hpp);
+  // they are checked exactly (components_misfit), and a misfit is InvalidInput, never a wrong answer.
+  SolveResult solve(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult& components,
+                    const Columns<double>& B, Columns<double>& X) {
+    return checked(Q, exit, &components, B, X, false);
+  }
+  SolveResult solve_transposed(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                               const SccResult& components, const Columns<double>& C, Columns<double>& Y) {
+    return checked(Q, exit, &components, C, Y, true);
+  }
+
+  // The same on a matrix the caller does not own (the chain's own transitions, TransientSystem.hpp),
+  // whose arrays have the sizes its offsets say (CsrView); everything else is checked as above.
+  SolveResult solve(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& components,
+                    const Columns<double>& B, Columns<double>& X) {
+    return run(Q, exit, &components, B, X, false);
+  }
+  SolveResult solve_transposed(const CsrView<double>& Q, const std::vector<double>& exit,
+                               const SccResult& components, const Columns<double>& C, Columns<double>& Y) {
+    return run(Q, exit, &components, C, Y, true);
+  }
+
+private:
+  // What each backend implements: A X = B, or Aᵀ X = B when transposed; components is null when the
+  // caller does not know them. A backend may keep workspaces between calls (not for concurrent use).
+  virtual SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                          const Columns<double>& B, Columns<double>& X, bool transposed) = 0;
+
+  // A matrix is viewed only once its arrays are known to fit (find_structure_problem).
+  SolveResult checked(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                      const Columns<double>& B, Columns<double>& X, bool transposed) {
+    if (auto problem = find_structure_problem(Q)) {
+      X.clear();
+      return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
+    }
+    return run(CsrView<double>(Q), exit, components, B, X, transposed);
+  }
 };
 
 }  // namespace mrsc::solver

@@ -39,20 +39,23 @@ std::optional<std::string> rhs_problem(const mpq_class& v) {
   return std::nullopt;
 }
 
+// Cheap tests in front of the ones that explain (a million entries are checked per solve; the sentence
+// is only built for the one that fails).
+bool plain_entry(double v) { return v >= 0 && v <= std::numeric_limits<double>::max(); }
+bool plain_entry(const mpq_class& v) { return !entry_problem(v); }
+bool plain_rhs(double v) { return std::isfinite(v); }
+bool plain_rhs(const mpq_class& v) { return !rhs_problem(v); }
+
 double magnitude(double v) { return std::fabs(v); }
 mpq_class magnitude(const mpq_class& v) { return abs(v); }
 
+// The arrays of a matrix: sizes that fit, offsets from 0 rising to the number of entries. What a view
+// (CsrView) takes for granted; the empty default matrix is accepted.
 template <class Scalar>
-std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
-                                        const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+std::optional<std::string> structure_problem(const CsrMatrix<Scalar>& Q) {
   const int n = Q.n;
   if (n < 0) return "the matrix has a negative size (" + std::to_string(n) + ")";
-  if (n == 0 && Q.row_begin.empty() && Q.col.empty() && Q.val.empty() && exit.empty()) {
-    // A default-constructed, empty system: accepted as the empty transient set.
-    for (std::size_t k = 0; k < rhs.size(); ++k)
-      if (!rhs[k].empty()) return "right-hand side " + std::to_string(k) + " is not empty but n = 0";
-    return std::nullopt;
-  }
+  if (n == 0 && Q.row_begin.empty() && Q.col.empty() && Q.val.empty()) return std::nullopt;
   if (Q.row_begin.size() != static_cast<std::size_t>(n) + 1)
     return "row_begin has " + std::to_string(Q.row_begin.size()) + " entries, expected n + 1 = " +
            std::to_string(n + 1);
@@ -65,18 +68,40 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
   if (Q.row_begin[n] != Q.nonzeros())
     return "row_begin[n] is " + std::to_string(Q.row_begin[n]) + " but there are " +
            std::to_string(Q.nonzeros()) + " entries";
+  return std::nullopt;
+}
+
+// Everything else, on a view: offsets, column range, entries, row sums, right-hand sides.
+template <class Scalar>
+std::optional<std::string> value_problem(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
+                                         const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+  const int n = Q.n;
+  if (n < 0) return "the matrix has a negative size (" + std::to_string(n) + ")";
+  if (n == 0 && exit.empty()) {
+    // The empty system: accepted as the empty transient set.
+    for (std::size_t k = 0; k < rhs.size(); ++k)
+      if (!rhs[k].empty()) return "right-hand side " + std::to_string(k) + " is not empty but n = 0";
+    return std::nullopt;
+  }
+  if (n > 0) {
+    if (Q.row_begin[0] != 0) return "row_begin[0] is " + std::to_string(Q.row_begin[0]) + ", expected 0";
+    for (int i = 0; i < n; ++i)
+      if (Q.row_begin[i + 1] < Q.row_begin[i]) return "row_begin decreases at row " + std::to_string(i);
+  }
   if (exit.size() != static_cast<std::size_t>(n))
     return "exit has " + std::to_string(exit.size()) + " entries, expected n = " + std::to_string(n);
 
   for (int i = 0; i < n; ++i) {
     const auto row = [i] { return "row " + std::to_string(i) + " of Q: "; };  // only built for a message
     Scalar sum = exit[i];
-    if (auto why = entry_problem(exit[i])) return "exit[" + std::to_string(i) + "] " + *why;
+    if (!plain_entry(exit[i]))
+      if (auto why = entry_problem(exit[i])) return "exit[" + std::to_string(i) + "] " + *why;
     for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
       const int j = Q.col[e];
       if (j < 0 || j >= n)
         return row() + "column " + std::to_string(j) + " is outside [0, " + std::to_string(n) + ")";
-      if (auto why = entry_problem(Q.val[e])) return row() + "the entry in column " + std::to_string(j) + " " + *why;
+      if (!plain_entry(Q.val[e]))
+        if (auto why = entry_problem(Q.val[e])) return row() + "the entry in column " + std::to_string(j) + " " + *why;
       sum += Q.val[e];
     }
     if (magnitude(Scalar(sum - 1)) > row_sum_tolerance)
@@ -89,15 +114,25 @@ std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::v
       return "right-hand side " + std::to_string(k) + " has " + std::to_string(rhs[k].size()) +
              " entries, expected n = " + std::to_string(n);
     for (int i = 0; i < n; ++i)
-      if (auto why = rhs_problem(rhs[k][i]))
+      if (!plain_rhs(rhs[k][i]))
+        if (auto why = rhs_problem(rhs[k][i]))
         return "right-hand side " + std::to_string(k) + ", entry " + std::to_string(i) + " " + *why;
   }
   return std::nullopt;
 }
 
+template <class Scalar>
+std::optional<std::string> find_problem(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+                                        const Columns<Scalar>& rhs, const Scalar& row_sum_tolerance) {
+  if (auto problem = structure_problem(Q)) return problem;
+  if (Q.n == 0 && Q.row_begin.empty() && !exit.empty())  // the empty matrix with an exit: no offsets
+    return "row_begin has 0 entries, expected n + 1 = 1";
+  return value_problem(CsrView<Scalar>(Q), exit, rhs, row_sum_tolerance);
+}
+
 // R = A X − B (transposed: Aᵀ X − B) for X and B of the same, correct shape.
 template <class Scalar>
-Columns<Scalar> system_residual(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit,
+Columns<Scalar> system_residual(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
                                 const Columns<Scalar>& X, const Columns<Scalar>& B, bool transposed) {
   const std::vector<Scalar> diag = system_diagonal(Q, exit);
   Columns<Scalar> R(X.size());
@@ -129,11 +164,55 @@ bool has_shape(const Columns<Scalar>& X, const Columns<Scalar>& B, int n) {
 
 }  // namespace
 
+namespace {
+// The checks of find_problem for doubles as one tight pass that only answers "all well formed": a
+// chain has a million entries, and the pass that explains (find_problem) runs only when this says no.
+bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
+                         double row_sum_tolerance) {
+  const int n = Q.n;
+  if (n <= 0 || Q.row_begin[0] != 0 || exit.size() != static_cast<std::size_t>(n)) return false;
+  const std::int64_t* begin = Q.row_begin;
+  const int* col = Q.col;
+  const double* val = Q.val;
+  const auto columns = static_cast<unsigned>(n);
+  const std::int64_t entries = begin[n];
+  for (int i = 0; i < n; ++i) {
+    // Offsets rising and within the entries before the row is read (a later fall would come too late).
+    if (begin[i + 1] < begin[i] || begin[i + 1] > entries || !plain_entry(exit[i])) return false;
+    double sum = exit[i];
+    bool plain = true;
+    for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
+      plain &= static_cast<unsigned>(col[e]) < columns && plain_entry(val[e]);
+      sum += val[e];
+    }
+    if (!plain || !(std::fabs(sum - 1) <= row_sum_tolerance)) return false;
+  }
+  for (const auto& b : rhs) {
+    if (b.size() != static_cast<std::size_t>(n)) return false;
+    bool finite = true;
+    for (double v : b) finite &= plain_rhs(v);
+    if (!finite) return false;
+  }
+  return true;
+}
+}  // namespace
+
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance) {
   if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
-  return find_problem(Q, exit, rhs, row_sum_tolerance);
+  if (auto problem = structure_problem(Q)) return problem;
+  if (Q.n == 0 && Q.row_begin.empty() && !exit.empty()) return "row_begin has 0 entries, expected n + 1 = 1";
+  return find_input_problem(CsrView<double>(Q), exit, rhs, row_sum_tolerance);
 }
+
+std::optional<std::string> find_input_problem(const CsrView<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& rhs, double row_sum_tolerance) {
+  if (!(row_sum_tolerance >= 0)) return "the row-sum tolerance must be a number >= 0";
+  if (plainly_well_formed(Q, exit, rhs, row_sum_tolerance)) return std::nullopt;
+  return value_problem(Q, exit, rhs, row_sum_tolerance);
+}
+
+std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q) { return structure_problem(Q); }
 
 std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
                                               const std::vector<mpq_class>& exit,
@@ -143,19 +222,83 @@ std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
   return find_problem(Q, exit, rhs, mpq_class(row_sum_tolerance));
 }
 
-double residual_inf(const CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed) {
+  std::vector<double> scratch;
+  return residual_inf(Q, exit, X, B, transposed, scratch);
+}
+
+namespace {
+
+// ‖A X − B‖∞ row by row, each row of Q read once for all columns: r_i = (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j,
+// with A_ii summed in the same pass. K > 0 columns known at compile time (sums in registers), 0 any.
+template <std::size_t K>
+double forward_residual(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                        const Columns<double>& B, std::vector<double>& scratch) {
+  const std::size_t columns = K > 0 ? K : X.size();
+  double fixed[K > 0 ? K : 1];
+  scratch.resize(columns);
+  double* sums = K > 0 ? fixed : scratch.data();
+  std::vector<const double*> x(columns);
+  for (std::size_t k = 0; k < columns; ++k) x[k] = X[k].data();
+  double worst = 0.0;
+  for (int i = 0; i < Q.n; ++i) {
+    double d = exit[i];
+    for (std::size_t k = 0; k < columns; ++k) sums[k] = 0.0;
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      for (std::size_t k = 0; k < columns; ++k) sums[k] += q * x[k][j];
+    }
+    for (std::size_t k = 0; k < columns; ++k) {
+      const double r = (d * x[k][i] - B[k][i]) - sums[k];
+      if (!std::isfinite(r)) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, std::fabs(r));
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+// The double residual without a matrix of residuals: A X − B row by row (forward_residual); for
+// Aᵀ X − B, whose rows gather from every row of Q, one scratch vector per column, with the arithmetic
+// of system_residual: (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j in entry order.
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed, std::vector<double>& scratch) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (!has_shape(X, B, Q.n)) return kInfinity;
   for (const auto& x : X)
     for (double v : x)
       if (!std::isfinite(v)) return kInfinity;
-  double worst = 0.0;
-  for (const auto& r : system_residual(Q, exit, X, B, transposed))
-    for (double v : r) {
-      if (!std::isfinite(v)) return kInfinity;
-      worst = std::max(worst, std::fabs(v));
+  const std::size_t columns = X.size();
+  const std::size_t n = static_cast<std::size_t>(Q.n);
+  if (!transposed) {
+    switch (columns) {
+      case 1: return forward_residual<1>(Q, exit, X, B, scratch);
+      case 3: return forward_residual<3>(Q, exit, X, B, scratch);
+      default: return forward_residual<0>(Q, exit, X, B, scratch);
     }
+  }
+  double worst = 0.0;
+  const auto take = [&worst](double v) {
+    if (!std::isfinite(v)) worst = kInfinity;
+    else worst = std::max(worst, std::fabs(v));
+  };
+  scratch.resize(columns * n);
+  for (int i = 0; i < Q.n; ++i) {
+    const double d = system_diagonal(Q, exit, i);
+    for (std::size_t k = 0; k < columns; ++k) scratch[k * n + i] = d * X[k][i] - B[k][i];
+  }
+  for (int i = 0; i < Q.n; ++i)
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      for (std::size_t k = 0; k < columns; ++k) scratch[k * n + j] -= Q.val[e] * X[k][i];
+    }
+  for (double v : scratch) take(v);
   return worst;
 }
 
@@ -163,7 +306,7 @@ mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_clas
                        const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed) {
   if (!has_shape(X, B, Q.n)) return mpq_class(-1);
   mpq_class worst = 0;
-  for (const auto& r : system_residual(Q, exit, X, B, transposed))
+  for (const auto& r : system_residual(CsrView<mpq_class>(Q), exit, X, B, transposed))
     for (const mpq_class& v : r)
       if (abs(v) > worst) worst = abs(v);
   return worst;
