@@ -15,6 +15,7 @@ option(MRSC_BUILD_TESTS "Build the Catch2 tests" ON)
 option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
+# MRSC_MPI (mpirun -np K mrsc simulate) is declared in cmake/Dependencies.cmake: ON when MPI is found.
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

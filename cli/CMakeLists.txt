@@ -14,7 +14,21 @@ add_executable(mrsc
   CurvesCommand.cpp
   Output.cpp
   RunControl.cpp
-  SimulationArgs.cpp)
+  SimulationArgs.cpp
+  SimulationReport.cpp
+  SimulationPart.cpp
+  MergeCommand.cpp
+  Distributed.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+# MRSC_MPI (cmake/Dependencies.cmake): the MPI layer is cli/Mpi.cpp, else the one-process cli/NoMpi.cpp.
+# Only the C API is used; the skip macros keep the deprecated C++ bindings out of the build.
+if(MRSC_MPI)
+  target_sources(mrsc PRIVATE Mpi.cpp)
+  target_link_libraries(mrsc PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(mrsc PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+else()
+  target_sources(mrsc PRIVATE NoMpi.cpp)
+endif()

@@ -1,6 +1,7 @@
 // `mrsc crosscheck MODEL`: the exact analysis and a Monte Carlo run side by side, like with like;
 // exit 0 when every Monte Carlo interval covers the exact value, 1 when one does not.
 #include "Commands.hpp"
+#include "Distributed.hpp"
 #include "Output.hpp"
 #include "RunControl.hpp"
 #include "SimulationArgs.hpp"
@@ -50,13 +51,18 @@ int run_crosscheck(const CrosscheckArgs& args) {
   Model& m = read.model;
   apply_robots(m, robots_option(*args.simulation));
   require_controller(m);
+  // Under mpirun the ranks share the Monte Carlo trials (each also does the exact side: it is the same).
+  dist::JobDistribution job;
+  if (dist::size() > 1) o.simulation.distribution = &job;
   CrosscheckResult r = crosscheck(m, o);
   ctx.computed();
   const bool agree = r.agree();
   const bool interrupted = r.simulation.interrupted;
   // Stopped during the Monte Carlo run: the comparison over the trials done, marked, exit 130 or 3.
   const int code = interrupted ? (r.simulation.interrupted_by_signal ? 130 : 3) : agree ? 0 : 1;
-  if (r.tiny_probability)
+  if (!dist::root()) {
+    // Rank 0 prints; the others only had to take part.
+  } else if (r.tiny_probability)
     std::cerr << "warning: " << r.tiny_probability->str()
               << ": Monte Carlo draws with doubles, where it is 0 or loses digits. The comparisons within "
               << r.simulation.max_rounds << " rounds move by less than 1e-290 from it, but "
@@ -67,7 +73,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   else if (r.exact.underflow)
     std::cerr << "warning: probabilities of the exact side fell below 2e-308 (floating-point underflow): values that small "
                  "may be 0 or inexact; --solver rational is exact\n";
-  if (interrupted) std::cerr << "error: " << r.simulation.stopped_by << "\n";
+  if (interrupted && dist::root()) std::cerr << "error: " << r.simulation.stopped_by << "\n";
 
   if (args.json) {
     nlohmann::ordered_json j;
@@ -124,7 +130,9 @@ int run_crosscheck(const CrosscheckArgs& args) {
 
 void register_crosscheck(CLI::App& app, Runner& run) {
   auto args = std::make_shared<CrosscheckArgs>();
-  CLI::App* cmd = app.add_subcommand("crosscheck", "Compare the exact analysis with a Monte Carlo run of the same model");
+  CLI::App* cmd = app.add_subcommand("crosscheck", "Compare the exact analysis with a Monte Carlo run of the same model. "
+                                                  "Under `mpirun -np K` the K processes share the Monte Carlo trials, same "
+                                                  "results (docs/scaling.md)");
   cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
   add_simulation_options(cmd, args->simulation);
   cmd->add_option("--solver", args->solver, "Linear solver of the exact side: " + solver::solver_kind_names())->capture_default_str();

@@ -2,6 +2,7 @@
 // The supervisor is the backstop of the cooperative stop: it never touches the engines' data.
 #include "RunControl.hpp"
 
+#include "Distributed.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -61,8 +62,12 @@ void ProgressLine::clear() {
   shown_ = false;
 }
 
+// Of the ranks of an MPI job, rank 0 alone shows progress and warnings (cli/Distributed.hpp).
 RunContext::RunContext(const RunArgs& args, const char* command, bool json)
-    : line_(!args.quiet && (args.progress || ::isatty(::fileno(stderr)))), command_(command), json_(json), quiet_(args.quiet) {
+    : line_(dist::root() && !args.quiet && (args.progress || ::isatty(::fileno(stderr)))),
+      command_(command),
+      json_(json),
+      quiet_(args.quiet || !dist::root()) {
   max_input_ = cli::max_input_bytes(args);
   if (args.time_limit) {
     const double t = parse_real("--time-limit", *args.time_limit, "a positive number of seconds");

@@ -2,6 +2,7 @@
 // simulate and crosscheck; every bad value is an InputError naming the option (exit 2).
 #include "SimulationArgs.hpp"
 
+#include "Distributed.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -68,6 +69,8 @@ std::string simulation_progress_text(const mc::SimulationProgress& p, const mc::
   std::snprintf(buf, sizeof buf, "simulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
                 static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
                 fixed(ci.high, 4).c_str());
+  // Rank 0 sees its own trials only: say so rather than ask the others while they compute.
+  if (dist::size() > 1) return std::string(buf) + " (rank 0's share; " + std::to_string(dist::size()) + " ranks)";
   return buf;
 }
 

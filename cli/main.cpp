@@ -1,6 +1,7 @@
 // The `mrsc` command: dispatches to a subcommand and maps every error to its exit code, in this one
 // place: 0 success, 1 a finding, 2 invalid input, 3 could not complete, 130 interrupted, 4 a bug.
 #include "Commands.hpp"
+#include "Distributed.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -11,19 +12,53 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
+#include <ostream>
 #include <string_view>
 #include <system_error>
 
 namespace {
 
+namespace dist = mrsc::cli::dist;
+
 bool g_json = false;  // --json of the chosen subcommand: errors are then a JSON object on stdout
+// Several MPI ranks: a failure is kept, agreed on by every rank (dist::agree) and printed by rank 0.
+bool g_defer = false;
+dist::Failure g_failure;                // this rank's
+std::optional<dist::Failure> g_agreed;  // learnt from another rank while running (dist::RankFailure)
+
+void print_failure(const std::string& text, const std::string& json) {
+  std::cout.flush();
+  std::cerr << text << "\n";
+  if (!json.empty()) std::cout << json << "\n" << std::flush;
+}
 
 // The message on stderr and, with --json, {"error": ...} on stdout; returns the exit code.
 int fail(int code, const std::string& text, const std::string& message, const mrsc::SourceLoc* loc = nullptr) {
-  std::cout.flush();
-  std::cerr << text << "\n";
-  if (g_json) std::cout << mrsc::cli::error_json(code, loc, message) << "\n" << std::flush;
+  const std::string json = g_json ? mrsc::cli::error_json(code, loc, message) : "";
+  if (g_defer)
+    g_failure = {code, dist::rank(), text, json};
+  else
+    print_failure(text, json);
   return code;
+}
+
+// Every rank ends here: they agree on the first failure of any (rank 0 prints it) or on success.
+int finish_ranks(int code) {
+  std::optional<dist::Failure> f = g_agreed ? g_agreed : dist::agree(g_failure);
+  if (!f) return code;
+  if (dist::root()) {
+    std::string text = f->text;
+    if (f->rank != 0) text += " (on MPI rank " + std::to_string(f->rank) + " of " + std::to_string(dist::size()) + ")";
+    print_failure(text, f->json);
+  }
+  return f->code;
+}
+
+// Help and usage errors are the same on every rank: rank 0 alone shows them.
+std::ostream& null_stream() {
+  static std::ostream null(nullptr);
+  return null;
 }
 
 // The message without the "error: " every error type puts in front.
@@ -57,6 +92,9 @@ int run_command(const mrsc::cli::Runner& run) {
       return fail(3, "error: cannot write the results to standard output: " + why, why);
     }
     return code;
+  } catch (const dist::RankFailure& e) {
+    g_agreed = e.failure();
+    return e.failure().code;
   } catch (const mrsc::InputError& e) {
     return fail(2, e.what(), e.message(), &e.loc());
   } catch (const mrsc::StoppedError& e) {
@@ -81,7 +119,21 @@ int run_command(const mrsc::cli::Runner& run) {
 
 }  // namespace
 
+int run_main(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  try {
+    dist::start(argc, argv);
+  } catch (const mrsc::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  const int code = run_main(argc, argv);
+  dist::stop();
+  return code;
+}
+
+int run_main(int argc, char** argv) {
   CLI::App app{"mrsc: check, analyse and synthesise controllers for minimalist multi-robot systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mrsc 0.1.0");
@@ -97,26 +149,39 @@ int main(int argc, char** argv) {
   mrsc::cli::register_synth(app, run);
   mrsc::cli::register_construction(app, run);
   mrsc::cli::register_curves(app, run);
+  mrsc::cli::register_merge(app, run);
   for (CLI::App* sub : app.get_subcommands({})) mrsc::cli::add_exit_codes(sub);
+  std::ostream& out = dist::root() ? std::cout : null_stream();
+  std::ostream& err = dist::root() ? std::cerr : null_stream();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
     // Usage errors are invalid input too: exit 2 with CLI11's message.
     g_json = json_requested(app, false, argc, argv);
-    app.exit(e);
+    app.exit(e, out, err);
     if (g_json) std::cout << mrsc::cli::error_json(2, nullptr, e.what()) << "\n";
     return 2;
   } catch (const mrsc::InputError& e) {
     // An option value checked while parsing (the integer options).
     g_json = json_requested(app, false, argc, argv);
+    if (!dist::root()) return 2;
     return fail(2, e.what(), e.message(), &e.loc());
   }
   g_json = json_requested(app, true, argc, argv);
-  return run_command(run);
+  if (dist::size() == 1) return run_command(run);
+  // Several MPI ranks: the commands that share their work, and the rest refused (on every rank alike).
+  g_defer = true;
+  const std::string command = app.get_subcommands().front()->get_name();
+  if (command != "simulate" && command != "crosscheck")
+    run = [command] {
+      dist::require_single_process(command);
+      return 0;
+    };
+  return finish_ranks(run_command(run));
 }

@@ -85,6 +85,24 @@ mrsc_require(NLopt_FOUND "NLopt (C++)" libnlopt-cxx-dev)
 
 find_package(Threads REQUIRED)
 
+# MPI (Open MPI from Debian: libopenmpi-dev, openmpi-bin), optional: `mpirun -np K mrsc simulate`
+# shares the trials between K processes (docs/scaling.md). MRSC_MPI defaults to ON when MPI is found,
+# so a machine without it still builds everything (--shard and `mrsc merge` need no MPI).
+if(NOT DEFINED MRSC_MPI OR MRSC_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
+option(MRSC_MPI "mpirun -np K mrsc simulate/crosscheck (needs MPI: Debian libopenmpi-dev openmpi-bin)" ${MPI_CXX_FOUND})
+if(MRSC_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR
+    "mrsc: MRSC_MPI is ON but no MPI for C++ was found. Install the Debian packages 'libopenmpi-dev openmpi-bin' "
+    "(apt-get install libopenmpi-dev openmpi-bin), or configure with -DMRSC_MPI=OFF.")
+endif()
+if(MRSC_MPI)
+  message(STATUS "mrsc: MPI ${MPI_CXX_VERSION} found: mpirun -np K mrsc simulate is on")
+else()
+  message(STATUS "mrsc: building without MPI (MRSC_MPI=OFF); --shard and mrsc merge still work")
+endif()
+
 if(MRSC_BUILD_TESTS)
   find_package(Catch2 2.13 QUIET)
   mrsc_require(Catch2_FOUND "Catch2 v2" catch2)

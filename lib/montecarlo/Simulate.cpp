@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <condition_variable>
 #include <exception>
+#include <stdexcept>
 #include <map>
 #include <mutex>
 #include <string>
@@ -20,57 +21,29 @@
 namespace mrsc::mc {
 namespace {
 
-__extension__ using u128 = unsigned __int128;
-
-// The integer counts of a set of trials; adding two is exact and order-free.
-struct Tally {
-  std::uint64_t trials = 0, successes = 0, failures = 0, timeouts = 0, stuck = 0;
-  std::uint64_t ended = 0;
-  u128 rounds_sum = 0, rounds_squares = 0;  // over ended trials
-  std::uint64_t rounds_simulated = 0;
-  std::vector<std::uint64_t> reached, ended_in;
-
-  explicit Tally(int states) : reached(static_cast<std::size_t>(states), 0), ended_in(static_cast<std::size_t>(states), 0) {}
-
-  void add(const TrialRunner::Summary& s, const std::vector<StateId>& reached_states) {
-    ++trials;
-    rounds_simulated += static_cast<std::uint64_t>(s.rounds_simulated);
-    switch (s.outcome) {
-      case TrialOutcome::Success:
-        ++successes;
-        ++ended_in[static_cast<std::size_t>(s.terminal)];
-        break;
-      case TrialOutcome::Failure: ++failures; break;
-      case TrialOutcome::Timeout:
-        ++timeouts;
-        if (s.stuck) ++stuck;
-        break;
-    }
-    if (s.outcome != TrialOutcome::Timeout) {
-      ++ended;
-      const auto r = static_cast<u128>(s.rounds);
-      rounds_sum += r;
-      rounds_squares += r * r;
-    }
-    for (StateId u : reached_states) ++reached[static_cast<std::size_t>(u)];
+// One finished trial into the counts.
+void add_trial(TrialCounts& c, const TrialRunner::Summary& s, const std::vector<StateId>& reached_states) {
+  ++c.trials;
+  c.rounds_simulated += static_cast<std::uint64_t>(s.rounds_simulated);
+  switch (s.outcome) {
+    case TrialOutcome::Success:
+      ++c.successes;
+      ++c.ended_in[static_cast<std::size_t>(s.terminal)];
+      break;
+    case TrialOutcome::Failure: ++c.failures; break;
+    case TrialOutcome::Timeout:
+      ++c.timeouts;
+      if (s.stuck) ++c.stuck;
+      break;
   }
-
-  void add(const Tally& o) {
-    trials += o.trials;
-    successes += o.successes;
-    failures += o.failures;
-    timeouts += o.timeouts;
-    stuck += o.stuck;
-    ended += o.ended;
-    rounds_sum += o.rounds_sum;
-    rounds_squares += o.rounds_squares;
-    rounds_simulated += o.rounds_simulated;
-    for (std::size_t i = 0; i < reached.size(); ++i) {
-      reached[i] += o.reached[i];
-      ended_in[i] += o.ended_in[i];
-    }
+  if (s.outcome != TrialOutcome::Timeout) {
+    ++c.ended;
+    const auto r = static_cast<u128>(s.rounds);
+    c.rounds_sum += r;
+    c.rounds_squares += r * r;
   }
-};
+  for (StateId u : reached_states) ++c.reached[static_cast<std::size_t>(u)];
+}
 
 long double to_long_double(u128 x) {
   return static_cast<long double>(static_cast<std::uint64_t>(x >> 64)) * 18446744073709551616.0L +
@@ -158,14 +131,16 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   const auto started = std::chrono::steady_clock::now();
   const int threads = resolve_threads(options.threads);
   const bool paper = options.stop == StopRule::Paper;
-  const std::uint64_t target = options.stop == StopRule::Trials      ? options.trials
-                               : options.stop == StopRule::Hoeffding ? hoeffding_trials(options.precision, options.confidence)
-                                                                     : kMaxTrials;
+  const std::uint64_t target = planned_trials(options);
+  // This process's trials: all of them, or its share of a distributed run (MPI ranks, --shard).
+  const TrialRange range = options.distribution ? options.distribution->part({0, target}, paper) : TrialRange{0, target};
+  if (paper && range != TrialRange{0, target})
+    throw std::logic_error("simulate: the paper rule decides on prefixes of every trial and cannot run a share of them");
   // Blocks of consecutive trial indices. Their size matters for the paper rule only (it checks
   // at block ends); otherwise it just spreads the work.
   const std::uint64_t block = paper ? kPaperBatch
-                                    : std::clamp<std::uint64_t>(target / (static_cast<std::uint64_t>(threads) * 16), 1, 4096);
-  const std::uint64_t block_count = (target + block - 1) / block;
+                                    : std::clamp<std::uint64_t>(range.size() / (static_cast<std::uint64_t>(threads) * 16), 1, 4096);
+  const std::uint64_t block_count = (range.size() + block - 1) / block;
 
   std::atomic<std::uint64_t> next_block{0};
   std::atomic<bool> stop{false};
@@ -175,23 +150,23 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   std::condition_variable wake;
   int running = 0;  // workers started and not yet finished
   std::exception_ptr error;
-  Tally total(model.state_count);
-  std::map<std::uint64_t, Tally> pending;  // paper rule: finished blocks not yet taken in order
+  TrialCounts total(model.state_count);
+  std::map<std::uint64_t, TrialCounts> pending;  // paper rule: finished blocks not yet taken in order
 
   auto worker = [&] {
     try {
       TrialRunner runner(model);
-      Tally mine(model.state_count);
+      TrialCounts mine(model.state_count);
       while (!stop.load(std::memory_order_relaxed)) {
         const std::uint64_t b = next_block.fetch_add(1);
         if (b >= block_count) break;
-        const std::uint64_t first = b * block, last = std::min(target, first + block);
-        Tally t(model.state_count);
+        const std::uint64_t first = range.first + b * block, last = std::min(range.last, first + block);
+        TrialCounts t(model.state_count);
         for (std::uint64_t i = first; i < last; ++i) {
           // A stop finishes the trial under way only: a block can be long.
           if (interrupted.load(std::memory_order_relaxed)) break;
           const TrialRunner::Summary s = runner.run(options.seed, i, options.max_rounds);
-          t.add(s, runner.reached());
+          add_trial(t, s, runner.reached());
         }
         done.fetch_add(t.trials, std::memory_order_relaxed);
         done_successes.fetch_add(t.successes, std::memory_order_relaxed);
@@ -281,7 +256,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         last_report = now;
         SimulationProgress p;
         p.trials_done = done.load();
-        p.trials_target = paper ? 0 : target;
+        p.trials_target = paper ? 0 : range.size();
         p.successes = done_successes.load();
         p.seconds = std::chrono::duration<double>(now - started).count();
         lock.unlock();
@@ -296,10 +271,25 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   if (interrupted)
     for (const auto& [b, t] : pending) total.add(t);
 
+  RunFlags flags{started_threads, interrupted.load(), interrupted && options.stop_condition && options.stop_condition->interrupted()};
+  if (options.distribution) options.distribution->combine(total, flags);
+
+  SimulationResult r = summarize(total, model.robots, options);
+  r.threads = flags.threads;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (flags.interrupted) {
+    r.interrupted = true;
+    r.interrupted_by_signal = flags.interrupted_by_signal;
+    r.stopped_by = (options.stop_condition ? options.stop_condition->stop_message("simulating") : std::string("stopped")) + "; " +
+                   std::to_string(r.trials) + " trials done";
+  }
+  return r;
+}
+
+SimulationResult summarize(const TrialCounts& total, int robots, const SimulationOptions& options) {
   SimulationResult r;
-  r.robots = model.robots;
+  r.robots = robots;
   r.seed = options.seed;
-  r.threads = started_threads;
   r.max_rounds = options.max_rounds;
   r.stop = options.stop;
   r.precision = options.stop == StopRule::Trials ? 0.0 : options.precision;
@@ -314,16 +304,19 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   r.p_timeout = proportion_interval(options.interval, r.timeouts, r.trials, options.confidence);
   r.rounds = normal_mean_interval(total.ended, to_long_double(total.rounds_sum), to_long_double(total.rounds_squares),
                                   options.confidence);
-  r.reached = std::move(total.reached);
-  r.ended_in = std::move(total.ended_in);
+  r.reached = total.reached;
+  r.ended_in = total.ended_in;
   r.rounds_simulated = total.rounds_simulated;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (interrupted) {
-    r.interrupted = true;
-    r.interrupted_by_signal = options.stop_condition->interrupted();
-    r.stopped_by = options.stop_condition->stop_message("simulating") + "; " + std::to_string(r.trials) + " trials done";
-  }
   return r;
+}
+
+std::uint64_t planned_trials(const SimulationOptions& options) {
+  switch (options.stop) {
+    case StopRule::Trials: return options.trials;
+    case StopRule::Hoeffding: return hoeffding_trials(options.precision, options.confidence);
+    case StopRule::Paper: return kMaxTrials;
+  }
+  return options.trials;
 }
 
 }  // namespace mrsc::mc

@@ -8,6 +8,7 @@
 #include "montecarlo/CompiledModel.hpp"
 #include "montecarlo/Interval.hpp"
 #include "montecarlo/Trial.hpp"
+#include "montecarlo/TrialCounts.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -57,7 +58,13 @@ struct SimulationOptions {
   // --time-limit and SIGINT/SIGTERM: when it asks to stop, the workers finish their current trial and
   // the result covers the trials done so far, marked `interrupted` (nothing is thrown).
   const StopCondition* stop_condition = nullptr;
+  // Null: this process runs every trial. Otherwise it runs distribution->part() of them and the result
+  // is over the counts distribution->combine() gives (the whole run's, over MPI ranks).
+  TrialDistribution* distribution = nullptr;
 };
+
+// The number of trials a run plans (kMaxTrials for the paper rule, which stops on its own).
+std::uint64_t planned_trials(const SimulationOptions& options);
 
 // The most worker threads a run starts: 4 per hardware thread (at least 4). More only cost memory.
 int max_threads();
@@ -113,5 +120,9 @@ struct SimulationResult {
 // to start are done without, when at least one started (ResourceError otherwise).
 SimulationResult simulate(const Model& model, const SimulationOptions& options);
 SimulationResult simulate(const CompiledModel& model, const SimulationOptions& options);
+
+// The estimates and intervals of a run from its counts (what simulate() ends with; `mrsc merge` too).
+// Sets every field but threads, seconds, tiny_probability and the interruption.
+SimulationResult summarize(const TrialCounts& counts, int robots, const SimulationOptions& options);
 
 }  // namespace mrsc::mc
