@@ -39,8 +39,8 @@ void require_same_run(const SimulationPart& first, const std::string& first_file
     s << x;
     return s.str();
   };
+  differ("robots", num(p.robots), num(first.robots));  // before the digest, which covers it too
   differ("model digest", p.digest, first.digest);
-  differ("robots", num(p.robots), num(first.robots));
   differ("seed", num(p.options.seed), num(first.options.seed));
   differ("max rounds", num(p.options.max_rounds), num(first.options.max_rounds));
   differ("stop rule", std::string(mc::stop_rule_name(p.options.stop)), std::string(mc::stop_rule_name(first.options.stop)));

@@ -1,10 +1,13 @@
 #!/bin/sh
 # Installs the Debian packages mrsc builds against, when any is missing (make build/test/demo run this).
 # As root it runs apt-get; otherwise it prints the command to run and fails.
+# Open MPI (libopenmpi-dev, openmpi-bin) is optional for the build (-DMRSC_MPI=OFF builds without it),
+# but installed here so that make test and CI build and test `mpirun -np K mrsc simulate`.
 set -eu
 
 PACKAGES="cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
-libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev"
+libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev \
+libopenmpi-dev openmpi-bin"
 
 missing=""
 for p in $PACKAGES; do

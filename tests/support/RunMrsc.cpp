@@ -81,4 +81,8 @@ CliRun run_mrsc_limited(const std::string& args, long kib) {
   return run_script("ulimit -v " + std::to_string(kib) + "; MRSC " + args + " </dev/null >OUT 2>ERR");
 }
 
+CliRun run_mrsc_launched(const std::string& launcher, const std::string& args) {
+  return run_script(launcher + " MRSC " + args + " </dev/null >OUT 2>ERR");
+}
+
 }  // namespace mrsc::test

@@ -22,6 +22,11 @@ CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals
 // `mrsc ARGS` under a virtual-memory limit of `kib` KiB (ulimit -v), as on a machine with little memory.
 CliRun run_mrsc_limited(const std::string& args, long kib);
 
+// `LAUNCHER mrsc ARGS`, e.g. LAUNCHER = "mpirun -np 2": shell text in front of the binary. The words
+// MRSC, OUT and ERR must not appear in it (run_mrsc's placeholders); `MRSC` in ARGS is the binary again
+// (for mpirun's "A : B" form).
+CliRun run_mrsc_launched(const std::string& launcher, const std::string& args);
+
 // A single-quoted shell word.
 std::string quote(const std::string& text);
 

@@ -1,6 +1,6 @@
 # tests/lib/montecarlo: the Monte Carlo engine (lib/montecarlo) and the `mrsc simulate` command.
 mrsc_add_test(test_lib_montecarlo
-  SOURCES interval_test.cpp trial_test.cpp round_rules_test.cpp simulate_test.cpp
+  SOURCES interval_test.cpp trial_test.cpp round_rules_test.cpp simulate_test.cpp distribution_test.cpp
   LIBS mrsc_montecarlo mrsc_test_support)
 # Random models against the exact brute force: the heaviest case here.
 mrsc_add_test(test_lib_montecarlo_brute_force

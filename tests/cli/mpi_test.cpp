@@ -1,0 +1,85 @@
+// mpirun -np 2 mrsc simulate / crosscheck (built with MRSC_MPI): the ranks' output is one process's,
+// bit for bit, and a failure on any rank ends every rank with its exit code instead of a hang.
+#include "DistributedHelpers.hpp"
+#include "support/RunMrsc.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+using mrsc::test::example;
+using mrsc::test::quote;
+using mrsc::test::run_mrsc;
+using mrsc::test::run_mrsc_launched;
+using mrsc::test::ScratchDir;
+using mrsc::test::without_threads_json;
+using mrsc::test::without_threads_line;
+
+namespace {
+
+// Open MPI refuses root without these (a container); `timeout` turns a hang into a failure. Open MPI's
+// own allocations at start-up are not freed, which the leak checker of the sanitizer build would report.
+std::string mpirun(int ranks) {
+  return "timeout 120 env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 " +
+         quote(MRSC_MPIEXEC) + " -np " + std::to_string(ranks) + " --oversubscribe";
+}
+
+}  // namespace
+
+TEST_CASE("mpirun -np 2 simulate prints the single process's output bit for bit", "[cli][mpi]") {
+  for (const std::string run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 40000 --seed 9 --max-rounds 3",
+                                example("aliasing/stateless.yaml") + " --precision 0.02 --seed 4"}) {
+    INFO(run);
+    const auto one = run_mrsc("simulate " + run + " --threads 1");
+    const auto one_json = run_mrsc("simulate " + run + " --threads 1 --json");
+    const auto mpi = run_mrsc_launched(mpirun(2), "simulate " + run + " --threads 1");
+    const auto mpi_json = run_mrsc_launched(mpirun(2), "simulate " + run + " --threads 2 --json");
+    INFO(mpi.err);
+    REQUIRE(mpi.code == 0);
+    REQUIRE(mpi_json.code == 0);
+    CHECK(without_threads_line(mpi.out) == without_threads_line(one.out));
+    CHECK(without_threads_json(mpi_json.out) == without_threads_json(one_json.out));
+    // Two ranks of one thread are two threads: then every byte is the same.
+    CHECK(mpi.out == run_mrsc("simulate " + run + " --threads 2").out);
+  }
+}
+
+TEST_CASE("mpirun -np 2 crosscheck, and a shard run on 2 ranks, give the single process's numbers", "[cli][mpi]") {
+  const std::string run = example("aliasing/internal-state.yaml") + " --robots 3 --trials 30000 --seed 3";
+  const auto one = run_mrsc("crosscheck " + run + " --json");
+  const auto mpi = run_mrsc_launched(mpirun(2), "crosscheck " + run + " --json");
+  INFO(mpi.err);
+  REQUIRE(one.code == 0);
+  CHECK(mpi.code == 0);
+  CHECK(mpi.out == one.out);
+
+  ScratchDir scratch("mrsc-mpi-test");
+  const std::string p0 = scratch.path("p0.json"), p1 = scratch.path("p1.json");
+  REQUIRE(run_mrsc("simulate " + run + " --shard 0/2 --out " + quote(p0)).code == 0);
+  REQUIRE(run_mrsc_launched(mpirun(2), "simulate " + run + " --shard 1/2 --out " + quote(p1)).code == 0);
+  const auto merged = run_mrsc("merge " + quote(p0) + " " + quote(p1) + " --json");
+  CHECK(without_threads_json(merged.out) == without_threads_json(run_mrsc("simulate " + run + " --json").out));
+}
+
+TEST_CASE("under mpirun a failure on one rank ends every rank with its exit code, reported once", "[cli][mpi]") {
+  const std::string model = example("aliasing/internal-state.yaml");
+  // Every rank fails alike: one message.
+  auto r = run_mrsc_launched(mpirun(2), "simulate /no/such/model.yaml");
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  const std::string message = "/no/such/model.yaml: error: cannot open the file";
+  CHECK(r.err.find(message) != std::string::npos);
+  CHECK(r.err.find(message) == r.err.rfind(message));
+  // Rank 1 alone cannot read its model (mpirun's "A : B" form) while rank 0 runs its trials.
+  r = run_mrsc_launched(mpirun(1), "simulate " + model + " --trials 200000 --json : -np 1 MRSC simulate /no/such/model.yaml --json");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains(message) && Catch::Contains("(on MPI rank 1 of 2)"));
+  CHECK_THAT(r.out, Catch::Contains("\"error\"") && Catch::Contains("cannot open the file"));
+  // What cannot be split says so.
+  r = run_mrsc_launched(mpirun(2), "simulate " + model + " --precision 0.05 --stop paper");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("cannot be split between MPI processes"));
+  r = run_mrsc_launched(mpirun(2), "analyze " + model);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("mrsc analyze does not share its work between MPI processes"));
+}
