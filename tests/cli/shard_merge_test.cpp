@@ -140,7 +140,7 @@ TEST_CASE("merge refuses parts of different runs, duplicates, missing shards and
   refused(quote(scratch.path("no-such-part.json")), "no-such-part.json");
 }
 
-TEST_CASE("--shard and --out are checked before the trials, and the paper rule cannot be sharded", "[cli][shard]") {
+TEST_CASE("the options --shard and --out are checked before the trials, and the paper rule cannot be sharded", "[cli][shard]") {
   ScratchDir scratch("mrsc-shard-args-test");
   const std::string model = example("aliasing/internal-state.yaml");
   for (const char* shard : {"3", "3/3", "-1/3", "0/0", "a/b", "1/2/3", "0.5/2"}) {
