@@ -30,6 +30,8 @@ int launcher_rank() {
   return 0;
 }
 
+std::optional<Failure> g_agreed;
+
 }  // namespace
 
 void start(int& argc, char**& argv) {
@@ -75,12 +77,15 @@ std::optional<Failure> agree(const Failure& mine) {
   f.code = std::atoi(packed.substr(0, nl).c_str());
   f.text = packed.substr(nl + 1, nul - nl - 1);
   f.json = packed.substr(nul + 1);
+  g_agreed = f;
   return f;
 }
 
+const std::optional<Failure>& agreed_failure() { return g_agreed; }
+
 void require_single_process(const std::string& command) {
   if (size() > 1)
-    throw InputError("mrsc " + command + " does not share its work between MPI processes (simulate and crosscheck do): "
+    throw InputError("mrsc " + command + " does not share its work between MPI processes (simulate, crosscheck and synth --evaluator mc do): "
                      "run it without mpirun, or with -np 1; it was started as " + std::to_string(size()) + " processes");
 }
 
@@ -111,7 +116,14 @@ void JobDistribution::combine(mc::TrialCounts& counts, mc::RunFlags& flags) {
     return;
   }
   // Another rank may have failed instead of finishing its trials: learn it here rather than wait.
-  if (auto failed = agree({})) throw RankFailure(*failed);
+  if (auto failed = agree({})) {
+    if (failed->code == 3 || failed->code == 130) {
+      std::string message = failed->text;
+      if (message.rfind("error: ", 0) == 0) message.erase(0, 7);
+      throw StoppedError(failed->code == 130 ? StoppedError::Why::Signal : StoppedError::Why::TimeLimit, message);
+    }
+    throw RankFailure(*failed);
+  }
   const int states = static_cast<int>(counts.reached.size());
   std::vector<std::uint64_t> words = counts.to_words();
   words.push_back(static_cast<std::uint64_t>(flags.threads));

@@ -43,8 +43,11 @@ private:
 
 // The one collective that keeps ranks from waiting for each other forever: every rank calls it at
 // the same points (before each exchange of counts, and once when its command ends, or fails: main).
-// `mine` is this rank's failure (code 0: none). Returns the failure of the lowest failing rank, if any.
+// `mine` is this rank's failure (code 0: none). Returns the failure of the lowest failing rank, if any;
+// after one, the ranks that failed have left, so no rank calls agree() again (agreed_failure()).
 std::optional<Failure> agree(const Failure& mine);
+// The failure an agree() learnt, if one did.
+const std::optional<Failure>& agreed_failure();
 
 // Refuses (InputError) a command that does not share its work between ranks when there are several.
 void require_single_process(const std::string& command);
@@ -59,7 +62,9 @@ inline constexpr std::uint64_t kMaxShards = 1'000'000;
 Shard parse_shard(const std::string& text);
 
 // The trials of a Monte Carlo run this process runs: its rank's part of its shard's part. Counts are
-// summed over the ranks; what this process's shard did is kept for the part file.
+// summed over the ranks; what this process's shard did is kept for the part file. When another rank
+// failed, combine() throws RankFailure, or StoppedError when that rank was stopped (time limit,
+// signal), so that a stop is handled as a stop everywhere (synth -o writes the best so far).
 class JobDistribution final : public mc::TrialDistribution {
 public:
   explicit JobDistribution(Shard shard = {}) : shard_(shard) {}

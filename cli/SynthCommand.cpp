@@ -2,6 +2,7 @@
 // with the controller (-o), prints it in the table notation of Tables 5.1-5.4, the decisions, the
 // analysis and the design-check findings. Exit 1 when the controller has an error-level finding.
 #include "Commands.hpp"
+#include "Distributed.hpp"
 #include "Output.hpp"
 #include "RunControl.hpp"
 
@@ -233,6 +234,15 @@ int run_synth(const SynthArgs& a) {
   const int file_robots = input.model.robots;
   apply_robots(input.model, a.robots);
   opts.evaluator.stop = ctx.stop();
+  // Under mpirun the ranks share each Monte Carlo evaluation's trials and run the same synthesis in
+  // step (every evaluation gives every rank the same numbers); rank 0 prints and writes -o.
+  dist::JobDistribution job;
+  if (dist::size() > 1) {
+    if (opts.evaluator.kind != synth::EvaluatorKind::MonteCarlo)
+      throw InputError("mrsc synth shares only Monte Carlo evaluations between MPI processes: give --evaluator mc, or run "
+                       "it without mpirun (the exact evaluator would do the same work on every rank)");
+    opts.evaluator.distribution = &job;
+  }
   synth::BestSoFar best;
   opts.best_so_far = &best;
   synth::SynthesisResult r;
@@ -242,7 +252,9 @@ int run_synth(const SynthArgs& a) {
     // Stopped (Ctrl-C, --time-limit): with -o, the best controller evaluated so far is written, whole,
     // with a header that says so; then the stop takes its exit code (130 or 3) in main.
     ctx.progress().clear();
-    if (!a.out.empty() && best.controller) {
+    if (!dist::root()) {
+      // Rank 0 writes the best so far.
+    } else if (!a.out.empty() && best.controller) {
       Model written = input.model;
       written.robots = file_robots;
       written.controller = *best.controller;
@@ -261,7 +273,7 @@ int run_synth(const SynthArgs& a) {
   Model written = r.model;
   written.robots = file_robots;
   const std::string text = file_text(a, r, written);
-  if (!a.out.empty()) write_output(a.out, text);
+  if (!a.out.empty() && dist::root()) write_output(a.out, text);
   Model checked = read_model_string(text, a.out.empty() ? "<synthesized>" : a.out).model;
   checked.robots = r.model.robots;
 
@@ -291,6 +303,7 @@ int run_synth(const SynthArgs& a) {
     so.seed = opts.evaluator.seed;
     so.threads = opts.evaluator.threads;
     so.stop_condition = ctx.stop();
+    so.distribution = opts.evaluator.distribution;
     const mc::SimulationResult res = mc::simulate(checked, so);
     if (res.interrupted) ctx.stop()->check("the Monte Carlo analysis of the synthesized controller");
     analysis = {{"engine", "mc"}, {"trials", res.trials}, {"p_success", res.p_success.estimate}, {"p_failure", res.p_failure.estimate},
@@ -388,7 +401,9 @@ int run_synth(const SynthArgs& a) {
 
 void register_synth(CLI::App& app, Runner& run) {
   auto a = std::make_shared<SynthArgs>();
-  CLI::App* cmd = app.add_subcommand("synth", "Synthesize a controller for the model's world and task (docs/synthesis.md)");
+  CLI::App* cmd = app.add_subcommand("synth", "Synthesize a controller for the model's world and task (docs/synthesis.md). "
+                                                "With --evaluator mc under `mpirun -np K`, the K processes share each "
+                                                "evaluation's trials, same results (docs/scaling.md)");
   cmd->add_option("model", a->model, "Model file (mrsc/1 YAML); its controller, if any, is ignored")->required();
   cmd->add_option("--method", a->method, "dact-nois-nocomm (Fig. 4.4), dact-is-nocomm (4.5), dact-nois-comm (4.6), pact-nois-nocomm (4.7)")->required();
   cmd->add_option("-o,--output", a->out, "Write the model with the synthesized controller to this file");

@@ -25,7 +25,6 @@ bool g_json = false;  // --json of the chosen subcommand: errors are then a JSON
 // Several MPI ranks: a failure is kept, agreed on by every rank (dist::agree) and printed by rank 0.
 bool g_defer = false;
 dist::Failure g_failure;                // this rank's
-std::optional<dist::Failure> g_agreed;  // learnt from another rank while running (dist::RankFailure)
 
 void print_failure(const std::string& text, const std::string& json) {
   std::cout.flush();
@@ -45,7 +44,9 @@ int fail(int code, const std::string& text, const std::string& message, const mr
 
 // Every rank ends here: they agree on the first failure of any (rank 0 prints it) or on success.
 int finish_ranks(int code) {
-  std::optional<dist::Failure> f = g_agreed ? g_agreed : dist::agree(g_failure);
+  // A failure learnt while running (dist::RankFailure, or a stop of another rank): the ranks that
+  // failed have left, so no second agreement.
+  std::optional<dist::Failure> f = dist::agreed_failure() ? dist::agreed_failure() : dist::agree(g_failure);
   if (!f) return code;
   if (dist::root()) {
     std::string text = f->text;
@@ -93,8 +94,7 @@ int run_command(const mrsc::cli::Runner& run) {
     }
     return code;
   } catch (const dist::RankFailure& e) {
-    g_agreed = e.failure();
-    return e.failure().code;
+    return e.failure().code;  // printed by finish_ranks()
   } catch (const mrsc::InputError& e) {
     return fail(2, e.what(), e.message(), &e.loc());
   } catch (const mrsc::StoppedError& e) {
@@ -178,7 +178,7 @@ int run_main(int argc, char** argv) {
   // Several MPI ranks: the commands that share their work, and the rest refused (on every rank alike).
   g_defer = true;
   const std::string command = app.get_subcommands().front()->get_name();
-  if (command != "simulate" && command != "crosscheck")
+  if (command != "simulate" && command != "crosscheck" && command != "synth")
     run = [command] {
       dist::require_single_process(command);
       return 0;

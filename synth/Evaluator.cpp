@@ -2,6 +2,7 @@
 // same for every candidate, so that Monte Carlo comparisons use common random numbers).
 #include "synth/Evaluator.hpp"
 
+#include "model/Errors.hpp"
 #include "parse/ModelWriter.hpp"
 
 #include "montecarlo/Simulate.hpp"
@@ -86,10 +87,17 @@ Evaluation Evaluator::evaluate(const Model& model) {
     s.threads = options_.threads;
     if (options_.horizon) s.max_rounds = static_cast<int>(std::clamp<long>(*options_.horizon, 1, mc::kMaxMaxRounds));
     s.stop_condition = options_.stop;
+    s.distribution = options_.distribution;
     mc::validate(s);
     mc::SimulationResult r = mc::simulate(model, s);
     // A stopped run is a partial estimate: no score for a candidate.
-    if (r.interrupted) poll(options_.stop, "synthesis (a Monte Carlo evaluation)");
+    if (r.interrupted) {
+      poll(options_.stop, "synthesis (a Monte Carlo evaluation)");
+      // Stopped on another MPI rank only (the flags are combined with the counts): every rank stops
+      // at this same evaluation, so that they stay in step.
+      throw StoppedError(r.interrupted_by_signal ? StoppedError::Why::Signal : StoppedError::Why::TimeLimit,
+                         "synthesis (a Monte Carlo evaluation) was stopped on another MPI rank: " + r.stopped_by);
+    }
     const double n = static_cast<double>(r.trials);
     e.p_success = static_cast<double>(r.successes) / n;
     e.p_failure = static_cast<double>(r.failures) / n;

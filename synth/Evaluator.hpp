@@ -4,6 +4,7 @@
 
 #include "model/Model.hpp"
 #include "model/StopCondition.hpp"
+#include "montecarlo/TrialCounts.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -26,6 +27,8 @@ struct EvaluatorOptions {
   // --time-limit and SIGINT/SIGTERM: polled before and inside every evaluation (StoppedError), with
   // the evaluations and the best score so far as progress.
   const StopCondition* stop = nullptr;
+  // mc: each evaluation's trials shared between processes (MPI ranks; cli/Distributed.hpp), or null.
+  mc::TrialDistribution* distribution = nullptr;
 };
 
 // The best controller evaluated so far, kept where the caller can read it when the run is stopped

@@ -4,7 +4,11 @@
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 using mrsc::test::example;
@@ -82,4 +86,47 @@ TEST_CASE("under mpirun a failure on one rank ends every rank with its exit code
   r = run_mrsc_launched(mpirun(2), "analyze " + model);
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("mrsc analyze does not share its work between MPI processes"));
+}
+
+TEST_CASE("mpirun -np 2 synth --evaluator mc runs the single process's synthesis, and a stop writes the best so far",
+          "[cli][mpi][synth]") {
+  ScratchDir scratch("mrsc-mpi-synth-test");
+  const std::string one_out = scratch.path("one.yaml"), mpi_out = scratch.path("mpi.yaml");
+  const std::string run = "synth " + example("aliasing/internal-state.yaml") +
+                          " --robots 3 --method pact-nois-nocomm --evaluator mc --trials 2000 --generations 3 --threads 1 --json";
+  const auto one = run_mrsc(run + " -o " + quote(one_out));
+  const auto mpi = run_mrsc_launched(mpirun(2), run + " -o " + quote(mpi_out));
+  INFO(mpi.err);
+  REQUIRE(one.code == 0);
+  REQUIRE(mpi.code == 0);
+  auto timeless = [](const std::string& text, const std::string& out) {
+    auto j = nlohmann::json::parse(text);
+    j.erase("seconds");
+    j.erase("evaluation_seconds");
+    j.erase("output");
+    std::string s = j.dump();
+    for (std::size_t at = s.find(out); at != std::string::npos; at = s.find(out)) s.replace(at, out.size(), "OUTPUT");
+    return s;
+  };
+  CHECK(nlohmann::json::parse(one.out)["evaluations"].get<int>() > 10);
+  CHECK(timeless(mpi.out, mpi_out) == timeless(one.out, one_out));
+  std::ifstream a(one_out), b(mpi_out);
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  CHECK(sa.str() == sb.str());
+
+  // Stopped by its time limit on every rank: every rank stops at the same evaluation, rank 0 writes.
+  const std::string stopped = scratch.path("stopped.yaml");
+  const auto s = run_mrsc_launched(mpirun(2), "synth " + example("aliasing/internal-state.yaml") +
+                                                  " --robots 3 --method pact-nois-nocomm --evaluator mc --trials 3000 "
+                                                  "--generations 100000 --time-limit 0.8 -o " + quote(stopped));
+  CHECK(s.code == 3);
+  CHECK_THAT(s.err, Catch::Contains("wrote the best controller so far"));
+  CHECK(std::filesystem::exists(stopped));
+
+  // The exact evaluator would do the same work on every rank: refused.
+  const auto exact = run_mrsc_launched(mpirun(2), "synth " + example("aliasing/internal-state.yaml") + " --method dact-nois-nocomm");
+  CHECK(exact.code == 2);
+  CHECK_THAT(exact.err, Catch::Contains("give --evaluator mc"));
 }
