@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@ namespace {
 
 bool g_started = false;
 int g_rank = 0, g_size = 1;
+std::atomic<bool> g_waiting{false};
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
@@ -22,6 +24,10 @@ void check(int rc, const char* what) {
 // A blocking collective would busy-poll: on an oversubscribed machine the ranks that finished early
 // would take the cores from the ones still running trials. Tests every 200 µs instead.
 void wait(MPI_Request& request, const char* what) {
+  struct Waiting {
+    Waiting() { g_waiting = true; }
+    ~Waiting() { g_waiting = false; }
+  } waiting;
   int done = 0;
   for (int spins = 0;; ++spins) {
     check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
@@ -50,6 +56,7 @@ void finalize() {
 }
 
 int rank() { return g_rank; }
+bool waiting() { return g_waiting; }
 int size() { return g_size; }
 
 void allreduce(std::vector<std::uint64_t>& words, Op op) {

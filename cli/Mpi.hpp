@@ -26,4 +26,7 @@ void allreduce(std::vector<std::uint64_t>& words, Op op);
 // `text` of rank `root` onto every rank.
 void broadcast(std::string& text, int root);
 
+// True while this rank waits in allreduce() or broadcast() for the others (any thread may ask).
+bool waiting();
+
 }  // namespace mrsc::cli::mpi

@@ -11,5 +11,6 @@ int rank() { return 0; }
 int size() { return 1; }
 void allreduce(std::vector<std::uint64_t>&, Op) {}
 void broadcast(std::string&, int) {}
+bool waiting() { return false; }
 
 }  // namespace mrsc::cli::mpi

@@ -3,6 +3,7 @@
 #include "RunControl.hpp"
 
 #include "Distributed.hpp"
+#include "Mpi.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -98,7 +99,9 @@ void RunContext::supervise() {
     if (StopCondition::signals_received() >= 2) {
       code = 130;
       message = "interrupted twice: stopped at once, without results";
-    } else if (stop_.time_limit() && stop_.elapsed_seconds() > *stop_.time_limit() + kHardStopGrace) {
+    } else if (stop_.time_limit() && stop_.elapsed_seconds() > *stop_.time_limit() + kHardStopGrace && !mpi::waiting()) {
+      // A rank waiting for the others has reached its stop; a rank that cannot stop ends the job
+      // through its own supervisor.
       code = 3;
       message = stop_.stop_message() +
                 "; the computation reached no point where it could stop with a partial result, so it was ended without one";

@@ -127,6 +127,9 @@ int main(int argc, char** argv) {
   } catch (const mrsc::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: could not start MPI: " << e.what() << "\n";
+    return 3;
   }
   const int code = run_main(argc, argv);
   dist::stop();

@@ -280,8 +280,12 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
   if (flags.interrupted) {
     r.interrupted = true;
     r.interrupted_by_signal = flags.interrupted_by_signal;
-    r.stopped_by = (options.stop_condition ? options.stop_condition->stop_message("simulating") : std::string("stopped")) + "; " +
-                   std::to_string(r.trials) + " trials done";
+    // Stopped here, or only on another process of a distributed run (the flags were combined).
+    const std::string why = interrupted && options.stop_condition
+                                ? options.stop_condition->stop_message("simulating")
+                                : std::string(flags.interrupted_by_signal ? "interrupted" : "the time limit (--time-limit) was reached") +
+                                      " on another process while simulating";
+    r.stopped_by = why + "; " + std::to_string(r.trials) + " trials done";
   }
   return r;
 }
