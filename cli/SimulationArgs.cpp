@@ -100,7 +100,7 @@ void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>
   text("--interval", &SimulationArgs::interval, "METHOD", "Interval for the probabilities: wilson (default) or clopper-pearson");
   text("--seed", &SimulationArgs::seed, "S",
        "Random seed, 0 .. 2^64-1 (default " + std::to_string(mc::kDefaultSeed) +
-           "); the same seed gives the same results for any --threads");
+           "); the same seed gives the same results for any --threads, MPI ranks or --shard");
   text("--threads", &SimulationArgs::threads, "T",
        "Worker threads, 1 .. 1024 (default: all hardware threads); more than 4 x the hardware threads (here " +
            std::to_string(mc::max_threads()) + ") are clamped to that");
