@@ -2,6 +2,8 @@
 // The supervisor is the backstop of the cooperative stop: it never touches the engines' data.
 #include "RunControl.hpp"
 
+#include "Distributed.hpp"
+#include "Mpi.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -61,8 +63,12 @@ void ProgressLine::clear() {
   shown_ = false;
 }
 
+// Of the ranks of an MPI job, rank 0 alone shows progress and warnings (cli/Distributed.hpp).
 RunContext::RunContext(const RunArgs& args, const char* command, bool json)
-    : line_(!args.quiet && (args.progress || ::isatty(::fileno(stderr)))), command_(command), json_(json), quiet_(args.quiet) {
+    : line_(dist::root() && !args.quiet && (args.progress || ::isatty(::fileno(stderr)))),
+      command_(command),
+      json_(json),
+      quiet_(args.quiet || !dist::root()) {
   max_input_ = cli::max_input_bytes(args);
   if (args.time_limit) {
     const double t = parse_real("--time-limit", *args.time_limit, "a positive number of seconds");
@@ -93,7 +99,9 @@ void RunContext::supervise() {
     if (StopCondition::signals_received() >= 2) {
       code = 130;
       message = "interrupted twice: stopped at once, without results";
-    } else if (stop_.time_limit() && stop_.elapsed_seconds() > *stop_.time_limit() + kHardStopGrace) {
+    } else if (stop_.time_limit() && stop_.elapsed_seconds() > *stop_.time_limit() + kHardStopGrace && !mpi::waiting()) {
+      // A rank waiting for the others has reached its stop; a rank that cannot stop ends the job
+      // through its own supervisor.
       code = 3;
       message = stop_.stop_message() +
                 "; the computation reached no point where it could stop with a partial result, so it was ended without one";

@@ -2,6 +2,7 @@
 // simulate and crosscheck; every bad value is an InputError naming the option (exit 2).
 #include "SimulationArgs.hpp"
 
+#include "Distributed.hpp"
 #include "Output.hpp"
 
 #include "model/Errors.hpp"
@@ -68,6 +69,8 @@ std::string simulation_progress_text(const mc::SimulationProgress& p, const mc::
   std::snprintf(buf, sizeof buf, "simulate: %s trials, %.3g trials/s, P(success) %s [%s, %s]", done.c_str(),
                 static_cast<double>(p.trials_done) / p.seconds, fixed(ci.estimate, 4).c_str(), fixed(ci.low, 4).c_str(),
                 fixed(ci.high, 4).c_str());
+  // Rank 0 sees its own trials only: say so rather than ask the others while they compute.
+  if (dist::size() > 1) return std::string(buf) + " (rank 0's share; " + std::to_string(dist::size()) + " ranks)";
   return buf;
 }
 
@@ -97,7 +100,7 @@ void add_simulation_options(CLI::App* cmd, const std::shared_ptr<SimulationArgs>
   text("--interval", &SimulationArgs::interval, "METHOD", "Interval for the probabilities: wilson (default) or clopper-pearson");
   text("--seed", &SimulationArgs::seed, "S",
        "Random seed, 0 .. 2^64-1 (default " + std::to_string(mc::kDefaultSeed) +
-           "); the same seed gives the same results for any --threads");
+           "); the same seed gives the same results for any --threads, MPI ranks or --shard");
   text("--threads", &SimulationArgs::threads, "T",
        "Worker threads, 1 .. 1024 (default: all hardware threads); more than 4 x the hardware threads (here " +
            std::to_string(mc::max_threads()) + ") are clamped to that");
