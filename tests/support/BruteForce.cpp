@@ -336,6 +336,45 @@ std::vector<int> topological_rank(const Model& model) {
   return rank;
 }
 
+// The task edges one round took: s_cur moves along edges only, so the states it took, in
+// topological order, are the round's path; consecutive ones are the edges (indices into E_T).
+std::vector<std::size_t> edges_taken(const Model& model, const std::vector<int>& rank, const RoundEnd& end) {
+  std::vector<StateId> path;
+  for (std::size_t u = 0; u < end.reached.size(); ++u)
+    if (end.reached[u]) path.push_back(static_cast<StateId>(u));
+  std::sort(path.begin(), path.end(), [&](StateId a, StateId b) { return rank[static_cast<std::size_t>(a)] < rank[static_cast<std::size_t>(b)]; });
+  std::vector<std::size_t> out;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    std::size_t e = 0;
+    while (e < model.task.edges.size() && !(model.task.edges[e].from == path[k - 1] && model.task.edges[e].to == path[k])) ++e;
+    if (e == model.task.edges.size()) throw InputError("brute force: the states a round took are not a path of the task");
+    out.push_back(e);
+  }
+  return out;
+}
+
+// P(the trial takes edge e), as reach: the least fixed point of "take e this round, or continue
+// without taking it and take it later".
+std::vector<mpq_class> edge_flows(const Model& model, const std::vector<int>& rank,
+                                  const std::map<SystemState, std::map<RoundEnd, mpq_class>>& explored,
+                                  const std::vector<SystemState>& states, const std::map<SystemState, std::size_t>& index,
+                                  std::size_t start, std::size_t lim) {
+  const std::size_t n = states.size(), n_edges = model.task.edges.size();
+  std::vector<Rows> Q_not(n_edges, Rows(n));
+  std::vector<std::vector<mpq_class>> take1(n_edges, std::vector<mpq_class>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& [end, p] : explored.at(states[i])) {
+      const std::vector<std::size_t> taken = edges_taken(model, rank, end);
+      for (std::size_t e = 0; e < n_edges; ++e) {
+        if (std::find(taken.begin(), taken.end(), e) != taken.end()) take1[e][i] += p;
+        else if (end.kind == RoundEnd::Kind::Continue) Q_not[e][i][index.at(end.next)] += p;
+      }
+    }
+  std::vector<mpq_class> out;
+  for (std::size_t e = 0; e < n_edges; ++e) out.push_back(least_fixed_point(Q_not[e], take1[e], lim)[start]);
+  return out;
+}
+
 }  // namespace
 
 std::map<RoundEnd, mpq_class> round_distribution(const Model& model, const SystemState& from,
@@ -414,6 +453,7 @@ BruteForceResult brute_force(const Model& model, const BruteForceOptions& option
     res.success = 1;
     res.terminal[static_cast<std::size_t>(initial.task)] = 1;
     res.reach[static_cast<std::size_t>(initial.task)] = 1;
+    if (options.edge_flows) res.edge_flow.assign(model.task.edges.size(), mpq_class(0));
     res.success_within.assign(K + 1, mpq_class(1));
     res.failure_within.assign(K + 1, mpq_class(0));
     res.expected_rounds = 0;
@@ -482,6 +522,7 @@ BruteForceResult brute_force(const Model& model, const BruteForceOptions& option
   for (std::size_t t = 0; t < n_task; ++t)
     if (model.task.is_terminal(static_cast<StateId>(t))) res.terminal[t] = least_fixed_point(Q, terminal1[t], lim)[start];
   for (std::size_t u = 0; u < n_task; ++u) res.reach[u] = least_fixed_point(Q_not[u], reach1[u], lim)[start];
+  if (options.edge_flows) res.edge_flow = edge_flows(model, rank, explored, states, index, start, lim);
 
   // Stuck, on its own: the states from which no round can ever end form Z; the trial is stuck exactly
   // when it enters Z (outside Z an end stays reachable, so staying outside forever has probability 0).

@@ -20,6 +20,7 @@ struct BruteForceOptions {
   std::size_t max_states = 20000;       // reachable system states (s, m_1..m_N): LimitError beyond
   std::size_t max_branches = 4000000;   // branches enumerated for one round: LimitError beyond
   std::size_t max_unknowns = 3000;      // size of one dense linear system: LimitError beyond
+  bool edge_flows = false;              // also give edge_flow (one more solve per task edge)
 };
 
 // semantics.md, "State": the task state and every robot's internal state, robot by robot, and
@@ -55,6 +56,9 @@ struct BruteForceResult {
   mpq_class success, failure, stuck;          // stuck: the trial never ends; computed on its own
   std::vector<mpq_class> terminal;            // by StateId: P(success in that terminal state)
   std::vector<mpq_class> reach;               // by StateId: P(s_cur takes that value at some moment)
+  // With options.edge_flows, by index into model.task.edges: P(s_cur steps from the edge's source to
+  // its target at some moment). Empty otherwise.
+  std::vector<mpq_class> edge_flow;
   std::vector<mpq_class> success_within;      // [k] = P(success in round k or earlier), k = 0..K
   std::vector<mpq_class> failure_within;      // [k] = P(failure in round k or earlier), k = 0..K
   std::optional<mpq_class> expected_rounds;   // E[rounds]; only when stuck == 0

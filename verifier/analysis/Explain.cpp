@@ -139,6 +139,7 @@ Explanation explain(const Model& model, const ExplainOptions& options) {
     s.chain_states += static_cast<int>(sys.closed_classes[c].size());
   }
   for (const auto& [u, s] : stuck) out.stuck.push_back(s);
+  out.edge_flows = edge_flows(model, chain, sol);
 
   if (options.paths == 0) return out;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/Model.hpp"
+#include "verifier/analysis/TaskFlow.hpp"
 #include "verifier/chain/AbsorbingChain.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 
@@ -51,6 +52,7 @@ struct Explanation {
   std::vector<FailureShare> failures;         // sorted by p, largest first; sums to p_failure
   std::vector<std::pair<StateId, double>> failure_by_state;  // sums to p_failure
   std::vector<StuckShare> stuck;              // sums to p_stuck
+  std::vector<EdgeFlow> edge_flows;           // P(moving along each task edge), task edge order (TaskFlow.hpp)
   std::vector<FailurePath> paths;             // the k most probable, largest first
   bool paths_complete = true;                 // every path prefix was explored
   double unexplored = 0.0;                    // probability mass of prefixes not explored
