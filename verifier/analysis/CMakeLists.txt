@@ -6,6 +6,8 @@ add_library(mrsc_analysis STATIC
   Export.cpp
   PrismMomentExport.cpp
   Explain.cpp
+  TaskFlow.cpp
+  TaskDot.cpp
   Gradient.cpp
   Crosscheck.cpp
   Curves.cpp

@@ -99,18 +99,10 @@ std::uint64_t write_dot(const Model& model, const AbsorbingChain<Scalar>& chain,
                      std::to_string(max_states) + " (use --prism for larger ones)");
   OutputFile d(path);
   std::FILE* f = d.stream();
-  auto esc = [](std::string s) {
-    std::string o;
-    for (char c : s) {
-      if (c == '"' || c == '\\') o.push_back('\\');
-      o.push_back(c);
-    }
-    return o;
-  };
   std::fprintf(f, "digraph chain {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n");
   std::fprintf(f, "  success [shape=doublecircle, label=\"success\"];\n  failure [shape=doublecircle, label=\"failure\"];\n");
   for (int i = 0; i < chain.size(); ++i)
-    std::fprintf(f, "  s%d [label=\"%s\"%s];\n", i, esc(describe_state(model, chain, i)).c_str(), i == chain.initial ? ", style=bold" : "");
+    std::fprintf(f, "  s%d [label=\"%s\"%s];\n", i, dot_escaped(describe_state(model, chain, i)).c_str(), i == chain.initial ? ", style=bold" : "");
   for (int i = 0; i < chain.size(); ++i) {
     const auto u = static_cast<std::size_t>(i);
     for (std::int64_t k = chain.transitions.begin[u]; k < chain.transitions.begin[u + 1]; ++k)
