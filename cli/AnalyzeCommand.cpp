@@ -1,6 +1,7 @@
-// `mrsc analyze MODEL`: the exact analysis (docs/exact-analysis.md) as a table or one JSON object.
-// Options go into AnalysisOptions; everything else is verifier/analysis.
+// `mrsc analyze MODEL`: the exact analysis (docs/exact-analysis.md) as a table or one JSON object,
+// and with --dot/--svg the task DAG's picture. Options go into AnalysisOptions; the rest is verifier/analysis.
 #include "Commands.hpp"
+#include "Graphviz.hpp"
 #include "Output.hpp"
 #include "PropertyOutput.hpp"
 #include "RunControl.hpp"
@@ -9,6 +10,7 @@
 #include "parse/ModelWriter.hpp"
 #include "verifier/analysis/Analysis.hpp"
 #include "verifier/analysis/Explain.hpp"
+#include "verifier/analysis/TaskDot.hpp"
 #include "verifier/solver/SolverOptions.hpp"
 
 #include <nlohmann/json.hpp>
@@ -30,6 +32,7 @@ struct AnalyzeOptions {
   bool json = false;
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, checked as by mrsc query
+  std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -75,6 +78,9 @@ nlohmann::json explain_json(const Model& m, const Explanation& e) {
     paths.push_back({{"steps", steps}, {"fails_in", m.state_name(p.at)}, {"rule", p.rule + 1}, {"p", p.p}, {"text", path_text(m, p)}});
   }
   j["paths"] = paths;
+  nlohmann::json flows = nlohmann::json::array();
+  for (const auto& f : e.edge_flows) flows.push_back({{"from", m.state_name(f.from)}, {"to", m.state_name(f.to)}, {"p", f.p}});
+  j["edge_flows"] = flows;
   j["paths_complete"] = e.paths_complete;
   j["unexplored"] = e.unexplored;
   return j;
@@ -107,8 +113,41 @@ void print_explanation(const Model& m, const Explanation& e) {
   }
 }
 
+// The --dot and --svg files, opened before the analysis so that a directory that does not exist or a
+// missing Graphviz stops the run at once (exit 2); written after it, whole or not at all.
+struct Pictures {
+  std::optional<OutputFile> dot, svg;
+  std::string dot_program;  // Graphviz's dot, for --svg
+
+  explicit Pictures(const AnalyzeOptions& opt) {
+    if (!opt.dot.empty() && opt.dot == opt.svg) throw InputError("--dot and --svg name the same file, " + opt.dot);
+    if (!opt.svg.empty()) dot_program = require_graphviz_dot("--svg");
+    if (!opt.dot.empty()) dot.emplace(opt.dot);
+    if (!opt.svg.empty()) svg.emplace(opt.svg);
+  }
+  bool wanted() const { return dot || svg; }
+
+  // Draws the picture, then commits both files: a failing dot leaves neither written.
+  nlohmann::json write(const Model& m, const AnalysisResult& res, const Explanation& ex) {
+    const std::string text = task_dot(m, res, ex);
+    std::string drawn;
+    if (svg) drawn = render_svg(dot_program, text);
+    nlohmann::json files = nlohmann::json::array();
+    if (dot) {
+      dot->write(text);
+      files.push_back(written_file<nlohmann::json>(dot->path(), "dot", dot->commit()));
+    }
+    if (svg) {
+      svg->write(drawn);
+      files.push_back(written_file<nlohmann::json>(svg->path(), "svg", svg->commit()));
+    }
+    return files;
+  }
+};
+
 int run_analyze(const AnalyzeOptions& opt) {
   RunContext ctx(*opt.run, "analyze", opt.json);
+  Pictures pictures(opt);
   ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
@@ -137,15 +176,16 @@ int run_analyze(const AnalyzeOptions& opt) {
               << " solver computes in doubles, where it is 0 or loses digits, so the results may be wrong; "
                  "--solver rational keeps it exactly\n";
   std::optional<Explanation> ex;
-  if (opt.explain) {
+  if (opt.explain || pictures.wanted()) {  // the picture's failure, stuck and edge numbers are explain's
     ExplainOptions eo;
     eo.solver = a.solver;
     if (eo.solver.kind == solver::SolverKind::Rational) eo.solver.kind = solver::SolverKind::Topological;
     eo.build = a.build;
-    eo.paths = static_cast<int>(opt.paths);
+    eo.paths = opt.explain ? static_cast<int>(opt.paths) : 0;
     ex = explain(m, eo);
   }
   ctx.computed();
+  const nlohmann::json files = pictures.wanted() ? pictures.write(m, res, *ex) : nlohmann::json::array();
 
   if (opt.json) {
     nlohmann::json j;
@@ -190,7 +230,8 @@ int run_analyze(const AnalyzeOptions& opt) {
       j["expected_rounds_success_exact"] =
           res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
     }
-    if (ex) j["explain"] = explain_json(m, *ex);
+    if (ex && opt.explain) j["explain"] = explain_json(m, *ex);
+    if (pictures.wanted()) j["files"] = files;
     if (query_result) j["properties"] = properties_json(props, *query_result);
     std::cout << json_text(j) << "\n";
     return query_result ? verdict_exit_code(*query_result) : 0;
@@ -236,7 +277,11 @@ int run_analyze(const AnalyzeOptions& opt) {
   std::printf("\n  %-22s %s\n", "task state", "P(reached)");
   for (StateId s = 0; s < m.state_count(); ++s)
     std::printf("  %-22s %s\n", m.state_name(s).c_str(), g(res.reach[static_cast<std::size_t>(s)].value).c_str());
-  if (ex) print_explanation(m, *ex);
+  if (ex && opt.explain) print_explanation(m, *ex);
+  if (!files.empty()) std::printf("\n");
+  for (const auto& f : files)
+    std::printf("wrote %s (the task DAG: %d states, %zu edges)\n", f["path"].get<std::string>().c_str(), m.state_count(),
+                m.task.edges.size());
   if (query_result) {
     std::printf("\n  properties (mrsc query: a chain of %d moments)\n", query_result->moments);
     print_properties(props, *query_result);
@@ -259,7 +304,13 @@ void register_analyze(CLI::App& app, Runner& run) {
   add_integer(cmd, "--paths", opt->paths, 0, 100000, "With --explain: how many failure paths to list");
   cmd->add_option("--property", opt->properties, "Also check a property, as mrsc query does (repeatable; exit 1 when a bound does not hold)")
       ->allow_extra_args(false);
-  cmd->add_flag("--json", opt->json, "Print one JSON object");
+  cmd->add_option("--dot", opt->dot,
+                  "Also write the task DAG as a Graphviz file: P(reached) per task state, P(moving along it) per edge, "
+                  "the failure and stuck mass ending in each state (red)")
+      ->type_name("FILE");
+  cmd->add_option("--svg", opt->svg, std::string("Also write that picture drawn as SVG by Graphviz's dot (Debian package ") + kGraphvizPackage + ")")
+      ->type_name("FILE");
+  cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });

@@ -12,6 +12,7 @@ add_executable(mrsc
   SynthCommand.cpp
   ConstructionCommand.cpp
   CurvesCommand.cpp
+  Graphviz.cpp
   Output.cpp
   RunControl.cpp
   SimulationArgs.cpp)

@@ -30,7 +30,7 @@ struct ExportOptions {
 };
 
 void file(nlohmann::ordered_json& files, const std::string& path, const char* kind, std::uint64_t bytes) {
-  files.push_back({{"path", path}, {"kind", kind}, {"bytes", bytes}});
+  files.push_back(written_file<nlohmann::ordered_json>(path, kind, bytes));
 }
 
 template <class Scalar>

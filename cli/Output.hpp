@@ -57,6 +57,12 @@ std::string json_text(const Json& j) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace);
 }
 
+// One entry of --json's "files", what a command wrote (export, analyze --dot/--svg).
+template <class Json>
+Json written_file(const std::string& path, const std::string& kind, std::uint64_t bytes) {
+  return Json{{"path", path}, {"kind", kind}, {"bytes", bytes}};
+}
+
 // Fixed-point text of a probability for tables ("0.250000").
 std::string fixed(double x, int digits = 6);
 

@@ -72,6 +72,10 @@ CliRun run_script(const std::string& script) {
 
 CliRun run_mrsc(const std::string& args) { return run_script("MRSC " + args + " </dev/null >OUT 2>ERR"); }
 
+CliRun run_mrsc_with(const std::string& env, const std::string& args) {
+  return run_script(env + " MRSC " + args + " </dev/null >OUT 2>ERR");
+}
+
 CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals) {
   const std::string wait = "sleep " + std::to_string(seconds) + "; kill -INT $p; ";
   return run_script("MRSC " + args + " </dev/null >OUT 2>ERR & p=$!; " + wait + (signals > 1 ? wait : "") + "wait $p");

@@ -15,6 +15,9 @@ struct CliRun {
 // `mrsc ARGS` (ARGS is shell text; quote paths with quote()).
 CliRun run_mrsc(const std::string& args);
 
+// `ENV mrsc ARGS`: ENV is shell variable assignments for mrsc alone ("PATH=/nowhere"), quoted as needed.
+CliRun run_mrsc_with(const std::string& env, const std::string& args);
+
 // `mrsc ARGS` sent SIGINT after `seconds` (then again after another `seconds` when `signals` is 2),
 // as a user pressing Ctrl-C; the exit code is the program's own (130), or 128 + signal if it died.
 CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals = 1);
