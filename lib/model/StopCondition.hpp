@@ -20,8 +20,8 @@ struct Progress {
   std::uint64_t done = 0;
   std::uint64_t total = 0;    // 0 when not known in advance
   std::uint64_t waiting = 0;  // chain builds: states found but not explored yet
-  std::optional<double> best; // synthesis: the best score so far
-  std::string best_name;      // what `best` is: "P(success)"
+  std::optional<double> best{};  // synthesis: the best score so far
+  std::string best_name{};       // what `best` is: "P(success)"
 };
 
 // "building the chain: 1200 states, 800 waiting, 950 states/s" (rate over `seconds`, when given).

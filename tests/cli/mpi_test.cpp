@@ -31,7 +31,7 @@ std::string mpirun(int ranks) {
 }  // namespace
 
 TEST_CASE("mpirun -np 2 simulate prints the single process's output bit for bit", "[cli][mpi]") {
-  for (const std::string run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 40000 --seed 9 --max-rounds 3",
+  for (const std::string& run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 40000 --seed 9 --max-rounds 3",
                                 example("aliasing/stateless.yaml") + " --precision 0.02 --seed 4"}) {
     INFO(run);
     const auto one = run_mrsc("simulate " + run + " --threads 1");

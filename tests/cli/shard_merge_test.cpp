@@ -56,7 +56,7 @@ TEST_CASE("shards merged give the single run's output bit for bit, text and --js
           "[cli][shard]") {
   ScratchDir scratch("mrsc-shard-test");
   // Runs with successes, failures and timeouts (--max-rounds 3), and a Hoeffding precision run.
-  for (const std::string run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --seed 11 --max-rounds 3",
+  for (const std::string& run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --seed 11 --max-rounds 3",
                                 example("aliasing/stateless.yaml") + " --precision 0.02 --seed 5"}) {
     INFO(run);
     const auto text = run_mrsc("simulate " + run + " --threads 1");

@@ -184,7 +184,7 @@ TEST_CASE("a second YAML document in a model file is refused at its marker", "[r
 // yaml-cpp 0.7's LoadAll never returns on these (a null document per turn until memory runs out);
 // found by fuzz/layout_reader (tests/fuzz-regressions).
 TEST_CASE("a stray comma after the document is a syntax error, not a hang", "[reader][document]") {
-  for (const std::string text : {std::string("  a: |\n ,"), std::string(",")}) {
+  for (const std::string& text : {std::string("  a: |\n ,"), std::string(",")}) {
     try {
       read_model_string(text, "m.yaml");
       FAIL("accepted");
