@@ -2,12 +2,13 @@
 # Installs the Debian packages mrsc builds against, when any is missing (make build/test/demo run this).
 # As root it runs apt-get; otherwise it prints the command to run and fails.
 # Open MPI (libopenmpi-dev, openmpi-bin) is optional for the build (-DMRSC_MPI=OFF builds without it),
-# but installed here so that make test and CI build and test `mpirun -np K mrsc simulate`.
+# but installed here so that make test and CI build and test `mpirun -np K mrsc simulate`. Likewise
+# graphviz: only `analyze --svg` runs its `dot`, and the tests of that run where it is installed.
 set -eu
 
 PACKAGES="cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev \
-libopenmpi-dev openmpi-bin"
+libopenmpi-dev openmpi-bin graphviz"
 
 missing=""
 for p in $PACKAGES; do
