@@ -17,17 +17,22 @@ all: build
 deps:
 	@./scripts/install-deps.sh
 
+# Ninja (Debian ninja-build) keeps both cores busy across targets, where the Makefile generator waits
+# at each library; an existing tree keeps the generator it was configured with.
+GENERATOR ?= Ninja
+
 $(BUILD)/CMakeCache.txt: | deps
-	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	$(CMAKE) -S . -B $(BUILD) -G $(GENERATOR) -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
 
-# The sanitizer tree: no benchmarks and no slow tests (ctest -LE slow would skip them), and line tables
-# only (-g1: what ASan's reports need; measured 16% less compile time than full -g).
+# The sanitizer tree is for the unit tests and the fuzz corpus: no benchmarks, no slow tests (ctest -LE
+# slow would skip them), no tests that run the mrsc command (the release tree runs those end to end),
+# and line tables only (-g1: what ASan's reports need; measured 16% less compile time than full -g).
 $(ASAN)/CMakeCache.txt: | deps
-	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF -DMRSC_BUILD_SLOW_TESTS=OFF \
-	  -DCMAKE_CXX_FLAGS_DEBUG=-g1
+	$(CMAKE) -S . -B $(ASAN) -G $(GENERATOR) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF \
+	  -DMRSC_BUILD_SLOW_TESTS=OFF -DMRSC_BUILD_CLI_TESTS=OFF -DCMAKE_CXX_FLAGS_DEBUG=-g1
 
 build-asan: deps $(ASAN)/CMakeCache.txt
 	$(CMAKE) --build $(ASAN) -j $(JOBS)

@@ -6,7 +6,7 @@
 # graphviz: only `analyze --svg` runs its `dot`, and the tests of that run where it is installed.
 set -eu
 
-PACKAGES="cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
+PACKAGES="cmake g++ make ninja-build pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev \
 libopenmpi-dev openmpi-bin graphviz"
 

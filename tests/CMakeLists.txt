@@ -2,12 +2,17 @@
 add_library(mrsc_catch_main STATIC catch_main.cpp)
 target_link_libraries(mrsc_catch_main PUBLIC Catch2::Catch2)
 
-# mrsc_add_test(NAME SOURCES... LIBS ...): one executable, one ctest entry per TEST_CASE.
-# Tests labelled slow are not built at all with -DMRSC_BUILD_SLOW_TESTS=OFF (the sanitizer tree of
-# make test, which would not run them: ctest -LE slow), which saves their compile time there.
+# mrsc_add_test(NAME [RUNS_BINARY] SOURCES... LIBS ...): one executable, one ctest entry per TEST_CASE.
+# RUNS_BINARY: the tests run the built mrsc command (MRSC_BINARY), which is then built first.
+# The sanitizer tree of make test builds neither the tests labelled slow (-DMRSC_BUILD_SLOW_TESTS=OFF;
+# ctest -LE slow would skip them) nor those that run the binary (-DMRSC_BUILD_CLI_TESTS=OFF): it is
+# for the unit tests and the fuzz corpus, the end-to-end runs are the release tree's.
 function(mrsc_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "RUNS_BINARY" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if("slow" IN_LIST T_LABELS AND NOT MRSC_BUILD_SLOW_TESTS)
+    return()
+  endif()
+  if(T_RUNS_BINARY AND NOT MRSC_BUILD_CLI_TESTS)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
@@ -15,8 +20,9 @@ function(mrsc_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRSC_BINARY="$<TARGET_FILE:mrsc>")
-  # Some tests run the built binary (MRSC_BINARY): build it first.
-  add_dependencies(${name} mrsc)
+  if(T_RUNS_BINARY)
+    add_dependencies(${name} mrsc)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 

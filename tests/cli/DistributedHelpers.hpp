@@ -1,26 +1,13 @@
-// Shared by the tests of split runs (--shard and merge, mpirun): a scratch directory and outputs
-// compared with the one field that may differ between splits, the worker-thread count, left out.
+// Shared by the tests of split runs (--shard and merge, mpirun): outputs compared with the one field
+// that may differ between splits, the worker-thread count, left out (scratch directories: LongRunHelpers.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <sstream>
 #include <string>
 
 namespace mrsc::test {
-
-struct ScratchDir {
-  std::filesystem::path dir;
-  explicit ScratchDir(const std::string& prefix)
-      : dir(std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(dir);
-  }
-  ~ScratchDir() { std::filesystem::remove_all(dir); }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-};
 
 // The text output without its "threads" row.
 inline std::string without_threads_line(const std::string& text) {

@@ -1,5 +1,5 @@
-// What the long-run tests of tests/cli share: a scratch directory removed with the test, elapsed
-// seconds, and the model whose first round never ends in practice (Task 1 with a million robots).
+// What the tests of tests/cli share: a scratch directory removed with the test, elapsed seconds, and
+// the model whose first round never ends in practice (Task 1 with a million robots).
 #pragma once
 
 #include "support/RunMrsc.hpp"
@@ -21,6 +21,7 @@ struct Scratch {
     std::filesystem::create_directories(dir);
   }
   ~Scratch() { std::filesystem::remove_all(dir); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
   std::string file(const std::string& name, const std::string& text) const {
     std::ofstream(dir / name, std::ios::binary) << text;
     return (dir / name).string();

@@ -21,6 +21,7 @@ using mrsc::test::run_mrsc;
 using mrsc::test::Scratch;
 using mrsc::test::seconds_since;
 using mrsc::test::run_mrsc_interrupted;
+using mrsc::test::run_mrsc_signalled_until_exit;
 using mrsc::test::run_mrsc_limited;
 
 namespace {
@@ -185,11 +186,12 @@ TEST_CASE("Ctrl-C stops simulate at the next trials with the estimate so far, ex
 
 TEST_CASE("a second Ctrl-C stops at once a run that cannot stop where it is: waiting to open a FIFO no one writes", "[cli][interrupt]") {
   // The main thread is blocked in open(2), where no stop condition is polled: the first signal can
-  // only be noted, the second ends the process from the supervisor thread (cli/RunControl.cpp).
+  // only be noted, the second ends the process from the supervisor thread (cli/RunControl.cpp). A
+  // signal every 0.3 s until it ends: one that comes before mrsc's handler is installed is lost.
   Scratch s("mrsc-twice");
   const std::string fifo = (s.dir / "model.yaml").string();
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  auto r = run_mrsc_interrupted("analyze --json " + quote(fifo), 0.5, 2);
+  auto r = run_mrsc_signalled_until_exit("analyze --json " + quote(fifo), 0.5, 0.3);
   CHECK(r.code == 130);
   CHECK_THAT(r.err, Catch::Contains("error: interrupted twice: stopped at once, without results"));
   auto j = nlohmann::json::parse(r.out);  // --json: the error as one object on stdout, as for every error

@@ -1,6 +1,7 @@
 // mpirun -np 2 mrsc simulate / crosscheck (built with MRSC_MPI): the ranks' output is one process's,
 // bit for bit, and a failure on any rank ends every rank with its exit code instead of a hang.
 #include "DistributedHelpers.hpp"
+#include "LongRunHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,7 +16,7 @@ using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
 using mrsc::test::run_mrsc_launched;
-using mrsc::test::ScratchDir;
+using mrsc::test::Scratch;
 using mrsc::test::without_threads_json;
 using mrsc::test::without_threads_line;
 
@@ -57,7 +58,7 @@ TEST_CASE("mpirun -np 2 crosscheck, and a shard run on 2 ranks, give the single 
   CHECK(mpi.code == 0);
   CHECK(mpi.out == one.out);
 
-  ScratchDir scratch("mrsc-mpi-test");
+  Scratch scratch("mrsc-mpi-test");
   const std::string p0 = scratch.path("p0.json"), p1 = scratch.path("p1.json");
   REQUIRE(run_mrsc("simulate " + run + " --shard 0/2 --out " + quote(p0)).code == 0);
   REQUIRE(run_mrsc_launched(mpirun(2), "simulate " + run + " --shard 1/2 --out " + quote(p1)).code == 0);
@@ -90,7 +91,7 @@ TEST_CASE("under mpirun a failure on one rank ends every rank with its exit code
 
 TEST_CASE("mpirun -np 2 synth --evaluator mc runs the single process's synthesis, and a stop writes the best so far",
           "[cli][mpi][synth]") {
-  ScratchDir scratch("mrsc-mpi-synth-test");
+  Scratch scratch("mrsc-mpi-synth-test");
   const std::string one_out = scratch.path("one.yaml"), mpi_out = scratch.path("mpi.yaml");
   const std::string run = "synth " + example("aliasing/internal-state.yaml") +
                           " --robots 3 --method pact-nois-nocomm --evaluator mc --trials 2000 --generations 3 --threads 1 --json";

@@ -1,6 +1,7 @@
 // `mrsc simulate --shard I/K` and `mrsc merge`: the parts of a run merged give the single run's output
 // bit for bit for any K and thread counts, and merge refuses what is not one whole run (exit 2).
 #include "DistributedHelpers.hpp"
+#include "LongRunHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,14 +14,14 @@
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
-using mrsc::test::ScratchDir;
+using mrsc::test::Scratch;
 using mrsc::test::without_threads_json;
 using mrsc::test::without_threads_line;
 
 namespace {
 
 // The part files of shards 0..k-1 of `run` (simulate arguments), shard i on threads[i % size] threads.
-std::vector<std::string> shard_files(const ScratchDir& scratch, const std::string& run, int k, const std::vector<int>& threads,
+std::vector<std::string> shard_files(const Scratch& scratch, const std::string& run, int k, const std::vector<int>& threads,
                                      const std::string& tag) {
   std::vector<std::string> files;
   for (int i = 0; i < k; ++i) {
@@ -54,7 +55,7 @@ void spit(const std::string& path, const std::string& text) { std::ofstream(path
 
 TEST_CASE("shards merged give the single run's output bit for bit, text and --json, for several K and thread counts",
           "[cli][shard]") {
-  ScratchDir scratch("mrsc-shard-test");
+  Scratch scratch("mrsc-shard-test");
   // Runs with successes, failures and timeouts (--max-rounds 3), and a Hoeffding precision run.
   for (const std::string& run : {example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --seed 11 --max-rounds 3",
                                 example("aliasing/stateless.yaml") + " --precision 0.02 --seed 5"}) {
@@ -88,7 +89,7 @@ TEST_CASE("shards merged give the single run's output bit for bit, text and --js
 
 TEST_CASE("merge refuses parts of different runs, duplicates, missing shards and damaged files, exit 2 naming the file",
           "[cli][shard]") {
-  ScratchDir scratch("mrsc-merge-test");
+  Scratch scratch("mrsc-merge-test");
   const std::string model = example("aliasing/internal-state.yaml");
   const std::string run = model + " --robots 3 --trials 3000 --seed 2";
   const auto files = shard_files(scratch, run, 3, {1}, "a");
@@ -141,7 +142,7 @@ TEST_CASE("merge refuses parts of different runs, duplicates, missing shards and
 }
 
 TEST_CASE("the options --shard and --out are checked before the trials, and the paper rule cannot be sharded", "[cli][shard]") {
-  ScratchDir scratch("mrsc-shard-args-test");
+  Scratch scratch("mrsc-shard-args-test");
   const std::string model = example("aliasing/internal-state.yaml");
   for (const char* shard : {"3", "3/3", "-1/3", "0/0", "a/b", "1/2/3", "0.5/2"}) {
     INFO(shard);
@@ -160,7 +161,7 @@ TEST_CASE("the options --shard and --out are checked before the trials, and the 
 }
 
 TEST_CASE("a shard stopped by its time limit writes its part marked as such, and merge refuses it", "[cli][shard][stop]") {
-  ScratchDir scratch("mrsc-shard-stop-test");
+  Scratch scratch("mrsc-shard-stop-test");
   const std::string run = example("aliasing/internal-state.yaml") + " --trials 1e11 --seed 1";
   const std::string p0 = scratch.path("p0.json"), p1 = scratch.path("p1.json");
   auto r = run_mrsc("simulate " + run + " --shard 0/2 --time-limit 0.3 --out " + quote(p0));

@@ -13,9 +13,8 @@ mrsc_add_test(test_synth
 mrsc_add_test(test_synth_slow SOURCES gradient_grid_test.cpp LIBS mrsc_synth mrsc_synth_fixtures LABELS slow)
 
 # The CLI tests run the mrsc binary (MRSC_BINARY), so it must be built first.
-mrsc_add_test(test_synth_cli SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
-add_dependencies(test_synth_cli mrsc)
-mrsc_add_test(test_synth_cli_slow SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
+mrsc_add_test(test_synth_cli RUNS_BINARY SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
+mrsc_add_test(test_synth_cli_slow RUNS_BINARY SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 
 # The order of the four classes on Task 1 with 8 robots and default options (--noise-floor auto runs
 # method 2 once per candidate floor, repeated controllers from the evaluator's memo: about 10 s in Release).

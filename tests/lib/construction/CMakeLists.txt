@@ -5,6 +5,5 @@ mrsc_add_test(test_lib_construction
   LIBS mrsc_construction mrsc_parse)
 # These run the mrsc binary (construction, check, analyze), so they are built after it; a separate
 # executable keeps the library tests buildable on their own.
-mrsc_add_test(test_construction_command SOURCES command_test.cpp exact_test.cpp
+mrsc_add_test(test_construction_command RUNS_BINARY SOURCES command_test.cpp exact_test.cpp
   LIBS mrsc_construction mrsc_parse mrsc_test_support nlohmann_json::nlohmann_json)
-add_dependencies(test_construction_command mrsc)

@@ -7,6 +7,6 @@ mrsc_add_test(test_lib_montecarlo_brute_force
   SOURCES brute_force_agreement_test.cpp
   LIBS mrsc_montecarlo mrsc_test_support)
 # Runs the built `mrsc` binary (MRSC_BINARY) on examples/aliasing.
-mrsc_add_test(test_cli_simulate
+mrsc_add_test(test_cli_simulate RUNS_BINARY
   SOURCES simulate_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)

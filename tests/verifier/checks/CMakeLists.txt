@@ -4,5 +4,4 @@ mrsc_add_test(test_verifier_checks
           communication_sets_test.cpp
   LIBS mrsc_checks mrsc_analysis mrsc_test_support mrsc_parse)
 # The CLI tests run the mrsc binary (MRSC_BINARY), so it must be built first.
-mrsc_add_test(test_checks_cli SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
-add_dependencies(test_checks_cli mrsc)
+mrsc_add_test(test_checks_cli RUNS_BINARY SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
