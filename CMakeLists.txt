@@ -11,15 +11,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(MRSC_BUILD_TESTS "Build the Catch2 tests" ON)
+# A consumer that includes mrsc with add_subdirectory gets the libraries only, unless it asks for more.
+option(MRSC_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(MRSC_BUILD_SLOW_TESTS "Also build the tests labelled slow (the example sweep, scale and grid tests)" ON)
 option(MRSC_BUILD_CLI_TESTS "Also build the tests that run the mrsc command (off: the command is not built by default either)" ON)
-option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
 # MRSC_MPI (mpirun -np K mrsc simulate) is declared in cmake/Dependencies.cmake: ON when MPI is found.
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The static libraries also go into shared objects (the Python module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports a false -Wrestrict in libstdc++'s string concatenation ("literal" + std::string&&,
@@ -44,6 +47,8 @@ if(MRSC_BUILD_FUZZ)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(GNUInstallDirs)
+include(cmake/Headers.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(verifier)
@@ -52,6 +57,8 @@ add_subdirectory(cli)
 if(NOT MRSC_BUILD_CLI_TESTS)
   set_target_properties(mrsc PROPERTIES EXCLUDE_FROM_ALL TRUE)  # nothing to run it (the sanitizer tree of make test)
 endif()
+
+include(cmake/Install.cmake)
 
 if(MRSC_BUILD_TESTS)
   enable_testing()

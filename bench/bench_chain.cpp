@@ -1,9 +1,9 @@
 // Google Benchmark of the exact engine: chain build (states/s) and solve time for growing N, on a
 // stateless controller (N = 2..1000) and on internal-state controllers with 8 values (N = 2..32),
 // with and without lumping internal states.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,9 +1,9 @@
 // Google Benchmark of the multi-foraging domain (docs/foraging.md): the three controllers' exact
 // analysis at N = 10 from the parsed file, Monte Carlo curves at N = 40, and the mean-field curve.
-#include "montecarlo/SimulateCurves.hpp"
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/MeanField.hpp"
+#include "mrsc/montecarlo/SimulateCurves.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/MeanField.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 // Throughput of the Monte Carlo engine (lib/montecarlo) in robot-rounds per second: the aliasing
 // examples and a long-trial chain model with every rule kind. docs/performance.md quotes it.
-#include "montecarlo/Simulate.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,11 +1,11 @@
 // Solve time of each linear-solver backend on growing chains: task-DAG-like (single-state components
 // with self-loops) and clustered (strongly connected blocks of 20 states), and on a real chain (Task 1).
 // docs/performance.md quotes it.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -6,12 +6,12 @@
 #include "PropertyOutput.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Explain.hpp"
-#include "verifier/analysis/TaskDot.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/TaskDot.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -3,12 +3,12 @@
 #include "Commands.hpp"
 #include "Output.hpp"
 #include "RunControl.hpp"
-#include "verifier/checks/PopulationChecks.hpp"
+#include "mrsc/verifier/checks/PopulationChecks.hpp"
 
-#include "model/ControllerClass.hpp"
-#include "model/Errors.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,10 +4,10 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/checks/Coloring.hpp"
-#include "verifier/checks/CommunicationSets.hpp"
-#include "verifier/checks/InterferenceGraph.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
+#include "mrsc/verifier/checks/InterferenceGraph.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,10 +4,10 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
-#include "construction/ModelFile.hpp"
-#include "construction/Show.hpp"
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
+#include "mrsc/construction/ModelFile.hpp"
+#include "mrsc/construction/Show.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
 
 #include <nlohmann/json.hpp>
 

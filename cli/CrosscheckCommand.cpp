@@ -6,8 +6,8 @@
 #include "RunControl.hpp"
 #include "SimulationArgs.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/Crosscheck.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/Crosscheck.hpp"
 
 #include <nlohmann/json.hpp>
 

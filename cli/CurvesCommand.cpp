@@ -4,12 +4,12 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
-#include "montecarlo/Interval.hpp"
-#include "montecarlo/SimulateCurves.hpp"
-#include "verifier/analysis/Curves.hpp"
-#include "verifier/analysis/MeanField.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/montecarlo/Interval.hpp"
+#include "mrsc/montecarlo/SimulateCurves.hpp"
+#include "mrsc/verifier/analysis/Curves.hpp"
+#include "mrsc/verifier/analysis/MeanField.hpp"
 
 #include <nlohmann/json.hpp>
 

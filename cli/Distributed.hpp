@@ -2,8 +2,8 @@
 // job array (--shard I/K, put together by `mrsc merge`). Rank 0 alone prints; errors reach it.
 #pragma once
 
-#include "model/Errors.hpp"
-#include "montecarlo/TrialCounts.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 
 #include <cstdint>
 #include <optional>

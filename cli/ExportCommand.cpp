@@ -4,9 +4,9 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Export.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Export.hpp"
 
 #include <nlohmann/json.hpp>
 

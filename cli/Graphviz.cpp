@@ -2,7 +2,7 @@
 // that died early is EPIPE, not SIGPIPE) and stdout and stderr pipes, all three served by one poll loop.
 #include "Graphviz.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -6,7 +6,7 @@
 #include "SimulationPart.hpp"
 #include "SimulationReport.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <iostream>
 #include <map>

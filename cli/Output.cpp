@@ -2,7 +2,7 @@
 // Integer options are read as text so that "1e3" and an out-of-range value get the same treatment.
 #include "Output.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,9 +2,9 @@
 // for integer options, number text, the exit codes of --help and the JSON shape of an error.
 #pragma once
 
-#include "model/Files.hpp"
-#include "model/SourceLoc.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/model/SourceLoc.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

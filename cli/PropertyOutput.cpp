@@ -1,7 +1,7 @@
 // Implementation of cli/PropertyOutput.hpp: the text and JSON shapes of property results.
 #include "PropertyOutput.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cstdio>
 

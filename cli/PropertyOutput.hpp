@@ -2,7 +2,7 @@
 // result as a line or as JSON, and the exit code of verdicts (1 when a bound does not hold).
 #pragma once
 
-#include "verifier/analysis/PropertyCheck.hpp"
+#include "mrsc/verifier/analysis/PropertyCheck.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -5,8 +5,8 @@
 #include "PropertyOutput.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <cstdio>
 #include <iostream>

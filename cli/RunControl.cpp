@@ -6,8 +6,8 @@
 #include "Mpi.hpp"
 #include "Output.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
 
 #include <unistd.h>
 

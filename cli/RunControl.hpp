@@ -2,7 +2,7 @@
 // --quiet, the StopCondition the engines poll, the progress line on stderr and the hard stop behind it.
 #pragma once
 
-#include "model/StopCondition.hpp"
+#include "mrsc/model/StopCondition.hpp"
 
 #include <CLI/CLI.hpp>
 

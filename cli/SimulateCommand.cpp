@@ -8,9 +8,9 @@
 #include "SimulationPart.hpp"
 #include "SimulationReport.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 
 #include <iostream>
 #include <memory>

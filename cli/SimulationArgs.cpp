@@ -5,7 +5,7 @@
 #include "Distributed.hpp"
 #include "Output.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cstdio>
 #include <limits>

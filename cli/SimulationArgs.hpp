@@ -2,7 +2,7 @@
 // subcommand as text, then parsed and checked in one place, so both accept and refuse the same.
 #pragma once
 
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -4,9 +4,9 @@
 
 #include "Output.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
 #include <nlohmann/json.hpp>
 

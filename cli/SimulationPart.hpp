@@ -5,7 +5,7 @@
 #include "Distributed.hpp"
 #include "SimulationReport.hpp"
 
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 
 #include <cstdint>
 #include <string>

@@ -4,7 +4,7 @@
 
 #include "Output.hpp"
 
-#include "model/Underflow.hpp"
+#include "mrsc/model/Underflow.hpp"
 
 #include <nlohmann/json.hpp>
 

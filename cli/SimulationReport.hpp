@@ -2,9 +2,9 @@
 // model is a summary a part file can carry, so that merge prints exactly what the single run prints.
 #pragma once
 
-#include "model/Model.hpp"
-#include "montecarlo/Simulate.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <optional>
 #include <string>

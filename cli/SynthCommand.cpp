@@ -6,14 +6,14 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
-#include "montecarlo/Simulate.hpp"
-#include "parse/ModelWriter.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 #include "Distributed.hpp"
 #include "Output.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cerrno>
 #include <cstdio>

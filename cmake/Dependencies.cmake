@@ -9,23 +9,30 @@ function(mrsc_require found what package)
   endif()
 endfunction()
 
-find_package(PkgConfig QUIET)
-
-# Eigen (header-only): sparse matrices, iterative solvers, the UMFPACK/KLU wrappers.
+# Eigen (header-only): the dense LU of small strongly connected components (verifier/solver/DenseBlock),
+# the sparse matrices and iterative solvers of verifier/solver (BiCGSTAB, GMRES), the small dense systems
+# of the gradient (verifier/analysis/Gradient).
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 mrsc_require(Eigen3_FOUND "Eigen 3" libeigen3-dev)
 
-# Boost.Graph (header-only part): strong components, vertex colouring.
+# Boost (headers only): Boost.Graph for the checks (strong components, vertex colouring of Eq. 4.1),
+# Boost.Math for the Monte Carlo intervals (normal and beta quantiles).
 find_package(Boost 1.74 QUIET)
 if(Boost_FOUND AND NOT EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/strong_components.hpp")
   set(Boost_FOUND FALSE)
 endif()
 mrsc_require(Boost_FOUND "Boost.Graph" libboost-graph-dev)
+if(TARGET Boost::headers)
+  set(MRSC_BOOST_HEADERS Boost::headers)
+else()
+  set(MRSC_BOOST_HEADERS Boost::boost)
+endif()
 
-# SuiteSparse: UMFPACK and KLU (sparse LU), SLIP_LU (exact rational LU).
+# SuiteSparse: UMFPACK (sparse LU), SLIP_LU (exact rational LU); AMD, COLAMD and CHOLMOD are the
+# orderings UMFPACK links.
 find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
 find_path(SLIPLU_INCLUDE_DIR SLIP_LU.h PATH_SUFFIXES suitesparse)
-foreach(lib umfpack klu amd colamd btf cholmod suitesparseconfig sliplu)
+foreach(lib umfpack amd colamd cholmod suitesparseconfig sliplu)
   find_library(SUITESPARSE_${lib}_LIBRARY ${lib})
   if(NOT SUITESPARSE_${lib}_LIBRARY)
     set(SUITESPARSE_INCLUDE_DIR SUITESPARSE_INCLUDE_DIR-NOTFOUND)
@@ -36,12 +43,12 @@ if(SUITESPARSE_INCLUDE_DIR AND SLIPLU_INCLUDE_DIR)
 else()
   set(SuiteSparse_OK FALSE)
 endif()
-mrsc_require(SuiteSparse_OK "SuiteSparse (UMFPACK, KLU, SLIP_LU)" libsuitesparse-dev)
+mrsc_require(SuiteSparse_OK "SuiteSparse (UMFPACK, SLIP_LU)" libsuitesparse-dev)
 add_library(mrsc_suitesparse INTERFACE)
 target_include_directories(mrsc_suitesparse SYSTEM INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(mrsc_suitesparse INTERFACE
-  ${SUITESPARSE_sliplu_LIBRARY} ${SUITESPARSE_umfpack_LIBRARY} ${SUITESPARSE_klu_LIBRARY}
-  ${SUITESPARSE_btf_LIBRARY} ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_amd_LIBRARY}
+  ${SUITESPARSE_sliplu_LIBRARY} ${SUITESPARSE_umfpack_LIBRARY}
+  ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_amd_LIBRARY}
   ${SUITESPARSE_colamd_LIBRARY} ${SUITESPARSE_suitesparseconfig_LIBRARY})
 
 # GMP: exact rational probabilities (the rational solver, exact decimals from the model file).

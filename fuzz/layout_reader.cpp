@@ -2,8 +2,8 @@
 // An InputError is the expected answer to bad input; any other exception, crash or sanitizer report is a finding.
 #include "FuzzTarget.hpp"
 
-#include "construction/Layout.hpp"
-#include "model/Errors.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <string>
 

@@ -2,8 +2,8 @@
 // An InputError is the expected answer to bad input; any other exception, crash or sanitizer report is a finding.
 #include "FuzzTarget.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <string>
 

@@ -2,8 +2,8 @@
 // An InputError is expected for bad input; a property that parses must re-parse from its normal form to the same form.
 #include "FuzzTarget.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/Property.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
 
 #include <string>
 

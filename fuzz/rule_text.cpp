@@ -2,8 +2,8 @@
 // A refusal (nullopt with a RuleSyntaxError) is expected; an exception, crash, or an error offset past the text is a finding.
 #include "FuzzTarget.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/RuleText.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/RuleText.hpp"
 
 #include <string>
 #include <string_view>

@@ -11,7 +11,6 @@ add_library(mrsc_synth STATIC
   PActGenetic.cpp
   PActGradient.cpp
   Synthesize.cpp)
-target_include_directories(mrsc_synth PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib)
 # Debian 12's libnlopt-cxx-dev ships two CMake configs: nlopt (target NLopt::nlopt, found first by
 # find_package(NLopt)) and nlopt_cxx (NLopt::nlopt_cxx). nlopt.hpp only calls the C API, so either works.
 if(TARGET NLopt::nlopt_cxx)

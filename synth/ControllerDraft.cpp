@@ -1,6 +1,6 @@
 // Turns a ControllerDraft into the model's Controller (ids, sorted needs), and the probability helpers
 // that keep written controllers exact decimals (Table 5.4 prints four).
-#include "synth/ControllerDraft.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // what the controller itself introduces (internal states m0, m1, ..., messages c0, c1, ...).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <vector>

@@ -2,14 +2,14 @@
 // from m on observation z. Along a task path the value a robot holds once it has seen everything is
 // determined by the tree (the first trigger of the current value that occurs, repeatedly), so adding a
 // transition "projects forward" by itself; the IState and Act rules are regenerated from the tree.
-#include "synth/DActISNoComm.hpp"
+#include "mrsc/synth/DActISNoComm.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
-#include "synth/ControllerDraft.hpp"
-#include "synth/RunMeter.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/Structure.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
+#include "mrsc/synth/RunMeter.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/Structure.hpp"
 
 #include <algorithm>
 #include <chrono>

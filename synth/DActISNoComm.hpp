@@ -2,8 +2,8 @@
 // observations that first occur between aliased occurrences, and right after every task branch.
 #pragma once
 
-#include "synth/Evaluator.hpp"
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 namespace mrsc::synth {
 

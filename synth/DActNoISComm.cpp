@@ -1,17 +1,17 @@
 // Method 3 (Fig. 4.6, Section 4.2.4): X_a and X_m per task state, the evaluator's pick of one message
 // observation per state, the interference graph of Eq. 4.1 coloured by the routine of `mrsc color`,
 // and the Act rules of each state rewritten to need its message.
-#include "synth/DActNoISComm.hpp"
+#include "mrsc/synth/DActNoISComm.hpp"
 
-#include "parse/ModelWriter.hpp"
-#include "synth/ControllerDraft.hpp"
-#include "synth/RunMeter.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/Structure.hpp"
-#include "verifier/checks/Coloring.hpp"
-#include "verifier/checks/CommunicationSets.hpp"
-#include "verifier/checks/InterferenceGraph.hpp"
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
+#include "mrsc/synth/RunMeter.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/Structure.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
+#include "mrsc/verifier/checks/InterferenceGraph.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -2,8 +2,8 @@
 // fire elsewhere, a message sent on an observation of that state; messages assigned by colouring Eq. 4.1.
 #pragma once
 
-#include "synth/Evaluator.hpp"
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 namespace mrsc::synth {
 

@@ -1,12 +1,12 @@
 // Method 1 (Fig. 4.4, Section 4.2.2): maps every observation of a task state to every action that can
 // take one of its edges; with --alpha only the pairs more likely than alpha to be correct (4.2.2.3).
-#include "synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
 
-#include "parse/ModelWriter.hpp"
-#include "synth/ControllerDraft.hpp"
-#include "synth/RunMeter.hpp"
-#include "synth/Structure.hpp"
-#include "verifier/checks/CommunicationSets.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
+#include "mrsc/synth/RunMeter.hpp"
+#include "mrsc/synth/Structure.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -2,8 +2,8 @@
 // task edge (u, v), x observable in u and a with P(u, a, v) > 0; the baseline of methods 2-4.
 #pragma once
 
-#include "synth/Decision.hpp"
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Decision.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 #include <gmpxx.h>
 

@@ -1,12 +1,12 @@
 // Scores a candidate controller: analyze() on the exact chain, or simulate() with a fixed seed (the
 // same for every candidate, so that Monte Carlo comparisons use common random numbers).
-#include "synth/Evaluator.hpp"
+#include "mrsc/synth/Evaluator.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
-#include "montecarlo/Simulate.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <algorithm>
 #include <chrono>

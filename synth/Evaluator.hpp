@@ -2,9 +2,9 @@
 // (verifier/analysis) or Monte Carlo (lib/montecarlo), counting the evaluations and their time.
 #pragma once
 
-#include "model/Model.hpp"
-#include "model/StopCondition.hpp"
-#include "montecarlo/TrialCounts.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,6 @@
 // The objective of the PAct-NoIS-NoComm methods and its feasibility rule (docs/synthesis.md,
 // "Objectives").
-#include "synth/Objective.hpp"
+#include "mrsc/synth/Objective.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // time): P(success), or P(success within K rounds), optionally subject to E[rounds] <= T.
 #pragma once
 
-#include "synth/Evaluator.hpp"
+#include "mrsc/synth/Evaluator.hpp"
 
 #include <optional>
 #include <string>

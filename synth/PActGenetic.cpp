@@ -1,13 +1,13 @@
 // Method 4 with the genetic algorithm of Fig. 4.7: chromosomes are the probabilities of the baseline's
 // Act rules on a grid of 10^-digits; fitness is the objective by the evaluator, cached per chromosome.
-#include "synth/PActGenetic.hpp"
+#include "mrsc/synth/PActGenetic.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
-#include "synth/ControllerDraft.hpp"
-#include "synth/RunMeter.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/Random.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
+#include "mrsc/synth/RunMeter.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/Random.hpp"
 
 #include <algorithm>
 #include <chrono>

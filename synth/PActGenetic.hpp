@@ -2,8 +2,8 @@
 // probabilities of the baseline's Act rules (elitism, one-gene mutation, one-point crossover).
 #pragma once
 
-#include "synth/Evaluator.hpp"
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 namespace mrsc::synth {
 

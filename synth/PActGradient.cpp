@@ -1,14 +1,14 @@
 // Gradient synthesis of PAct-NoIS-NoComm controllers: success_gradient() gives the objective and its
 // exact gradient in one forward and one adjoint solve; NLopt moves theta in [lower, 1]^d from several
 // starts (the baseline, then random points); the best point is rounded to --digits and re-evaluated.
-#include "synth/PActGradient.hpp"
+#include "mrsc/synth/PActGradient.hpp"
 
-#include "model/Errors.hpp"
-#include "synth/ControllerDraft.hpp"
-#include "synth/RunMeter.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/Random.hpp"
-#include "verifier/analysis/Gradient.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/synth/ControllerDraft.hpp"
+#include "mrsc/synth/RunMeter.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/Random.hpp"
+#include "mrsc/verifier/analysis/Gradient.hpp"
 
 #include <nlopt.hpp>
 

@@ -2,8 +2,8 @@
 // optimizer (NLopt L-BFGS, or MMA with the E[rounds] constraint) on the exact gradient, multi-start.
 #pragma once
 
-#include "synth/Evaluator.hpp"
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 // (std:: distributions differ between standard libraries), so a seed gives the same run everywhere.
 #pragma once
 
-#include "montecarlo/Random.hpp"
+#include "mrsc/montecarlo/Random.hpp"
 
 #include <cstdint>
 

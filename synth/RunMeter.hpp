@@ -2,7 +2,7 @@
 // started, the whole wall-clock time; and the one number format of the decision texts.
 #pragma once
 
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // The structural facts the synthesis methods share: occurrence above the noise floor, correctness of
 // an (x, a) pair in a task state, and the start-to-terminal paths of the task DAG (Fig. 4.5, line 4).
-#include "synth/Structure.hpp"
+#include "mrsc/synth/Structure.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/checks/ControllerReach.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
 
 
 namespace mrsc::synth {

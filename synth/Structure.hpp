@@ -2,7 +2,7 @@
 // an Act rule is correct, and the paths of the task DAG from the start to a terminal state.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,13 +1,13 @@
 // The one place that chooses a synthesis method: checks the options, builds the evaluator for the
 // objective, and calls the method's file (one per method, docs/synthesis.md).
-#include "synth/Synthesize.hpp"
+#include "mrsc/synth/Synthesize.hpp"
 
-#include "model/Errors.hpp"
-#include "synth/DActISNoComm.hpp"
-#include "synth/DActNoISComm.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/PActGenetic.hpp"
-#include "synth/PActGradient.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/synth/DActISNoComm.hpp"
+#include "mrsc/synth/DActNoISComm.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/PActGenetic.hpp"
+#include "mrsc/synth/PActGradient.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -2,10 +2,10 @@
 // behind one options struct; each returns the model with its controller and the decisions it made.
 #pragma once
 
-#include "model/Model.hpp"
-#include "synth/Decision.hpp"
-#include "synth/Evaluator.hpp"
-#include "synth/Objective.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/synth/Decision.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Objective.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,6 @@
 // The brick grid and its compass arithmetic (lib/construction/Grid.hpp).
 // North is up, as the layouts draw it; the robot's right is clockwise of its heading.
-#include "construction/Grid.hpp"
+#include "mrsc/construction/Grid.hpp"
 
 #include <stdexcept>
 

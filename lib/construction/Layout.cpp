@@ -1,9 +1,9 @@
 // The geometric validation of a layout (check_layout) and small Layout helpers (lib/construction/Layout.hpp).
 // An edge must add exactly one brick, and its action, done at a site of the parent, must put it there.
-#include "construction/Layout.hpp"
+#include "mrsc/construction/Layout.hpp"
 
-#include "construction/Sites.hpp"
-#include "model/Errors.hpp"
+#include "mrsc/construction/Sites.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <map>
 #include <optional>

@@ -2,10 +2,10 @@
 // brick configurations on a grid, the task edges with the action that makes each, robots and noise.
 #pragma once
 
-#include "construction/Grid.hpp"
-#include "construction/Vocabulary.hpp"
-#include "model/Files.hpp"
-#include "model/SourceLoc.hpp"
+#include "mrsc/construction/Grid.hpp"
+#include "mrsc/construction/Vocabulary.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/model/SourceLoc.hpp"
 
 #include <gmpxx.h>
 

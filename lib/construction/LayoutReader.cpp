@@ -1,11 +1,11 @@
 // Reads a `mrsc-construction/1` layout file (docs/construction.md, "Layout format") into a Layout.
 // Every problem is an InputError at file:line:column: unknown or repeated fields, bad grids, names, numbers.
-#include "construction/Layout.hpp"
+#include "mrsc/construction/Layout.hpp"
 
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
-#include "model/Probability.hpp"
-#include "parse/YamlNodes.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/model/Probability.hpp"
+#include "mrsc/parse/YamlNodes.hpp"
 
 #include <yaml-cpp/yaml.h>
 

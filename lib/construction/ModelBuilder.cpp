@@ -1,8 +1,8 @@
 // Builds the mrsc model of a construction layout (lib/construction/ModelBuilder.hpp), Section 5.1.2.
 // Everything is exact (GMP rationals), so every distribution sums to exactly 1 for the rational solver.
-#include "construction/ModelBuilder.hpp"
+#include "mrsc/construction/ModelBuilder.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cstdint>
 #include <map>

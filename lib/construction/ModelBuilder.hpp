@@ -2,9 +2,9 @@
 // geometry and the noise of Sections 5.1.2.3-5.1.2.4 (derivation in docs/construction.md), exactly.
 #pragma once
 
-#include "construction/Layout.hpp"
-#include "construction/Sites.hpp"
-#include "model/Model.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/Sites.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <vector>
 

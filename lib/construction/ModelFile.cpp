@@ -1,10 +1,10 @@
 // Writes the mrsc/1 file of a layout, with an optional hand-written controller section appended
 // (lib/construction/ModelFile.hpp); the result is validated by the model reader itself.
-#include "construction/ModelFile.hpp"
+#include "mrsc/construction/ModelFile.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
-#include "parse/YamlNodes.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/parse/YamlNodes.hpp"
 
 #include <yaml-cpp/yaml.h>
 

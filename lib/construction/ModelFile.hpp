@@ -2,9 +2,9 @@
 // section written by hand (the transcribed tables of Section 5.1.3), checked by reading the result back.
 #pragma once
 
-#include "construction/Layout.hpp"
-#include "construction/ModelBuilder.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/ModelBuilder.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <optional>
 #include <string>

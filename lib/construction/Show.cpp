@@ -1,6 +1,6 @@
 // Text rendering of layouts and sites for `mrsc construction --show` (lib/construction/Show.hpp).
 // Rows and columns are numbered from 1 in the drawn frame; 0 and size+1 are just outside it.
-#include "construction/Show.hpp"
+#include "mrsc/construction/Show.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,8 +2,8 @@
 // observation sites, so the geometry (docs/construction.md) can be checked by eye.
 #pragma once
 
-#include "construction/Layout.hpp"
-#include "construction/Sites.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/Sites.hpp"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 // Computes the observation sites of a configuration from its geometry (lib/construction/Sites.hpp).
 // Section 5.1.2.3 observations; the geometric reading is the one in ../shared/construction/README.md.
-#include "construction/Sites.hpp"
+#include "mrsc/construction/Sites.hpp"
 
 #include <algorithm>
 #include <deque>

@@ -2,8 +2,8 @@
 // of edge-adjacent pairs (FLUSH) and the reachable nooks of concave corners (CORNER), Section 5.1.2.3.
 #pragma once
 
-#include "construction/Grid.hpp"
-#include "construction/Vocabulary.hpp"
+#include "mrsc/construction/Grid.hpp"
+#include "mrsc/construction/Vocabulary.hpp"
 
 #include <optional>
 #include <vector>

@@ -1,6 +1,6 @@
 // Names of construction observations and actions, and their parsing (lib/construction/Vocabulary.hpp).
 // Names are written with single spaces; parsing accepts any run of blanks between the words.
-#include "construction/Vocabulary.hpp"
+#include "mrsc/construction/Vocabulary.hpp"
 
 #include <vector>
 

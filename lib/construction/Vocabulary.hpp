@@ -2,7 +2,7 @@
 // as values with their names: <FLUSH X Y>, <CORNER X Y>, <Z RIGHT FLUSH X Y>, <Z LEFT FLUSH X Y>, <Z CORNER X Y>.
 #pragma once
 
-#include "construction/Grid.hpp"
+#include "mrsc/construction/Grid.hpp"
 
 #include <optional>
 #include <string>

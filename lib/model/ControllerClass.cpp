@@ -1,8 +1,8 @@
 // Reading, printing and deriving the Section 3.5 controller class.
 // The derivation is the single definition used by check, synth and the docs.
-#include "model/ControllerClass.hpp"
+#include "mrsc/model/ControllerClass.hpp"
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 namespace mrsc {
 

@@ -3,7 +3,7 @@
 // finish (exit 3); StoppedError = --time-limit (exit 3) or SIGINT/SIGTERM (exit 130).
 #pragma once
 
-#include "model/SourceLoc.hpp"
+#include "mrsc/model/SourceLoc.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,8 +1,8 @@
 // Input under a size limit and whole-or-nothing output (model/Files.hpp), on POSIX calls so that every
 // error has its errno: mkstemp in the target's directory, fchmod, rename.
-#include "model/Files.hpp"
+#include "mrsc/model/Files.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // Small queries over the plain model (O lookups, edge tests); nothing here interprets semantics.
 // The round itself is defined in docs/semantics.md and implemented by the engines.
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <algorithm>
 

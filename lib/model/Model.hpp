@@ -2,11 +2,11 @@
 // Algorithms live elsewhere; this file only holds what the model file says, with names resolved to ids.
 #pragma once
 
-#include "model/ControllerClass.hpp"
-#include "model/Population.hpp"
-#include "model/Probability.hpp"
-#include "model/SourceLoc.hpp"
-#include "model/SymbolTable.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Population.hpp"
+#include "mrsc/model/Probability.hpp"
+#include "mrsc/model/SourceLoc.hpp"
+#include "mrsc/model/SymbolTable.hpp"
 
 #include <optional>
 #include <string>

@@ -2,9 +2,9 @@
 // the view model, observation predicates over the shares seen, switching actions, target allocations.
 #pragma once
 
-#include "model/Probability.hpp"
-#include "model/SourceLoc.hpp"
-#include "model/SymbolTable.hpp"
+#include "mrsc/model/Probability.hpp"
+#include "mrsc/model/SourceLoc.hpp"
+#include "mrsc/model/SymbolTable.hpp"
 
 #include <gmpxx.h>
 

@@ -1,6 +1,6 @@
 // Exact reading and writing of probability literals (decimals and fractions) for the model file.
 // Decimals are read digit by digit into a rational so that 0.1 means exactly 1/10.
-#include "model/Probability.hpp"
+#include "mrsc/model/Probability.hpp"
 
 #include <cctype>
 

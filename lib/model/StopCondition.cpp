@@ -1,8 +1,8 @@
 // The cooperative stop (model/StopCondition.hpp): the signal flag is one lock-free counter, so the
 // handler only increments it; everything else runs on the threads that poll.
-#include "model/StopCondition.hpp"
+#include "mrsc/model/StopCondition.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 #include <csignal>

@@ -1,6 +1,6 @@
 // Finds the probabilities that doubles cannot hold (model/Underflow.hpp): Probability keeps the exact
 // rational, so a positive value whose double is below DBL_MIN is known to be misrepresented.
-#include "model/Underflow.hpp"
+#include "mrsc/model/Underflow.hpp"
 
 #include <cfloat>
 #include <cmath>

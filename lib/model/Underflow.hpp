@@ -2,7 +2,7 @@
 // (about 2.2e-308), so the double engines see 0 or a value with lost digits (issue 12, defect 4).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <optional>
 #include <string>

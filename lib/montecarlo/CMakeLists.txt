@@ -7,5 +7,4 @@ add_library(mrsc_montecarlo STATIC
   Simulate.cpp
   TrialCounts.cpp
   SimulateCurves.cpp)
-target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model mrsc_world PRIVATE Threads::Threads)
-target_include_directories(mrsc_montecarlo SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model mrsc_world PRIVATE Threads::Threads ${MRSC_BOOST_HEADERS})

@@ -1,9 +1,9 @@
 // Builds the CompiledModel of the Monte Carlo engine from a Model: alias tables for O(s, .),
 // rules grouped by observation in file order, outcome codes of step 5 of docs/semantics.md.
-#include "montecarlo/CompiledModel.hpp"
+#include "mrsc/montecarlo/CompiledModel.hpp"
 
-#include "model/Errors.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <bit>

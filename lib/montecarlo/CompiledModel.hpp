@@ -2,8 +2,8 @@
 // outcome codes resolved against the task DAG, messages as bits. Built once per run; read-only after.
 #pragma once
 
-#include "model/Model.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <cstdint>
 #include <memory>

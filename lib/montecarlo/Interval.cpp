@@ -1,8 +1,8 @@
 // The interval formulas of Interval.hpp. Boost.Math supplies the normal and beta quantiles;
 // its errors (no convergence) become AnalysisError, never a silent approximation.
-#include "montecarlo/Interval.hpp"
+#include "mrsc/montecarlo/Interval.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/special_functions/beta.hpp>

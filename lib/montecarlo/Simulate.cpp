@@ -1,8 +1,8 @@
 // Runs the trials of a simulation on worker threads, in blocks of consecutive trial indices, and
 // turns the integer counts into estimates and intervals. The calling thread reports progress.
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 #include <atomic>

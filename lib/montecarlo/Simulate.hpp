@@ -2,13 +2,13 @@
 // independent trials of docs/semantics.md on several threads, with the results' confidence intervals.
 #pragma once
 
-#include "model/Model.hpp"
-#include "model/StopCondition.hpp"
-#include "model/Underflow.hpp"
-#include "montecarlo/CompiledModel.hpp"
-#include "montecarlo/Interval.hpp"
-#include "montecarlo/Trial.hpp"
-#include "montecarlo/TrialCounts.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/model/Underflow.hpp"
+#include "mrsc/montecarlo/CompiledModel.hpp"
+#include "mrsc/montecarlo/Interval.hpp"
+#include "mrsc/montecarlo/Trial.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 
 #include <cstdint>
 #include <functional>

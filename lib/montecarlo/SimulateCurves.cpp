@@ -1,11 +1,11 @@
 // Curves by Monte Carlo: trials run with TrialRunner's free-running population loop and a round
 // observer that adds integer counts (robots per role, their squares, states reached) per round.
-#include "montecarlo/SimulateCurves.hpp"
+#include "mrsc/montecarlo/SimulateCurves.hpp"
 
-#include "model/Errors.hpp"
-#include "montecarlo/Interval.hpp"
-#include "montecarlo/Simulate.hpp"
-#include "montecarlo/Trial.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/Interval.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/Trial.hpp"
 
 #include <algorithm>
 #include <atomic>

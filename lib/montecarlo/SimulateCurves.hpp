@@ -2,7 +2,7 @@
 // each role's share with a confidence band, and the fraction of trials that reached each task state.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstdint>
 #include <string>

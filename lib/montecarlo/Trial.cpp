@@ -1,9 +1,9 @@
 // The inner loop of the Monte Carlo engine: one round is steps 1-6 of docs/semantics.md
 // (observe, update internal state, communicate, act, apply in a random order).
-#include "montecarlo/Trial.hpp"
+#include "mrsc/montecarlo/Trial.hpp"
 
-#include "montecarlo/Random.hpp"
-#include "model/Errors.hpp"
+#include "mrsc/montecarlo/Random.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 #include <string>

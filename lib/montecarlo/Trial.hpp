@@ -2,8 +2,8 @@
 // dissertation's Fig. 4.2): from the start state until success, failure or the --max-rounds cut.
 #pragma once
 
-#include "montecarlo/CompiledModel.hpp"
-#include "util/FlatKeyMap.hpp"
+#include "mrsc/montecarlo/CompiledModel.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
 
 #include <cstdint>
 #include <optional>

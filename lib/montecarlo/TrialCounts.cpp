@@ -1,8 +1,8 @@
 // TrialCounts arithmetic and its word form (lib/montecarlo/TrialCounts.hpp), and the split of a
 // trial range into contiguous pieces.
-#include "montecarlo/TrialCounts.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <stdexcept>
 

@@ -2,7 +2,7 @@
 // processes of a job (MPI ranks, --shard): sums of integers, so any split adds up to the same run.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,11 +1,11 @@
 // Reads an `mrsc/1` model file (docs/model-format.md) into the plain Model of Chapter 3.
 // Structure and names are checked here; graph-level checks (DAG, paths, triggers) in ModelValidate.cpp.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
-#include "parse/ModelValidate.hpp"
-#include "parse/PopulationReader.hpp"
-#include "parse/RuleText.hpp"
-#include "parse/YamlNodes.hpp"
+#include "mrsc/parse/ModelValidate.hpp"
+#include "mrsc/parse/PopulationReader.hpp"
+#include "mrsc/parse/RuleText.hpp"
+#include "mrsc/parse/YamlNodes.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,8 +2,8 @@
 // Every problem is an InputError naming file:line:column; warnings are returned, not printed.
 #pragma once
 
-#include "model/Files.hpp"
-#include "model/Model.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <vector>

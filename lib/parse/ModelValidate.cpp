@@ -1,9 +1,9 @@
 // The graph-level and distribution checks of docs/model-format.md ("Validation", "Warnings").
 // Section 3.3 requires the task to be a DAG in which every vertex has a path to a terminal vertex.
-#include "parse/ModelValidate.hpp"
+#include "mrsc/parse/ModelValidate.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
 #include <algorithm>
 

@@ -2,8 +2,8 @@
 // correctly, triggers are respected. Errors throw InputError; warnings are appended.
 #pragma once
 
-#include "model/Model.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 // Writes a Model as `mrsc/1` YAML (read back by ModelReader to the same model) and prints rules
 // in the dissertation's table notation (Tables 5.1-5.4).
-#include "parse/ModelWriter.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cctype>
 #include <sstream>

@@ -2,7 +2,7 @@
 // Rules are written in the dissertation's notation; probabilities exactly (decimal or fraction).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 

@@ -1,8 +1,8 @@
 // The population-world part of the mrsc/1 reader: names and numbers checked here, with file:line
 // errors; what depends on N (targets reachable, view size) is checked when the world is built.
-#include "parse/PopulationReader.hpp"
+#include "mrsc/parse/PopulationReader.hpp"
 
-#include "parse/RuleText.hpp"
+#include "mrsc/parse/RuleText.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -2,8 +2,8 @@
 // `world.kind: population` and the task's target allocations, into Model::population.
 #pragma once
 
-#include "model/Model.hpp"
-#include "parse/YamlNodes.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/parse/YamlNodes.hpp"
 
 namespace mrsc {
 

@@ -1,6 +1,6 @@
 // A small recursive-descent parser for rule text in the dissertation's notation (Section 3.4.3).
 // It only checks syntax; the reader resolves names and checks probabilities and references.
-#include "parse/RuleText.hpp"
+#include "mrsc/parse/RuleText.hpp"
 
 #include <cctype>
 

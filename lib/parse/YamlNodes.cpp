@@ -1,8 +1,8 @@
 // Strict yaml-cpp access (see YamlNodes.hpp): every malformed input ends in one InputError with
 // file:line:column, never a yaml-cpp exception escaping or a silent conversion.
-#include "parse/YamlNodes.hpp"
+#include "mrsc/parse/YamlNodes.hpp"
 
-#include "parse/RuleText.hpp"
+#include "mrsc/parse/RuleText.hpp"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>

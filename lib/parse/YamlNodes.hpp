@@ -2,8 +2,8 @@
 // keys rejected, scalars never auto-converted (`off`, `yes`, `no` stay text). Shared by every reader.
 #pragma once
 
-#include "model/Errors.hpp"
-#include "model/Probability.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Probability.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -4,5 +4,4 @@ add_library(mrsc_world STATIC
   TaskGraphWorld.cpp
   PopulationWorld.cpp
   FreeRunning.cpp)
-target_include_directories(mrsc_world PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(mrsc_world PUBLIC mrsc_model)

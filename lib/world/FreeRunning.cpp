@@ -1,6 +1,6 @@
 // FreeRunning: the inner world's outcomes with every task verdict turned into "stay", outcomes
 // that then coincide merged, so the allocation process is exactly the inner world's.
-#include "world/FreeRunning.hpp"
+#include "mrsc/world/FreeRunning.hpp"
 
 namespace mrsc {
 namespace {

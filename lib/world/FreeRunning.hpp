@@ -2,7 +2,7 @@
 // which success and failure do not stop (docs/semantics.md, "Curves over time").
 #pragma once
 
-#include "world/WorldFunctions.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 namespace mrsc {
 

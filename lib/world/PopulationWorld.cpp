@@ -1,10 +1,10 @@
 // O and P of a population world (docs/semantics.md, "Population worlds"): the view is a uniform
 // sample without replacement (multivariate hypergeometric), misperception a per-robot confusion,
 // the observation the first predicate that holds; a switch applied is judged against the targets.
-#include "world/PopulationWorld.hpp"
+#include "mrsc/world/PopulationWorld.hpp"
 
-#include "model/Errors.hpp"
-#include "world/Compositions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/world/Compositions.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // the shares it sees; an action switches its own role; the task is a DAG of target allocations.
 #pragma once
 
-#include "world/WorldFunctions.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 namespace mrsc {
 

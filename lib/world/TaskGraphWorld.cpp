@@ -1,6 +1,6 @@
 // O and P of a task-graph world read off the model's tables, with the task's verdict of step 5 of
 // docs/semantics.md: `stay` and s itself change nothing, `fail` and non-edges fail, edges move.
-#include "world/TaskGraphWorld.hpp"
+#include "mrsc/world/TaskGraphWorld.hpp"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // state is the task state s, O(s, x) and P(s, a, .) are the model file's tables (Eqs. 3.2, 3.3).
 #pragma once
 
-#include "world/WorldFunctions.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 namespace mrsc {
 

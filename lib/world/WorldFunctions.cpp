@@ -1,9 +1,9 @@
 // The double-precision forms of O and P, converted from the exact ones (a world with a faster way
 // overrides them), and make_world(), the one place that picks the kind of world of a model.
-#include "world/WorldFunctions.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
-#include "world/PopulationWorld.hpp"
-#include "world/TaskGraphWorld.hpp"
+#include "mrsc/world/PopulationWorld.hpp"
+#include "mrsc/world/TaskGraphWorld.hpp"
 
 namespace mrsc {
 

@@ -2,7 +2,7 @@
 // (step 1, O) and what an applied action does (step 5, P). One interface, one kind of world per file.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstdint>
 #include <memory>

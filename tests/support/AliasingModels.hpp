@@ -2,7 +2,7 @@
 // (examples/aliasing/*.yaml) and small models whose P(success) is known by construction.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 namespace mrsc::test {
 

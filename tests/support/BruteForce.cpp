@@ -3,9 +3,9 @@
 // no engine code: only the world functions O and P (lib/world), which every engine reads.
 #include "support/BruteForce.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 #include "support/RationalSystems.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // robot's draws and every order of the acting robots over the full tuple (m_1..m_N), in rationals.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <gmpxx.h>
 

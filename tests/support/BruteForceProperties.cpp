@@ -2,7 +2,7 @@
 // round_distribution; a course's moments are read off the task states it reached, in DAG order.
 #include "support/BruteForceProperties.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 #include "support/RationalSystems.hpp"
 
 #include <algorithm>

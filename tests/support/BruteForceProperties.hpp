@@ -3,7 +3,7 @@
 #pragma once
 
 #include "support/BruteForce.hpp"
-#include "verifier/analysis/Property.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
 
 #include <gmpxx.h>
 

@@ -2,7 +2,7 @@
 // models of the issue, the worked example, and tiny models that isolate one rule of a round each.
 #include "support/BruteForce.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 #include "support/AliasingModels.hpp"
 #include "support/ModelBuilder.hpp"
 

@@ -2,7 +2,7 @@
 // a task in a line (every state alike), as a Model and as model-file text, and a small-stack runner.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstddef>
 #include <functional>

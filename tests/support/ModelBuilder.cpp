@@ -2,7 +2,7 @@
 // (non-terminal states first, then terminals) and fills the plain Model of lib/model/Model.hpp.
 #include "support/ModelBuilder.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // Ids follow the reader's order: non-terminal states in order of first mention, then the terminals.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <string_view>

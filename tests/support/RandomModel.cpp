@@ -2,7 +2,7 @@
 // feature report that shows which parts of docs/semantics.md a model can exercise.
 #include "support/RandomModel.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 #include "support/ModelBuilder.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // seed, and the list of semantic features a model exercises (so tests can show coverage).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <cstdint>
 #include <set>

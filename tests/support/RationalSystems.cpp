@@ -1,7 +1,7 @@
 // The brute-force evaluators' exact linear algebra (RationalSystems.hpp).
 #include "support/RationalSystems.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <deque>
 #include <string>

@@ -1,7 +1,7 @@
 // The test support against the reader: the example files give the brute-force values of the issue,
 // and every random model is accepted by the reader and evaluates the same after a write/read trip.
-#include "parse/ModelReader.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
 

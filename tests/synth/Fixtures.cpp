@@ -2,7 +2,7 @@
 // YAML by the model reader, and the repository's example files by path.
 #include "synth/Fixtures.hpp"
 
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 namespace mrsc::test {
 

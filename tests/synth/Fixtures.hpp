@@ -2,7 +2,7 @@
 // that Fig. 4.4 pairs <a> with <y> and <b> with <x> only), and the example files of the repository.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 

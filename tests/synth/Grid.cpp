@@ -4,10 +4,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/PActGradient.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/PActGradient.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 namespace mrsc::test {
 

@@ -2,8 +2,8 @@
 // objective over a grid of a two-parameter model, and the checks that the optimizer reaches it.
 #pragma once
 
-#include "model/Model.hpp"
-#include "synth/Objective.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/synth/Objective.hpp"
 
 namespace mrsc::test {
 

@@ -2,13 +2,13 @@
 // enumeration on random models), the alpha variant, and Table 5.1 on Construction Task 1.
 #include <catch2/catch.hpp>
 
-#include "parse/ModelWriter.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 #include "support/RandomModel.hpp"
-#include "synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
 #include "synth/Fixtures.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
 
 #include <set>
 

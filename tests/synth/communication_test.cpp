@@ -2,11 +2,11 @@
 // colouring of `mrsc color`, and Construction Task 1 against Table 5.3.
 #include <catch2/catch.hpp>
 
-#include "parse/ModelWriter.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 #include "synth/Fixtures.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
 
 using namespace mrsc;
 using namespace mrsc::synth;

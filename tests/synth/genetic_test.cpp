@@ -2,13 +2,13 @@
 // a result at least as good as the deterministic baseline (which seeds the population).
 #include <catch2/catch.hpp>
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 #include "synth/Fixtures.hpp"
-#include "synth/PActGenetic.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
+#include "mrsc/synth/PActGenetic.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
 
 using namespace mrsc;
 using namespace mrsc::synth;

@@ -4,11 +4,11 @@
 
 #include "synth/Fixtures.hpp"
 #include "synth/Grid.hpp"
-#include "synth/DActNoISNoComm.hpp"
-#include "synth/PActGradient.hpp"
-#include "synth/Synthesize.hpp"
-#include "model/Errors.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/synth/DActNoISNoComm.hpp"
+#include "mrsc/synth/PActGradient.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <cmath>
 

@@ -2,13 +2,13 @@
 // Construction Task 1 it gives the structure of Table 5.2 (docs/synthesis.md explains the differences).
 #include <catch2/catch.hpp>
 
-#include "parse/ModelWriter.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 #include "support/LargeModels.hpp"
 #include "synth/Fixtures.hpp"
-#include "synth/Structure.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
+#include "mrsc/synth/Structure.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
 
 using namespace mrsc;
 using namespace mrsc::synth;

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include "synth/Fixtures.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 using namespace mrsc;
 using namespace mrsc::synth;

@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include "synth/Fixtures.hpp"
-#include "synth/Evaluator.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/synth/Evaluator.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <algorithm>
 #include <cmath>

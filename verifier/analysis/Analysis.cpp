@@ -1,9 +1,9 @@
 // The exact analysis as a narrated pipeline: build the chain -> find the closed classes -> take the
 // transient block -> solve (I - Q) h = b forward and (I - Q)^T v = e_start -> read off the answers.
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
 
 #include <cfenv>
 #include <chrono>

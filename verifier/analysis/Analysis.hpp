@@ -2,11 +2,11 @@
 // expected rounds and horizon probabilities from the compiled chain (docs/exact-analysis.md).
 #pragma once
 
-#include "model/Errors.hpp"
-#include "model/Model.hpp"
-#include "model/Underflow.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/Underflow.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <gmpxx.h>
 

@@ -1,10 +1,10 @@
 // The forward and adjoint solves of the exact analysis, with one solver adapter per number type
 // (make_solver for doubles, the RationalSolver for GMP rationals) and no answer without a verdict.
-#include "verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
 #include <memory>
 #include <sstream>

@@ -2,10 +2,10 @@
 // absorption probabilities of every transient state, and the expected visits from the start.
 #pragma once
 
-#include "verifier/analysis/TransientSystem.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/SolverOptions.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 // Two independent methods must agree: the exact chain's P(success/failure within K rounds) against
 // the Monte Carlo estimates of trials cut at K rounds, judged by the estimate's confidence interval.
-#include "verifier/analysis/Crosscheck.hpp"
+#include "mrsc/verifier/analysis/Crosscheck.hpp"
 
 #include <cmath>
 #include <limits>

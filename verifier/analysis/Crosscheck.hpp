@@ -2,8 +2,8 @@
 // like (trials cut at K rounds vs the exact P(... within K rounds)), with a verdict per quantity.
 #pragma once
 
-#include "montecarlo/Simulate.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <optional>
 #include <string>

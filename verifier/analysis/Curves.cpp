@@ -1,9 +1,9 @@
 // Exact curves by forward iteration of the distribution over chain states: the task's chain gives
 // P(reached by round t) from each round's entries; the allocation chain gives the shares' moments.
-#include "verifier/analysis/Curves.hpp"
+#include "mrsc/verifier/analysis/Curves.hpp"
 
-#include "model/Errors.hpp"
-#include "world/FreeRunning.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/world/FreeRunning.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -2,8 +2,8 @@
 // standard deviation of each role's share, and P(task state u reached by round t), per round.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <string>
 #include <vector>

@@ -1,10 +1,10 @@
 // Failure attribution from expected visits v ((I - Q)^T v = e_start): a round from chain state i
 // fails through (s_cur, rule) with some probability, so that share of P(failure) is sum_i v_i * it.
 // Failure paths: a best-first search over prefixes of task moves, one block solve per prefix.
-#include "verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
 
 #include <algorithm>
 #include <map>

@@ -2,10 +2,10 @@
 // Act rule, and the most probable failure paths, all from the exact chain's expected visits.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/analysis/TaskFlow.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/analysis/TaskFlow.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <vector>
 

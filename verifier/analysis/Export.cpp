@@ -1,10 +1,10 @@
 // PRISM explicit format for the round chain: .tra "states transitions" then "src dst prob" sorted by
 // source; .lab the label names then "state: labels"; .sta the variable names then "i:(values)".
-#include "verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/Export.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/ExportFile.hpp"
-#include "verifier/analysis/TransientSystem.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/ExportFile.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
 
 #include <cstdio>
 

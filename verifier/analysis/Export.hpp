@@ -2,9 +2,9 @@
 // and a Graphviz picture, so that `prism -importtrans` checks the same numbers (docs/exact-analysis.md).
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/analysis/MomentChain.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/analysis/MomentChain.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <string>
 

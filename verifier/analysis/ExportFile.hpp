@@ -2,7 +2,7 @@
 // written so that PRISM reads back the very number (doubles to 17 digits, rationals as n/d), DOT text.
 #pragma once
 
-#include "model/Files.hpp"
+#include "mrsc/model/Files.hpp"
 
 #include <gmpxx.h>
 

@@ -1,12 +1,12 @@
 // Builds the chain in dual numbers, solves its value part once forward (h = P(success) from each
 // state, t = expected rounds) and once by the adjoint (v = expected visits), then contracts the
 // derivative rows: dP = sum_i v_i (sum_j dQ_ij h_j + db_i), dE = sum_i v_i sum_j dQ_ij t_j.
-#include "verifier/analysis/Gradient.hpp"
+#include "mrsc/verifier/analysis/Gradient.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
-#include "verifier/chain/Dual.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
 namespace mrsc {
 namespace {

@@ -2,9 +2,9 @@
 // probabilities: dP/dtheta = v^T (dQ/dtheta h + db/dtheta), one forward and one adjoint solve.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <optional>
 #include <vector>

@@ -1,12 +1,12 @@
 // The mean-field recursion of verifier/analysis/MeanField.hpp. The per-robot steps 2-4 are the
 // exact kernel's own (RobotOutcomes), fed with the limit's observation distribution; Eigen holds the
 // class vector and the one-round matrix A(y).
-#include "verifier/analysis/MeanField.hpp"
+#include "mrsc/verifier/analysis/MeanField.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/chain/RobotOutcomes.hpp"
-#include "world/Compositions.hpp"
-#include "world/PopulationWorld.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/chain/RobotOutcomes.hpp"
+#include "mrsc/world/Compositions.hpp"
+#include "mrsc/world/PopulationWorld.hpp"
 
 #include <Eigen/Dense>
 

@@ -3,7 +3,7 @@
 // Galstyan, Mataric 2006 validate such rate equations on the multi-foraging domain).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 // Expands every round of a tracked chain into the tree of task states it enters (docs/semantics.md,
 // step 5: actions are applied one at a time), so that properties can look at every moment.
-#include "verifier/analysis/MomentChain.hpp"
+#include "mrsc/verifier/analysis/MomentChain.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <cmath>
 #include <deque>

@@ -2,7 +2,7 @@
 // round start and per task state entered in the middle of a round, built from a chain with tracked moves.
 #pragma once
 
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,8 +1,8 @@
 // PRISM explicit files for the moment chain (export --mid-round): every round padded to L steps, so
 // that PRISM's step bounds count rounds and its labels see the task states entered mid-round.
-#include "verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/Export.hpp"
 
-#include "verifier/analysis/ExportFile.hpp"
+#include "mrsc/verifier/analysis/ExportFile.hpp"
 
 #include <algorithm>
 #include <cstdio>

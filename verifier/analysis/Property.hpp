@@ -2,7 +2,7 @@
 // it (docs/exact-analysis.md, "Properties"); the syntax tree, its parser and the binding of its names.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <gmpxx.h>
 

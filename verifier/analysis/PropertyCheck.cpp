@@ -1,10 +1,10 @@
 // Model checking on the moment chain as PRISM does it for a DTMC: labels per moment, graph search for
 // the states with probability 0 and 1, one linear solve (or a forward iteration over rounds) for the rest.
-#include "verifier/analysis/PropertyCheck.hpp"
+#include "mrsc/verifier/analysis/PropertyCheck.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -2,9 +2,9 @@
 // moment, with the solvers and residual checks of analyze (docs/exact-analysis.md, "Properties").
 #pragma once
 
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/MomentChain.hpp"
-#include "verifier/analysis/Property.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/MomentChain.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
 
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
 // A small hand-written recursive-descent parser for the property language (Property.hpp): a lexer,
 // one function per grammar rule, errors at source:line:column with the text and a caret.
-#include "verifier/analysis/Property.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 #include <cctype>

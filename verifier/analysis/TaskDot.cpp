@@ -1,8 +1,8 @@
 // The task-DAG picture of `analyze --dot` (TaskDot.hpp): plain DOT text, no layout of our own;
 // `dot -Tsvg` (or `analyze --svg`) draws it top to bottom, start first.
-#include "verifier/analysis/TaskDot.hpp"
+#include "mrsc/verifier/analysis/TaskDot.hpp"
 
-#include "verifier/analysis/ExportFile.hpp"
+#include "mrsc/verifier/analysis/ExportFile.hpp"
 
 #include <algorithm>
 #include <cstdio>

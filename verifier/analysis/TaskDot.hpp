@@ -2,9 +2,9 @@
 // state, P(moving along it) per edge, and where failure and stuck mass ends, so the weak step shows.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Explain.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
 
 #include <string>
 

@@ -1,8 +1,8 @@
 // Edge flows of the task DAG: each round's recorded moves (segments) weighted by the expected visits
 // of the round's chain state. Moves that go on, succeed or fail afterwards all count: the edge was taken.
-#include "verifier/analysis/TaskFlow.hpp"
+#include "mrsc/verifier/analysis/TaskFlow.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <map>
 #include <utility>

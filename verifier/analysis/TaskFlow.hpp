@@ -2,9 +2,9 @@
 // visits of a chain built with BuildOptions::track_rules: the numbers on `analyze --dot`'s edges.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <vector>
 

@@ -2,9 +2,9 @@
 // own arrays, not a copy), keeps those components for the solves, and gathers Q (a view of the chain's
 // arrays when nothing is removed) and exit over the other transient states; exit is summed from
 // non-negative parts.
-#include "verifier/analysis/TransientSystem.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
 
-#include "verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
 
 #include <type_traits>
 

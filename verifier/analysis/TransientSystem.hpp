@@ -2,9 +2,9 @@
 // non-absorbing bottom SCCs, where a trial is stuck forever), with its Q and exit probabilities.
 #pragma once
 
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <vector>
 

@@ -2,11 +2,11 @@
 // step, and two absorbing states, success and failure. Plain data; built by build_chain().
 #pragma once
 
-#include "model/Model.hpp"
-#include "model/StopCondition.hpp"
-#include "verifier/chain/ApplyStage.hpp"
-#include "verifier/chain/MemoryBudget.hpp"
-#include "verifier/chain/RoundKernel.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/chain/ApplyStage.hpp"
+#include "mrsc/verifier/chain/MemoryBudget.hpp"
+#include "mrsc/verifier/chain/RoundKernel.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 // Interning of act types and of the role changes of a round, for the exact kernel's keys.
-#include "verifier/chain/ActTypes.hpp"
+#include "mrsc/verifier/chain/ActTypes.hpp"
 
 #include <algorithm>
 

@@ -3,8 +3,8 @@
 // its role and new internal state, since the action changes its role (docs/exact-analysis.md).
 #pragma once
 
-#include "model/Model.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <cstdint>
 #include <unordered_map>

@@ -1,8 +1,8 @@
 // The apply stage (docs/semantics.md step 5) by exact recursion over the remaining multiset of
 // actions: a uniformly random order is "draw the next action uniformly from those left".
-#include "verifier/chain/ApplyStage.hpp"
+#include "mrsc/verifier/chain/ApplyStage.hpp"
 
-#include "verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
 
 #include <algorithm>
 

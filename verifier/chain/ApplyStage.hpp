@@ -2,11 +2,11 @@
 // random order, each outcome drawn from the world's P in the CURRENT configuration, with mid-round ends.
 #pragma once
 
-#include "model/Model.hpp"
-#include "util/FlatKeyMap.hpp"
-#include "verifier/chain/ActTypes.hpp"
-#include "verifier/chain/Scalar.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
+#include "mrsc/verifier/chain/ActTypes.hpp"
+#include "mrsc/verifier/chain/Scalar.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <compare>
 #include <cstdint>

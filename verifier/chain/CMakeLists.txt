@@ -7,5 +7,4 @@ add_library(mrsc_chain STATIC
   IStateLumping.cpp
   MemoryBudget.cpp
   ChainBuilder.cpp)
-target_include_directories(mrsc_chain PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world)

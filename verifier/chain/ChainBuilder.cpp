@@ -1,9 +1,9 @@
 // Compiles task + controller + N robots into the absorbing chain of docs/exact-analysis.md by
 // breadth-first exploration from the initial state, one RoundKernel call per reachable state.
-#include "model/Errors.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/chain/Dual.hpp"
-#include "util/FlatKeyMap.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -2,8 +2,8 @@
 // probabilities. Building the chain with them gives Q, b and their exact derivatives in one pass.
 #pragma once
 
-#include "model/Probability.hpp"
-#include "verifier/chain/Scalar.hpp"
+#include "mrsc/model/Probability.hpp"
+#include "mrsc/verifier/chain/Scalar.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,8 +1,8 @@
 // The coarsest bisimulation of internal states per task state (verifier/chain/IStateLumping.hpp),
 // by naive partition refinement: the controllers have tens of internal states, so this costs nothing.
-#include "verifier/chain/IStateLumping.hpp"
+#include "mrsc/verifier/chain/IStateLumping.hpp"
 
-#include "verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
 
 #include <algorithm>
 #include <tuple>

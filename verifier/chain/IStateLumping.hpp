@@ -2,9 +2,9 @@
 // robots behave identically from then on; the chain counts robots per class (docs/exact-analysis.md).
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/chain/ApplyStage.hpp"
-#include "verifier/chain/RobotOutcomes.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/chain/ApplyStage.hpp"
+#include "mrsc/verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
 // Physical memory and the chain's memory estimate (verifier/chain/MemoryBudget.hpp).
-#include "verifier/chain/MemoryBudget.hpp"
+#include "mrsc/verifier/chain/MemoryBudget.hpp"
 
 #include <algorithm>
 #include <fstream>

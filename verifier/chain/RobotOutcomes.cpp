@@ -1,9 +1,9 @@
 // One robot's round, steps 1-4 of docs/semantics.md, as exact probabilities: observe (the world's
 // O), IState with fall-through (Fig. 3.3 lines 6-8), Comm (lines 9-11), Act given Cr (lines 12-14).
-#include "verifier/chain/RobotOutcomes.hpp"
+#include "mrsc/verifier/chain/RobotOutcomes.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/chain/Dual.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
 
 #include <algorithm>
 

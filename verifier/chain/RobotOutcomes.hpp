@@ -3,11 +3,11 @@
 // round's message set Cr = S. Observations come from the world functions (lib/world).
 #pragma once
 
-#include "model/Model.hpp"
-#include "util/FlatKeyMap.hpp"
-#include "verifier/chain/ActTypes.hpp"
-#include "verifier/chain/Scalar.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
+#include "mrsc/verifier/chain/ActTypes.hpp"
+#include "mrsc/verifier/chain/Scalar.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <cstdint>
 #include <memory>

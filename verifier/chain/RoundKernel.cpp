@@ -6,10 +6,10 @@
 // message lies in S (its acts computed with Cr = S) and track the union U of the messages sent;
 // the configurations with U = S are exactly those where Cr = S, each with its true probability.
 // Summing over all S gives the round's distribution. Robots in one internal state are i.i.d.
-#include "verifier/chain/RoundKernel.hpp"
+#include "mrsc/verifier/chain/RoundKernel.hpp"
 
-#include "model/Errors.hpp"
-#include "verifier/chain/Dual.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/chain/Dual.hpp"
 
 #include <algorithm>
 #include <functional>

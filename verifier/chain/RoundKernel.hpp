@@ -3,13 +3,13 @@
 // n counts robots per class (role, internal state); a task-graph world has one role.
 #pragma once
 
-#include "model/StopCondition.hpp"
-#include "model/Model.hpp"
-#include "util/FlatKeyMap.hpp"
-#include "verifier/chain/ActTypes.hpp"
-#include "verifier/chain/ApplyStage.hpp"
-#include "verifier/chain/IStateLumping.hpp"
-#include "verifier/chain/RobotOutcomes.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
+#include "mrsc/verifier/chain/ActTypes.hpp"
+#include "mrsc/verifier/chain/ApplyStage.hpp"
+#include "mrsc/verifier/chain/IStateLumping.hpp"
+#include "mrsc/verifier/chain/RobotOutcomes.hpp"
 
 #include <cstdint>
 #include <functional>

@@ -2,7 +2,7 @@
 // Small helpers so templated code reads the same for both (probability lookup, binomials, text).
 #pragma once
 
-#include "model/Probability.hpp"
+#include "mrsc/model/Probability.hpp"
 
 #include <gmpxx.h>
 

@@ -1,6 +1,6 @@
 // Finds troublesome perceptual aliasing and decides its guards (verifier/checks/Aliasing.hpp).
 // Internal-state guards use the exact chain when it exists, else the static ControllerReach.
-#include "verifier/checks/Aliasing.hpp"
+#include "mrsc/verifier/checks/Aliasing.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,9 +2,9 @@
 // one task state but that can also fire in another where a is not correct, and what guards it.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/checks/ControllerReach.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
 
 #include <vector>
 

@@ -13,10 +13,4 @@ add_library(mrsc_checks STATIC
   InterferenceGraph.cpp
   GreedyColoring.cpp
   ExactColoring.cpp)
-target_include_directories(mrsc_checks PUBLIC ${PROJECT_SOURCE_DIR})
-if(TARGET Boost::headers)
-  set(MRSC_BOOST_HEADERS Boost::headers)
-else()
-  set(MRSC_BOOST_HEADERS Boost::boost)
-endif()
 target_link_libraries(mrsc_checks PUBLIC mrsc_model mrsc_analysis PRIVATE mrsc_parse ${MRSC_BOOST_HEADERS})

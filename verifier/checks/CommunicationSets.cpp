@@ -1,8 +1,8 @@
 // Fig. 4.4 (baseline Act rules) and Fig. 4.6 lines 3-17 and 19 (X_c, X_a, X_m and the pick), as the
 // synthesis of Section 4.2.4 and `mrsc color` use them.
-#include "verifier/checks/CommunicationSets.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
 
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
 #include <algorithm>
 

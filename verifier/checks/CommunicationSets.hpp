@@ -2,7 +2,7 @@
 // DAct-NoIS-Comm controller needs a message, and the Fig. 4.4 baseline action rules they start from.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <vector>
 

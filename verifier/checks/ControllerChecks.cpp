@@ -1,14 +1,14 @@
 // Assembles the controller findings (verifier/checks/ControllerChecks.hpp) from the static analysis
 // (ControllerReach, Aliasing, DeadEnds) and, when it can be built, the exact chain.
-#include "verifier/checks/ControllerChecks.hpp"
-#include "verifier/checks/PopulationChecks.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
+#include "mrsc/verifier/checks/PopulationChecks.hpp"
 
-#include "model/Errors.hpp"
-#include "parse/ModelWriter.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/checks/ControllerReach.hpp"
-#include "verifier/checks/DeadEnds.hpp"
-#include "verifier/checks/Text.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
+#include "mrsc/verifier/checks/DeadEnds.hpp"
+#include "mrsc/verifier/checks/Text.hpp"
 
 #include <algorithm>
 

@@ -2,11 +2,11 @@
 // rules that never fire, dead ends and stuck classes, and the class of the taxonomy (Section 3.5).
 #pragma once
 
-#include "model/ControllerClass.hpp"
-#include "model/Model.hpp"
-#include "model/StopCondition.hpp"
-#include "verifier/checks/Aliasing.hpp"
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/checks/Aliasing.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <cstdint>
 #include <optional>

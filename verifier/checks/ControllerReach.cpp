@@ -1,8 +1,8 @@
 // The static reachability analysis of verifier/checks/ControllerReach.hpp.
 // Task states in topological order, then internal states, messages and rules; no chain is built.
-#include "verifier/checks/ControllerReach.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <algorithm>
 #include <deque>

@@ -2,7 +2,7 @@
 // internal states a robot can hold, messages that can be sent, and where each rule can fire.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <vector>
 

@@ -1,9 +1,9 @@
 // Static dead ends over the task DAG and the chain's closed classes with BFS witnesses.
 // (verifier/checks/DeadEnds.hpp; transient_system() finds the classes.)
-#include "verifier/checks/DeadEnds.hpp"
+#include "mrsc/verifier/checks/DeadEnds.hpp"
 
-#include "verifier/analysis/TransientSystem.hpp"
-#include "verifier/chain/Scalar.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
+#include "mrsc/verifier/chain/Scalar.hpp"
 
 #include <algorithm>
 #include <deque>

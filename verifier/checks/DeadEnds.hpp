@@ -2,10 +2,10 @@
 // (static), and the closed classes of the exact chain with a shortest witness path (Section 4.1).
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/checks/ControllerReach.hpp"
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 // The exact colouring of verifier/checks/Coloring.hpp: DSATUR branch and bound (Brélaz 1979), the
 // greedy clique pre-coloured to break colour symmetry, with a node-counted clock check.
-#include "verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
 
 #include <chrono>
 

@@ -1,6 +1,6 @@
 // Small helpers over findings: severity names, counting, the report order.
 // The checks themselves are in Observability.cpp, ControllerChecks.cpp and their helpers.
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <algorithm>
 

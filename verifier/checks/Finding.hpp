@@ -2,7 +2,7 @@
 // states, observations, actions and rules it is about (docs/checks.md lists every code).
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <string_view>

@@ -1,6 +1,6 @@
 // The greedy colouring through Boost.Graph (smallest-last order, then sequential colouring), the
 // graph helpers and the greedy clique bound of verifier/checks/Coloring.hpp.
-#include "verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/sequential_vertex_coloring.hpp>

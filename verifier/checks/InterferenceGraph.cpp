@@ -1,6 +1,6 @@
 // Eq. 4.1 (interference of two observations) and the graph of Section 4.2.4.3 built from it.
 // A direct transcription: every case quantifies over all task states, as the equation does.
-#include "verifier/checks/InterferenceGraph.hpp"
+#include "mrsc/verifier/checks/InterferenceGraph.hpp"
 
 #include <algorithm>
 

@@ -2,9 +2,9 @@
 // observations that interfere must not share a message, so a colouring is a message assignment.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/checks/Coloring.hpp"
-#include "verifier/checks/CommunicationSets.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
 
 #include <optional>
 #include <vector>

@@ -1,9 +1,9 @@
 // The observability checks of `mrsc check` (issue 4, section 1; dissertation Section 4.2.4.2).
 // Exact: observation probabilities are compared as the rationals of the model file.
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
-#include "verifier/checks/Text.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/verifier/checks/Text.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <cmath>

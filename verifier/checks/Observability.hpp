@@ -2,8 +2,8 @@
 // 4.2.4.2), identical observation distributions, total-variation distances, and X_c of Fig. 4.6.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <gmpxx.h>
 

@@ -1,10 +1,10 @@
 // Perceptual aliasing of a population world, read off the observation profiles at the targets
 // (WorldFunctions::observation_profile) and the targets' differences along the task edges.
-#include "verifier/checks/PopulationChecks.hpp"
+#include "mrsc/verifier/checks/PopulationChecks.hpp"
 
-#include "parse/ModelWriter.hpp"
-#include "verifier/checks/Text.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/verifier/checks/Text.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <algorithm>
 #include <map>

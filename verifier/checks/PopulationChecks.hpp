@@ -2,8 +2,8 @@
 // same to a robot but need different switches, and Act rules whose switch helps in one and harms in another.
 #pragma once
 
-#include "model/Model.hpp"
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/model/Model.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <vector>
 

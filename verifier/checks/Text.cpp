@@ -1,6 +1,6 @@
 // The small text helpers of verifier/checks/Text.hpp.
 // Kept apart so every check words its sets and lists the same way.
-#include "verifier/checks/Text.hpp"
+#include "mrsc/verifier/checks/Text.hpp"
 
 namespace mrsc::checks_text {
 

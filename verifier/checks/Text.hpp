@@ -2,7 +2,7 @@
 // Internal to verifier/checks; the CLI prints the finished messages.
 #pragma once
 
-#include "model/Model.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <string>
 #include <vector>

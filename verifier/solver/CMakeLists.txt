@@ -17,5 +17,4 @@ add_library(mrsc_solver STATIC
   RationalSolver.cpp
   RationalDoubleSolver.cpp
   SolverFactory.cpp)
-target_include_directories(mrsc_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrsc_solver PUBLIC mrsc_model mrsc_gmp PRIVATE Eigen3::Eigen mrsc_suitesparse)
+target_link_libraries(mrsc_solver PUBLIC mrsc_headers mrsc_model mrsc_gmp PRIVATE Eigen3::Eigen mrsc_suitesparse)

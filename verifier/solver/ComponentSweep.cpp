@@ -1,8 +1,8 @@
 // The component sweep of the double topological solver: closed form, dense LU or UMFPACK per component,
 // successors first (predecessors first for the adjoint). See ComponentSweep.hpp.
-#include "verifier/solver/ComponentSweep.hpp"
+#include "mrsc/verifier/solver/ComponentSweep.hpp"
 
-#include "verifier/solver/SystemBlock.hpp"
+#include "mrsc/verifier/solver/SystemBlock.hpp"
 
 #include <algorithm>
 

@@ -2,12 +2,12 @@
 // comes, by the cheapest exact method for its size, with every scratch kept between solves.
 #pragma once
 
-#include "model/StopCondition.hpp"
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/DenseBlock.hpp"
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SparseSystem.hpp"
-#include "verifier/solver/Umfpack.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/DenseBlock.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/Umfpack.hpp"
 
 #include <string>
 #include <vector>

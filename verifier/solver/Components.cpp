@@ -1,6 +1,6 @@
 // Strongly connected components by an iterative Tarjan search on the CSR matrix itself (no edge list,
 // no graph copy), the solver's shortcut for ordered chains, the exact fit check, the closed-class test.
-#include "verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // iterative pass of Tarjan's algorithm on the CSR matrix, O(n + nnz)), and the exact closed-class test.
 #pragma once
 
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <cstdint>
 #include <optional>

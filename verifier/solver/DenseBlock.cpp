@@ -1,6 +1,6 @@
 // Dense partial-pivoting LU of one small component with Eigen, into storage fixed at kDenseLimit².
 // See DenseBlock.hpp.
-#include "verifier/solver/DenseBlock.hpp"
+#include "mrsc/verifier/solver/DenseBlock.hpp"
 
 #include <Eigen/Dense>
 

@@ -2,7 +2,7 @@
 // by dense LU with partial pivoting (Eigen): the only file pair that sees Eigen's dense solvers.
 #pragma once
 
-#include "verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
 
 #include <memory>
 #include <string>

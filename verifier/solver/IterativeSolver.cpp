@@ -1,8 +1,8 @@
 // Gauss-Seidel on A x = b with A_ii = exit_i + Σ_{j≠i} Q_ij and A_ij = −Q_ij (see SparseSystem.hpp):
 // x_i ← (b_i + Σ_{j≠i} Q_ij x_j) / A_ii, sweeping i = 0..n−1; the transpose uses Q's columns.
-#include "verifier/solver/IterativeSolver.hpp"
+#include "mrsc/verifier/solver/IterativeSolver.hpp"
 
-#include "verifier/solver/SolveSteps.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
 
 #include <algorithm>
 #include <cmath>

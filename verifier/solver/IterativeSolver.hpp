@@ -2,8 +2,8 @@
 // ‖A x − b‖∞ ≤ tolerance · max(1, ‖b‖∞); missing it within the sweep limit is NotConverged.
 #pragma once
 
-#include "verifier/solver/LinearSolver.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/LinearSolver.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 namespace mrsc::solver {
 

@@ -2,10 +2,10 @@
 // picks the backend. The exact rational interface is RationalSolver.hpp.
 #pragma once
 
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SparseSystem.hpp"
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <string_view>
 #include <vector>

@@ -1,10 +1,10 @@
 // The lu backend: I − Q assembled once (sorted CSR), factorized by UMFPACK, solved per column.
 // See LuSolver.hpp.
-#include "verifier/solver/LuSolver.hpp"
+#include "mrsc/verifier/solver/LuSolver.hpp"
 
-#include "verifier/solver/SolveSteps.hpp"
-#include "verifier/solver/SystemBlock.hpp"
-#include "verifier/solver/Umfpack.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
+#include "mrsc/verifier/solver/SystemBlock.hpp"
+#include "mrsc/verifier/solver/Umfpack.hpp"
 
 #include <cstdio>
 #include <numeric>

@@ -2,8 +2,8 @@
 // reference for the topological backend, and the faster one when a single component holds most states.
 #pragma once
 
-#include "verifier/solver/LinearSolver.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/LinearSolver.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 namespace mrsc::solver {
 

@@ -1,9 +1,9 @@
 // Doubles in, exact rationals inside, correctly rounded doubles out. See RationalDoubleSolver.hpp.
 // Every finite double is a rational, so the conversion in is exact.
-#include "verifier/solver/RationalDoubleSolver.hpp"
+#include "mrsc/verifier/solver/RationalDoubleSolver.hpp"
 
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolveSteps.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
 
 #include <cmath>
 #include <limits>

@@ -2,8 +2,8 @@
 // are taken as the exact rationals they are, solved exactly, and the answer rounded to nearest.
 #pragma once
 
-#include "verifier/solver/LinearSolver.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/LinearSolver.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 namespace mrsc::solver {
 

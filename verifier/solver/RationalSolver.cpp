@@ -1,11 +1,11 @@
 // The exact backend: the shared component sweep in mpq_class with SLIP_LU for larger components, then
 // an exact residual check. See RationalSolver.hpp.
-#include "verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
 
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SlipLu.hpp"
-#include "verifier/solver/SystemChecks.hpp"
-#include "verifier/solver/TopologicalSweep.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SlipLu.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/TopologicalSweep.hpp"
 
 namespace mrsc::solver {
 

@@ -2,10 +2,10 @@
 // components by SLIP_LU, every answer verified to satisfy A x − b = 0 exactly (docs/exact-analysis.md).
 #pragma once
 
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SolverOptions.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <gmpxx.h>
 

@@ -1,6 +1,6 @@
 // SLIP_backslash on one block, with SLIP_LU's global state confined to a scoped session.
 // See SlipLu.hpp. SLIP_LU reads compressed columns of integers; it scales our rationals itself.
-#include "verifier/solver/SlipLu.hpp"
+#include "mrsc/verifier/solver/SlipLu.hpp"
 
 // SLIP_LU.h has no extern "C" guard of its own; gmp.h and mpfr.h must come first, with C++ linkage.
 #include <gmp.h>

@@ -2,8 +2,8 @@
 // the only file pair that sees SLIP_LU.h (and the GMP allocator dance it requires).
 #pragma once
 
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <gmpxx.h>
 

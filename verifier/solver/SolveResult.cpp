@@ -1,6 +1,6 @@
 // Printers for the solve status (the CLI and the test messages show these names).
 // See SolveResult.hpp.
-#include "verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
 
 #include <ostream>
 

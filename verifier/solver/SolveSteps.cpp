@@ -1,8 +1,8 @@
 // Input check, closed-class test and residual verdict, shared by the double backends.
 // See SolveSteps.hpp.
-#include "verifier/solver/SolveSteps.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
 
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,10 +2,10 @@
 // singular system (closed class), then measure the residual and refuse an answer above the limit.
 #pragma once
 
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SolverOptions.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <optional>
 #include <string>

@@ -1,11 +1,11 @@
 // make_solver: one switch over SolverKind. See SolverFactory.hpp.
 // Adding a backend means one file pair and one case here.
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
-#include "verifier/solver/IterativeSolver.hpp"
-#include "verifier/solver/LuSolver.hpp"
-#include "verifier/solver/RationalDoubleSolver.hpp"
-#include "verifier/solver/TopologicalSolver.hpp"
+#include "mrsc/verifier/solver/IterativeSolver.hpp"
+#include "mrsc/verifier/solver/LuSolver.hpp"
+#include "mrsc/verifier/solver/RationalDoubleSolver.hpp"
+#include "mrsc/verifier/solver/TopologicalSolver.hpp"
 
 #include <stdexcept>
 

@@ -2,8 +2,8 @@
 // Storm's solver factory, without fallbacks: the kind asked for is the kind used.
 #pragma once
 
-#include "verifier/solver/LinearSolver.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/LinearSolver.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 #include <memory>
 

@@ -1,8 +1,8 @@
 // The names of the solver backends on the command line, in both directions.
 // See SolverOptions.hpp.
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <array>
 

@@ -2,7 +2,7 @@
 // (--solver NAME ...) and passes it down; nothing in the solvers reads global settings.
 #pragma once
 
-#include "model/StopCondition.hpp"
+#include "mrsc/model/StopCondition.hpp"
 
 #include <optional>
 #include <string>

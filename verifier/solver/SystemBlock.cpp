@@ -1,6 +1,6 @@
 // Extraction of a diagonal block of I − Q in sorted CSR form, for double and mpq_class.
 // See SystemBlock.hpp.
-#include "verifier/solver/SystemBlock.hpp"
+#include "mrsc/verifier/solver/SystemBlock.hpp"
 
 #include <algorithm>
 #include <utility>

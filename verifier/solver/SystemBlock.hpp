@@ -2,7 +2,7 @@
 // form UMFPACK, SLIP_LU and Eigen take. The diagonal follows SparseSystem.hpp.
 #pragma once
 
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <span>
 #include <vector>

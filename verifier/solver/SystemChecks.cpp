@@ -1,6 +1,6 @@
 // Input validation and residuals of (I − Q) x = b, written once for double and for mpq_class.
 // See SystemChecks.hpp.
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // is the residual of an answer. Shared by all backends so that they accept and reject the same input.
 #pragma once
 
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <gmpxx.h>
 

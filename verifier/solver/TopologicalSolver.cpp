@@ -1,6 +1,6 @@
 // The topological backend: input check, components (given or found), the component sweep, the
 // residual verdict. See TopologicalSolver.hpp and ComponentSweep.hpp.
-#include "verifier/solver/TopologicalSolver.hpp"
+#include "mrsc/verifier/solver/TopologicalSolver.hpp"
 
 namespace mrsc::solver {
 

@@ -3,10 +3,10 @@
 // "topological").
 #pragma once
 
-#include "verifier/solver/ComponentSweep.hpp"
-#include "verifier/solver/LinearSolver.hpp"
-#include "verifier/solver/SolveSteps.hpp"
-#include "verifier/solver/SolverOptions.hpp"
+#include "mrsc/verifier/solver/ComponentSweep.hpp"
+#include "mrsc/verifier/solver/LinearSolver.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
 
 namespace mrsc::solver {
 

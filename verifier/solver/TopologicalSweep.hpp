@@ -2,11 +2,11 @@
 // in closed form, larger components by a given block solver (the double one is ComponentSweep.hpp).
 #pragma once
 
-#include "model/StopCondition.hpp"
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SparseSystem.hpp"
-#include "verifier/solver/SystemBlock.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SystemBlock.hpp"
 
 #include <string>
 #include <vector>

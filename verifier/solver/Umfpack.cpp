@@ -1,6 +1,6 @@
 // UMFPACK's symbolic and numeric factorization and solve, with handles freed on every path.
 // See Umfpack.hpp. UMFPACK reads compressed columns; our CSR of A is exactly the CSC of Aᵀ.
-#include "verifier/solver/Umfpack.hpp"
+#include "mrsc/verifier/solver/Umfpack.hpp"
 
 #include <umfpack.h>
 

@@ -2,8 +2,8 @@
 // sees umfpack.h. Used by the lu backend (all of A) and the topological one (each larger component).
 #pragma once
 
-#include "verifier/solver/SolveResult.hpp"
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <memory>
 #include <string>

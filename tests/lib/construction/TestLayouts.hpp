@@ -2,9 +2,9 @@
 // Header-only so that each test file stays self-contained.
 #pragma once
 
-#include "construction/Grid.hpp"
-#include "construction/Layout.hpp"
-#include "construction/Sites.hpp"
+#include "mrsc/construction/Grid.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/Sites.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -2,7 +2,7 @@
 // bad input exits 2 naming file:line:column (docs/construction.md).
 #include "TestLayouts.hpp"
 
-#include "construction/ModelFile.hpp"
+#include "mrsc/construction/ModelFile.hpp"
 
 #include <catch2/catch.hpp>
 

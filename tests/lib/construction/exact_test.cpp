@@ -6,7 +6,7 @@
 // chain or solver.
 #include "TestLayouts.hpp"
 
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,10 +2,10 @@
 // transcribed controllers of Tables 5.1-5.4 and 5.6-5.9 fit the geometry (docs/construction.md).
 #include "TestLayouts.hpp"
 
-#include "construction/ModelFile.hpp"
-#include "model/ControllerClass.hpp"
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/construction/ModelFile.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <catch2/catch.hpp>
 

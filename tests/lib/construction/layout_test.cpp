@@ -2,9 +2,9 @@
 // bad input is an InputError naming file:line:column, never a crash.
 #include "TestLayouts.hpp"
 
-#include "construction/Layout.hpp"
-#include "construction/ModelBuilder.hpp"
-#include "model/Errors.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/ModelBuilder.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // function"): exact sums, hand-computed values, which actions are listed, and the file round trip.
 #include "TestLayouts.hpp"
 
-#include "construction/ModelBuilder.hpp"
-#include "parse/ModelReader.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/construction/ModelBuilder.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
 #include <catch2/catch.hpp>
 

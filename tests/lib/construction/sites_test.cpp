@@ -2,8 +2,8 @@
 // worked example, the tables of docs/construction.md for every state, and symmetry properties.
 #include "TestLayouts.hpp"
 
-#include "construction/Layout.hpp"
-#include "construction/Sites.hpp"
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/Sites.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The Section 3.5 taxonomy: class names parse and print, and classify() reads them off the rules.
-#include "model/ControllerClass.hpp"
-#include "model/Model.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Model.hpp"
 
 #include <catch2/catch.hpp>
 

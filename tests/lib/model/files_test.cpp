@@ -1,7 +1,7 @@
 // Input files under a size limit (devices included) and output files that are written whole or not at
 // all (issue 12, defects 6 and 7): the contract of model/Files.hpp.
-#include "model/Errors.hpp"
-#include "model/Files.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
 
 #include <catch2/catch.hpp>
 

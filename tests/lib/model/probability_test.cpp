@@ -1,6 +1,6 @@
 // Probability literals are read exactly (decimals and fractions) and written back exactly.
 // The rational solver depends on 0.1 meaning 1/10, not the nearest double.
-#include "model/Probability.hpp"
+#include "mrsc/model/Probability.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // The cooperative stop of issue 12 (defect 8, "Long runs"): a deadline and a signal flag that the
 // engines poll, and the message saying what was done when it stops a run.
-#include "model/Errors.hpp"
-#include "model/StopCondition.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/StopCondition.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // The Monte Carlo engine against the independent exact evaluator of tests/support (BruteForce.cpp)
 // on random models: P(success/failure within K rounds), reach, terminal states and mean rounds.
-#include "model/Errors.hpp"
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
 

@@ -2,8 +2,8 @@
 // trials exactly, counts survive their word form, and pieces run apart add up to the whole run.
 #include "support/AliasingModels.hpp"
 
-#include "montecarlo/Simulate.hpp"
-#include "montecarlo/TrialCounts.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // The interval formulas against published values (Newcombe 1998, Table II), against their defining
 // equations evaluated independently (binomial tails, the score test), and the Hoeffding trial count.
-#include "model/Errors.hpp"
-#include "montecarlo/Interval.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/Interval.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // changes the answer: fall-through, IState on the pre-update m, Act on the updated m, one message, ⊥.
 #include "support/AliasingModels.hpp"
 
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 #include "support/ModelBuilder.hpp"
 
 #include <catch2/catch.hpp>

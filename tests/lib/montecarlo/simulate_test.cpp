@@ -2,8 +2,8 @@
 // intervals, timeouts, reach, mean rounds, thread invariance, the stopping rules, and coverage.
 #include "support/AliasingModels.hpp"
 
-#include "model/Errors.hpp"
-#include "montecarlo/Simulate.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/Simulate.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,10 +2,10 @@
 // mid-round reach, terminal start, timeouts, non-edge targets, `stay`, and fall-through order.
 #include "support/AliasingModels.hpp"
 
-#include "model/Errors.hpp"
-#include "montecarlo/CompiledModel.hpp"
-#include "montecarlo/Random.hpp"
-#include "montecarlo/Trial.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/CompiledModel.hpp"
+#include "mrsc/montecarlo/Random.hpp"
+#include "mrsc/montecarlo/Trial.hpp"
 #include "support/ModelBuilder.hpp"
 
 #include <catch2/catch.hpp>

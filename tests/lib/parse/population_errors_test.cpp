@@ -1,8 +1,8 @@
 // The population-world part of the reader (docs/model-format.md, "Population worlds"): a valid world
 // reads, and each mutation that makes exactly one thing wrong is refused with file:line:column.
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
-#include "world/WorldFunctions.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/world/WorldFunctions.hpp"
 
 #include <catch2/catch.hpp>
 

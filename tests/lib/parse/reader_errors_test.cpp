@@ -1,7 +1,7 @@
 // Every error path of the model reader: the message names file:line:column, the element, what was
 // expected. Each case mutates one valid model so that exactly one thing is wrong.
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // What the reader accepts and how it resolves it: both rule notations mean the same, names are
 // normalised, warnings are given, and the writer's output reads back to the same model.
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
-#include "parse/ModelWriter.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // Issue 12, defect 1: no recursion on the input's size. A task of many thousand states in a line is
 // validated, and a cycle through all of them found, on a thread with a 1 MiB stack (recursion per
 // state overflowed the 8 MiB main stack at 40 000 states).
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
-#include "parse/ModelValidate.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/parse/ModelValidate.hpp"
 #include "support/LargeModels.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,9 +1,9 @@
 // The population world's O and P against their definition in docs/semantics.md, written out
 // literally: every subset of the other robots seen, every reading of each seen robot, and the task's
 // verdict on hand-made allocations.
-#include "model/Errors.hpp"
-#include "parse/ModelReader.hpp"
-#include "world/PopulationWorld.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/world/PopulationWorld.hpp"
 
 #include <catch2/catch.hpp>
 

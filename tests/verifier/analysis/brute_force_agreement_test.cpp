@@ -2,7 +2,7 @@
 // order of the acting robots, no counting abstraction) on random models that exercise every feature.
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <catch2/catch.hpp>
 

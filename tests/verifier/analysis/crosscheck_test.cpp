@@ -1,9 +1,9 @@
 // The two independent methods agree: on random models the Monte Carlo interval covers the exact
 // P(success/failure within K rounds) in about the proportion the confidence level promises.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
 #include "support/RandomPopulation.hpp"
-#include "verifier/analysis/Crosscheck.hpp"
+#include "mrsc/verifier/analysis/Crosscheck.hpp"
 
 #include <catch2/catch.hpp>
 

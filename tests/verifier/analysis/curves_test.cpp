@@ -1,12 +1,12 @@
 // The curves over time (docs/semantics.md, "Curves over time") three ways: the exact chains against
 // analyze and a hand derivation, Monte Carlo against the exact curves, the mean-field recursion
 // against its hand derivation and as the limit of the exact curves for growing N.
-#include "montecarlo/SimulateCurves.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/montecarlo/SimulateCurves.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomPopulation.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Curves.hpp"
-#include "verifier/analysis/MeanField.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Curves.hpp"
+#include "mrsc/verifier/analysis/MeanField.hpp"
 
 #include <catch2/catch.hpp>
 

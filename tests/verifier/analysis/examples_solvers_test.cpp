@@ -1,9 +1,9 @@
 // Every example model with a controller: the four solvers agree. The rational solver runs with 2
 // robots (exact fractions of the 8-robot construction chains run to thousands of digits and take
 // minutes); the double solvers also run at the file's own number of robots (labelled slow).
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,10 +2,10 @@
 // against the brute-force evaluator of docs/semantics.md (tests/support/BruteForce.hpp), which
 // shares no code with the chain explain() reads; the failure paths sum back to the total; on the
 // aliasing examples the split is what a person finds by hand.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The PRISM export is a valid explicit DTMC whose probability of reaching "success", computed here
 // by plain value iteration over the written files, is the analysed P(success).
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Export.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,12 +1,12 @@
 // The claims of Section 5.2.3 on examples/foraging, exactly and by Monte Carlo: the internal-state
 // controller does the whole task, the stateless one stops after R70 Y30, the communicating one gets
 // through the first part and not the rest; the checks report the aliasing of the 2nd and 4th state.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Crosscheck.hpp"
-#include "model/Errors.hpp"
-#include "synth/Synthesize.hpp"
-#include "verifier/checks/PopulationChecks.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Crosscheck.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/synth/Synthesize.hpp"
+#include "mrsc/verifier/checks/PopulationChecks.hpp"
 
 #include <catch2/catch.hpp>
 

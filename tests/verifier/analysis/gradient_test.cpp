@@ -1,9 +1,9 @@
 // The exact gradient of P(success), E[rounds] and P(success within K) with respect to rule
 // probabilities agrees with central finite differences of the exact analysis.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Gradient.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Gradient.hpp"
 
 #include <catch2/catch.hpp>
 

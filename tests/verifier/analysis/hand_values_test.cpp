@@ -1,7 +1,7 @@
 // The hand-computed values of docs/semantics.md and the foundation issue come out exactly, and the
 // closed forms N/(2^N - 1) (internal state) and 1/4 for N >= 2 (stateless) hold far beyond them.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // Lumping internal states (verifier/chain/IStateLumping.hpp) is exact: with and without it every
 // probability, reach and expected number of rounds is the same rational number.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The exact engine against the brute force on random population worlds (N <= 3): robots one by one,
 // every view and every order enumerated, against the counting abstraction over (role, internal state).
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomPopulation.hpp"
-#include "verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <catch2/catch.hpp>
 

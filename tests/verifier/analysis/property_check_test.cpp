@@ -1,11 +1,11 @@
 // mrsc query's checker against three independent references: the brute force of properties (every
 // robot, every order, the moments laid out from the text) on random models, analyze's own numbers
 // (reach, P(success), E[rounds], horizon), and values derived by hand on the aliasing examples.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForceProperties.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/PropertyCheck.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/PropertyCheck.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,10 +2,10 @@
 // analyze counts as stuck, exact fractions with --exact, and a --mid-round export whose labels and
 // L-step rounds give, by plain iteration over the files, the values mrsc query computes.
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Export.hpp"
-#include "verifier/analysis/PropertyCheck.hpp"
-#include "verifier/analysis/TransientSystem.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/PropertyCheck.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
 
 #include <catch2/catch.hpp>
 

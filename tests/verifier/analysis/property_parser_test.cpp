@@ -1,9 +1,9 @@
 // The property language's parser: the documented forms, exact bounds, names bound to the model, and
 // errors at source:line:column with a caret — including input nested too deeply, which must not crash.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/Property.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
 
-#include "model/Errors.hpp"
+#include "mrsc/model/Errors.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
 // analyze --dot's picture of the task DAG (TaskDot.hpp): every task state and edge is in it with its
 // numbers (read back from the text and compared), the styles say which states end trials and which
 // edges are never taken, and Graphviz's dot reads it (when it is installed).
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/Explain.hpp"
-#include "verifier/analysis/TaskDot.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/TaskDot.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
 // The task DAG's edge flows (TaskFlow.hpp): equal to the brute force's P(taking each edge) on random
 // models, conserved at every task state against analyze's reach and terminals and explain's failure
 // and stuck mass, and what a person finds by hand on the aliasing example.
-#include "parse/ModelReader.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
-#include "verifier/analysis/Explain.hpp"
-#include "verifier/analysis/TaskFlow.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/TaskFlow.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // The transient block of a real chain carries the components of the chain's one search (closed classes
 // removed), and solve_chain's answers with them equal a solve that searches again by itself.
-#include "parse/ModelReader.hpp"
-#include "verifier/analysis/ChainSolution.hpp"
-#include "verifier/analysis/TransientSystem.hpp"
-#include "verifier/solver/Components.hpp"
-#include "verifier/solver/SolverFactory.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/analysis/ChainSolution.hpp"
+#include "mrsc/verifier/analysis/TransientSystem.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // Properties of the compiled chain itself: each round is a distribution, the O(N) walk and the
 // multinomial path agree exactly, and the --max-states guard stops the build with the numbers.
-#include "model/Errors.hpp"
-#include "model/StopCondition.hpp"
-#include "parse/ModelReader.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // by name, and the findings of one code. Header-only: each test file includes it.
 #pragma once
 
-#include "parse/ModelReader.hpp"
-#include "verifier/checks/Finding.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+#include "mrsc/verifier/checks/Finding.hpp"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 // The greedy and exact colourings against an independent brute force (every partition of the
 // vertices) on random small graphs, on graphs with known chromatic numbers, and under a time limit.
 #include "support/LargeModels.hpp"
-#include "verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
 
 #include <catch2/catch.hpp>
 

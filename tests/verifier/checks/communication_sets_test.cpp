@@ -2,9 +2,9 @@
 // against a separate transcription with std::set on random models.
 #include "Examples.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/checks/Coloring.hpp"
-#include "verifier/checks/CommunicationSets.hpp"
-#include "verifier/checks/InterferenceGraph.hpp"
+#include "mrsc/verifier/checks/Coloring.hpp"
+#include "mrsc/verifier/checks/CommunicationSets.hpp"
+#include "mrsc/verifier/checks/InterferenceGraph.hpp"
 
 #include <catch2/catch.hpp>
 

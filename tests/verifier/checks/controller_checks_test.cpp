@@ -1,9 +1,9 @@
 // The controller checks (issue 4, section 2) on hand-built models with known answers: troublesome
 // aliasing guarded and unguarded, rules that never fire, dead ends with witnesses, the class check.
 #include "Examples.hpp"
-#include "model/Errors.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
-#include "verifier/checks/ControllerReach.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
 
 #include <catch2/catch.hpp>
 

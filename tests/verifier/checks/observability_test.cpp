@@ -4,7 +4,7 @@
 #include "support/LargeModels.hpp"
 #include "support/ModelBuilder.hpp"
 #include "support/RandomModel.hpp"
-#include "verifier/checks/Observability.hpp"
+#include "mrsc/verifier/checks/Observability.hpp"
 
 #include <catch2/catch.hpp>
 

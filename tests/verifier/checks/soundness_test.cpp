@@ -1,12 +1,12 @@
 // The static analysis is a sound over-approximation, checked against the exact chain and the exact
 // analysis on random models: what it rules out never happens.
 #include "support/RandomModel.hpp"
-#include "verifier/analysis/Analysis.hpp"
-#include "verifier/chain/AbsorbingChain.hpp"
-#include "verifier/checks/Aliasing.hpp"
-#include "verifier/checks/ControllerChecks.hpp"
-#include "verifier/checks/ControllerReach.hpp"
-#include "verifier/checks/DeadEnds.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/checks/Aliasing.hpp"
+#include "mrsc/verifier/checks/ControllerChecks.hpp"
+#include "mrsc/verifier/checks/ControllerReach.hpp"
+#include "mrsc/verifier/checks/DeadEnds.hpp"
 
 #include <catch2/catch.hpp>
 

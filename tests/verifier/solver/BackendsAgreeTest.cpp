@@ -1,8 +1,8 @@
 // The four backends against each other and against a dense LU, on random systems with tiny and with
 // large components, for A x = b and for the transposed system.
 #include "RandomSystems.hpp"
-#include "verifier/solver/SolverFactory.hpp"
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // The topological solver's component sweep (closed form, dense LU up to kDenseLimit states, UMFPACK
 // above) against a dense LU of the whole system and the lu backend, across the dense threshold.
 #include "RandomSystems.hpp"
-#include "verifier/solver/DenseBlock.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/DenseBlock.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <catch2/catch.hpp>
 

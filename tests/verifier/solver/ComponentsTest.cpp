@@ -1,7 +1,7 @@
 // Tests of the strongly connected components: Tarjan's search against brute-force reachability and
 // against boost::strong_components, the solver's shortcut, the fit check and the closed-class test.
 #include "RandomSystems.hpp"
-#include "verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/Components.hpp"
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>

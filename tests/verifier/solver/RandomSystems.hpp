@@ -2,7 +2,7 @@
 // Shapes: chains of tiny components (task DAGs) and chains of large ones (random cycles).
 #pragma once
 
-#include "verifier/solver/SparseSystem.hpp"
+#include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,8 +1,8 @@
 // The exact backend on hand-solvable systems (exact fractions), its exact residual check, and its
 // confinement of SLIP_LU's global state (GMP allocators) across repeated use.
 #include "RandomSystems.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <catch2/catch.hpp>
 

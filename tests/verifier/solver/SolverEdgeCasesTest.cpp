@@ -1,10 +1,10 @@
 // The outcomes other than a plain answer: NotConverged, Singular, InvalidInput, ResidualTooLarge; the
 // exit-mass diagonal near 1 − Q_ii ≈ 0; the empty system; the solver names.
 #include "RandomSystems.hpp"
-#include "model/Errors.hpp"
-#include "verifier/solver/RationalSolver.hpp"
-#include "verifier/solver/SolverFactory.hpp"
-#include "verifier/solver/SystemChecks.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/verifier/solver/RationalSolver.hpp"
+#include "mrsc/verifier/solver/SolverFactory.hpp"
+#include "mrsc/verifier/solver/SystemChecks.hpp"
 
 #include <catch2/catch.hpp>
 

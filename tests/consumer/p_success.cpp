@@ -1,0 +1,23 @@
+// The consumer project's one program: P(success) of a model file, from the installed mrsc library.
+// It prints the double with 17 significant digits, so run-consumer.sh can compare it with the command's.
+#include <mrsc/parse/ModelReader.hpp>
+#include <mrsc/verifier/analysis/Analysis.hpp>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: p_success MODEL.yaml\n");
+    return 2;
+  }
+  try {
+    const mrsc::ReadResult read = mrsc::read_model_file(argv[1]);
+    const mrsc::AnalysisResult result = mrsc::analyze(read.model, mrsc::AnalysisOptions{});
+    std::printf("%.17g\n", result.p_success.value);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "p_success: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
