@@ -21,6 +21,10 @@ add_executable(mrsc
   MergeCommand.cpp
   Distributed.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The command's own sources parse options and format output; the work is in the libraries, which keep
+# -O3. -O1 here costs nothing at run time and saves a third of their compile time, most of it CLI11's
+# and nlohmann/json's templates (measured on AnalyzeCommand.cpp: 17.9 s -> 10.9 s).
+target_compile_options(mrsc PRIVATE $<$<CONFIG:Release>:-O1>)
 target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 

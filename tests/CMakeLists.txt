@@ -1,6 +1,11 @@
 # tests/: Catch2 v2, mirroring the layers. One object holds CATCH_CONFIG_MAIN and nothing else.
+# In a Release tree the test sources themselves are compiled with -O1: what they run fast is the
+# libraries' code (and tests/support's brute force), which keeps -O3; the assertion macros' code gains
+# nothing from -O3 but costs 40% more compile time (measured on task_dot_test.cpp: 10.2 s -> 6.0 s).
+set(MRSC_TEST_OPTIMIZE $<$<CONFIG:Release>:-O1>)
 add_library(mrsc_catch_main STATIC catch_main.cpp)
 target_link_libraries(mrsc_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(mrsc_catch_main PRIVATE ${MRSC_TEST_OPTIMIZE})
 
 # mrsc_add_test(NAME [RUNS_BINARY] SOURCES... LIBS ...): one executable, one ctest entry per TEST_CASE.
 # RUNS_BINARY: the tests run the built mrsc command (MRSC_BINARY), which is then built first.
@@ -16,6 +21,7 @@ function(mrsc_add_test name)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${MRSC_TEST_OPTIMIZE})
   target_link_libraries(${name} PRIVATE mrsc_catch_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
