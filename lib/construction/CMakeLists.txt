@@ -7,5 +7,6 @@ add_library(mrsc_construction STATIC
   LayoutReader.cpp
   ModelBuilder.cpp
   Show.cpp
+  ShowSvg.cpp
   ModelFile.cpp)
 target_link_libraries(mrsc_construction PUBLIC mrsc_model mrsc_parse PRIVATE yaml-cpp)
