@@ -22,6 +22,9 @@ function(mrsc_add_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_compile_options(${name} PRIVATE ${MRSC_TEST_OPTIMIZE})
+  if(MRSC_SANITIZE)
+    target_compile_definitions(${name} PRIVATE MRSC_SANITIZED_TESTS)  # fewer random cases: TestScale.hpp
+  endif()
   target_link_libraries(${name} PRIVATE mrsc_catch_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE

@@ -6,7 +6,7 @@ target_compile_definitions(mrsc_synth_fixtures PRIVATE MRSC_SOURCE_DIR="${PROJEC
 target_link_libraries(mrsc_synth_fixtures PUBLIC mrsc_synth mrsc_model mrsc_parse mrsc_analysis Catch2::Catch2)
 
 mrsc_add_test(test_synth
-  SOURCES baseline_test.cpp internal_state_test.cpp communication_test.cpp genetic_test.cpp gradient_test.cpp noise_floor_test.cpp
+  SOURCES baseline_test.cpp internal_state_test.cpp communication_test.cpp genetic_test.cpp gradient_test.cpp
   LIBS mrsc_synth mrsc_synth_fixtures mrsc_checks mrsc_analysis mrsc_parse mrsc_test_support)
 
 # The fine grid search: about 30 000 exact gradient evaluations (1 s in Release, far more under ASan).
@@ -16,6 +16,8 @@ mrsc_add_test(test_synth_slow SOURCES gradient_grid_test.cpp LIBS mrsc_synth mrs
 mrsc_add_test(test_synth_cli RUNS_BINARY SOURCES cli_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
 mrsc_add_test(test_synth_cli_slow RUNS_BINARY SOURCES cli_slow_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 
-# The order of the four classes on Task 1 with 8 robots and default options (--noise-floor auto runs
-# method 2 once per candidate floor, repeated controllers from the evaluator's memo: about 10 s in Release).
-mrsc_add_test(test_synth_noise_floor_slow SOURCES noise_floor_slow_test.cpp LIBS mrsc_synth mrsc_synth_fixtures mrsc_analysis LABELS slow)
+# The noise floor on Task 1: the choice among the candidates (each synthesized again), and the order of
+# the four classes with 3 and 8 robots and default options (--noise-floor auto runs method 2 once per
+# candidate floor, repeated controllers from the evaluator's memo: about 10 s in Release). End-to-end
+# synthesis on the dissertation's task, so the release tree's, as the example sweep is.
+mrsc_add_test(test_synth_noise_floor_slow SOURCES noise_floor_test.cpp noise_floor_slow_test.cpp LIBS mrsc_synth mrsc_synth_fixtures mrsc_analysis LABELS slow)

@@ -5,6 +5,7 @@
 #include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomModel.hpp"
+#include "support/TestScale.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
 
 #include <catch2/catch.hpp>
@@ -73,7 +74,7 @@ mpq_class failure_share_by_brute_force(const Model& original, StateId at, int ru
 
 TEST_CASE("explain's split of P(failure) by task state and rule is the brute force's, on random models", "[explain]") {
   int checked = 0;
-  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(test::random_cases(60)); ++seed) {
     INFO("seed " << seed);
     Model m = test::random_model(seed);
     const test::BruteForceResult whole = test::brute_force(m);
@@ -112,7 +113,7 @@ TEST_CASE("explain's split of P(failure) by task state and rule is the brute for
     CHECK(paths == Approx(whole.failure.get_d()).margin(1e-12));
     for (std::size_t k = 1; k < e.paths.size(); ++k) CHECK(e.paths[k - 1].p >= e.paths[k].p);
   }
-  CHECK(checked >= 60);  // the models do fail, in many (state, rule) places
+  CHECK(checked >= test::scaled_threshold(60, 60));  // the models do fail, in many (state, rule) places
 }
 
 TEST_CASE("the stateless aliasing controller fails through <x> in S0, an observation S1 shares", "[explain]") {

@@ -3,6 +3,7 @@
 #include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForce.hpp"
 #include "support/RandomPopulation.hpp"
+#include "support/TestScale.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,7 +11,7 @@
 using namespace mrsc;
 
 namespace {
-constexpr int kSeeds = 200;
+constexpr int kSeeds = test::random_cases(200);
 constexpr int kHorizon = 5;
 }  // namespace
 
@@ -46,7 +47,7 @@ TEST_CASE("the rational analysis equals the brute force exactly on 200 random po
   }
   // The generator reaches every kind of ending, so the comparison is not vacuous.
   INFO(succeeding << " succeed, " << failing << " fail, " << stuck << " get stuck");
-  CHECK(succeeding >= 20);
-  CHECK(failing >= 15);
-  CHECK(stuck >= 20);
+  CHECK(succeeding >= test::scaled_threshold(20, 200));
+  CHECK(failing >= test::scaled_threshold(15, 200));
+  CHECK(stuck >= test::scaled_threshold(20, 200));
 }

@@ -4,6 +4,7 @@
 #include "mrsc/parse/ModelReader.hpp"
 #include "support/BruteForceProperties.hpp"
 #include "support/RandomModel.hpp"
+#include "support/TestScale.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/PropertyCheck.hpp"
 
@@ -13,7 +14,7 @@ using namespace mrsc;
 
 namespace {
 
-constexpr int kSeeds = 40;
+constexpr int kSeeds = test::random_cases(40);
 
 Model example(const std::string& name, int robots) {
   Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/aliasing/" + name).model;
@@ -109,7 +110,7 @@ TEST_CASE("every property agrees exactly with the brute force on 40 random model
       agree_with_brute_force(m, bound(m, properties_for(m, seed, true)));
     }
   }
-  CHECK(with_istates >= 10);  // the count predicates were exercised on models that have internal states
+  CHECK(with_istates >= test::scaled_threshold(10, 40));  // the count predicates were exercised on models that have internal states
 }
 
 TEST_CASE("P=? [ F S ] is analyze's reach of every task state, P=? [ F success ] its P(success), exactly", "[property]") {
@@ -233,7 +234,7 @@ TEST_CASE("a condition P=? [ F phi {psi} ] agrees exactly with the brute force, 
     conditioned += static_cast<int>(texts.size());
     agree_with_brute_force(m, bound(m, texts));
   }
-  CHECK(conditioned >= 100);
+  CHECK(conditioned >= test::scaled_threshold(100, 40));
 }
 
 TEST_CASE("conditions by hand on the stateless example: half of the trials that reach S1 succeed", "[property][condition]") {
@@ -301,8 +302,8 @@ TEST_CASE("sent(c) agrees exactly with the brute force on 40 random models, whic
       agree_with_brute_force(m, bound(m, {"P=? [ F (n(" + m1 + ") >= 1 & sent(" + m.controller->messages.name(0) + ")) ]"}));
     }
   }
-  CHECK(with_messages >= 10);
-  CHECK(sent_positive >= 5);  // messages were really sent, not only asked about
+  CHECK(with_messages >= test::scaled_threshold(10, 40));
+  CHECK(sent_positive >= test::scaled_threshold(5, 40));  // messages were really sent, not only asked about
 }
 
 TEST_CASE("asking about sent(c) changes no other property's value: the chain is split, not changed", "[property][sent]") {
