@@ -1,5 +1,5 @@
 # mrsc: principled design of controllers for minimalist multi-robot systems (Jones 2005).
-# Layers, dependencies pointing down only: lib <- verifier <- synth <- cli.
+# Layers, dependencies pointing down only: lib <- verifier <- synth <- api <- cli.
 cmake_minimum_required(VERSION 3.25)
 project(mrsc VERSION 0.1.0 LANGUAGES CXX)
 
@@ -53,6 +53,7 @@ include(cmake/Headers.cmake)
 add_subdirectory(lib)
 add_subdirectory(verifier)
 add_subdirectory(synth)
+add_subdirectory(api)
 add_subdirectory(cli)
 if(NOT MRSC_BUILD_CLI_TESTS)
   set_target_properties(mrsc PROPERTIES EXCLUDE_FROM_ALL TRUE)  # nothing to run it (the sanitizer tree of make test)

@@ -6,6 +6,7 @@
 #include "PropertyOutput.hpp"
 #include "RunControl.hpp"
 
+#include "mrsc/api/Json.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
@@ -21,7 +22,7 @@
 namespace mrsc::cli {
 namespace {
 
-struct AnalyzeOptions {
+struct AnalyzeArgs {
   std::string model;
   std::optional<long long> robots;
   std::string solver = "topological";
@@ -40,50 +41,6 @@ std::string g(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.12g", x);
   return buf;
-}
-
-nlohmann::json num(const Number& n) { return n.value; }
-
-std::string path_text(const Model& m, const FailurePath& p) {
-  std::string t = m.state_name(m.task.start);
-  for (const auto& step : p.steps)
-    t += " --[" + rule_text(m, m.controller->act[static_cast<std::size_t>(step.act)]) + "]--> " + m.state_name(step.entered);
-  return t + " --[" + rule_text(m, m.controller->act[static_cast<std::size_t>(p.rule)]) + "]--> fail";
-}
-
-nlohmann::json explain_json(const Model& m, const Explanation& e) {
-  nlohmann::json j;
-  j["p_failure"] = e.p_failure;
-  j["p_stuck"] = e.p_stuck;
-  nlohmann::json f = nlohmann::json::array();
-  for (const auto& x : e.failures) {
-    const ActRule& r = m.controller->act[static_cast<std::size_t>(x.rule)];
-    nlohmann::json shared = nlohmann::json::array();
-    for (StateId s : x.shared_with) shared.push_back(m.state_name(s));
-    f.push_back({{"state", m.state_name(x.at)}, {"rule", x.rule + 1}, {"rule_text", rule_text(m, r)}, {"action", m.action_name(r.action)},
-                 {"observation", m.obs_name(r.on)}, {"p", x.p}, {"p_shared_observation", x.p_shared},
-                 {"observation_shared_with", shared}, {"p_after_move", x.p_after_move}});
-  }
-  j["failures"] = f;
-  nlohmann::json bs = nlohmann::json::object();
-  for (const auto& [s, p] : e.failure_by_state) bs[m.state_name(s)] = p;
-  j["failure_by_state"] = bs;
-  nlohmann::json st = nlohmann::json::array();
-  for (const auto& s : e.stuck) st.push_back({{"state", m.state_name(s.state)}, {"p", s.p}, {"chain_states", s.chain_states}});
-  j["stuck"] = st;
-  nlohmann::json paths = nlohmann::json::array();
-  for (const auto& p : e.paths) {
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& step : p.steps) steps.push_back({{"rule", step.act + 1}, {"entered", m.state_name(step.entered)}});
-    paths.push_back({{"steps", steps}, {"fails_in", m.state_name(p.at)}, {"rule", p.rule + 1}, {"p", p.p}, {"text", path_text(m, p)}});
-  }
-  j["paths"] = paths;
-  nlohmann::json flows = nlohmann::json::array();
-  for (const auto& f : e.edge_flows) flows.push_back({{"from", m.state_name(f.from)}, {"to", m.state_name(f.to)}, {"p", f.p}});
-  j["edge_flows"] = flows;
-  j["paths_complete"] = e.paths_complete;
-  j["unexplored"] = e.unexplored;
-  return j;
 }
 
 void print_explanation(const Model& m, const Explanation& e) {
@@ -119,7 +76,7 @@ struct Pictures {
   std::optional<OutputFile> dot, svg;
   std::string dot_program;  // Graphviz's dot, for --svg
 
-  explicit Pictures(const AnalyzeOptions& opt) {
+  explicit Pictures(const AnalyzeArgs& opt) {
     if (!opt.dot.empty() && opt.dot == opt.svg) throw InputError("--dot and --svg name the same file, " + opt.dot);
     if (!opt.svg.empty()) dot_program = require_graphviz_dot("--svg");
     if (!opt.dot.empty()) dot.emplace(opt.dot);
@@ -145,96 +102,41 @@ struct Pictures {
   }
 };
 
-int run_analyze(const AnalyzeOptions& opt) {
+int run_analyze(const AnalyzeArgs& opt) {
   RunContext ctx(*opt.run, "analyze", opt.json);
   Pictures pictures(opt);
-  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
-  Model& m = r.model;
-  apply_robots(m, opt.robots);
-  require_controller(m);
-  AnalysisOptions a;
-  a.solver.kind = solver::parse_solver_kind(opt.solver);
-  a.solver.stop = ctx.stop();
-  a.build.max_states = static_cast<std::uint64_t>(opt.max_states);
-  a.build.lump = !opt.no_lumping;
-  a.build.stop = ctx.stop();
-  if (opt.horizon) a.horizon = static_cast<long>(*opt.horizon);
-  std::vector<Property> props;
-  if (!opt.properties.empty()) props = load_properties(m, opt.properties, "");  // bad ones stop before the analysis
-  AnalysisResult res = analyze(m, a);
-  std::optional<QueryResult> query_result;
-  if (!props.empty()) {
-    QueryOptions q;
-    q.solver = a.solver;
-    q.build = a.build;
-    query_result = query(m, props, q);
-  }
+  // The computation is the facade's (api/Facade.hpp); this prints its report.
+  AnalyzeRequest request;
+  request.robots = opt.robots;
+  request.solver = opt.solver;
+  request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  if (opt.horizon) request.horizon = static_cast<long>(*opt.horizon);
+  request.explain = opt.explain;
+  request.paths = static_cast<int>(opt.paths);
+  request.no_lumping = opt.no_lumping;
+  request.properties = opt.properties;
+  request.picture = pictures.wanted();
+  request.stop = ctx.stop();
+  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const Model& m = rep.model.model;
+  const AnalysisResult& res = rep.result;
+  const std::vector<Property>& props = rep.properties;
+  const std::optional<QueryResult>& query_result = rep.query;
+  const std::optional<Explanation>& ex = rep.explanation;
   ctx.progress().clear();
   // A probability the doubles cannot hold is named where it is written (stderr, --json too).
   if (res.tiny_probability)
     std::cerr << "warning: " << res.tiny_probability->str() << ": the " << res.solver
               << " solver computes in doubles, where it is 0 or loses digits, so the results may be wrong; "
                  "--solver rational keeps it exactly\n";
-  std::optional<Explanation> ex;
-  if (opt.explain || pictures.wanted()) {  // the picture's failure, stuck and edge numbers are explain's
-    ExplainOptions eo;
-    eo.solver = a.solver;
-    if (eo.solver.kind == solver::SolverKind::Rational) eo.solver.kind = solver::SolverKind::Topological;
-    eo.build = a.build;
-    eo.paths = opt.explain ? static_cast<int>(opt.paths) : 0;
-    ex = explain(m, eo);
-  }
   ctx.computed();
   const nlohmann::json files = pictures.wanted() ? pictures.write(m, res, *ex) : nlohmann::json::array();
 
   if (opt.json) {
-    nlohmann::json j;
-    j["model"] = opt.model;
-    j["robots"] = res.robots;
-    j["p_success"] = num(res.p_success);
-    j["p_failure"] = num(res.p_failure);
-    j["p_stuck"] = num(res.p_stuck);
-    nlohmann::json term = nlohmann::json::object(), reach = nlohmann::json::object();
-    for (const auto& [t, p] : res.terminal) term[m.state_name(t)] = num(p);
-    for (StateId s = 0; s < m.state_count(); ++s) reach[m.state_name(s)] = num(res.reach[static_cast<std::size_t>(s)]);
-    j["terminal"] = term;
-    j["reach"] = reach;
-    j["expected_rounds"] = res.expected_rounds ? nlohmann::json(res.expected_rounds->value) : nlohmann::json(nullptr);
-    j["expected_rounds_success"] = res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->value) : nlohmann::json(nullptr);
-    if (res.horizon)
-      j["horizon"] = {{"rounds", res.horizon->rounds},
-                      {"p_success", res.horizon->p_success.value},
-                      {"p_failure", res.horizon->p_failure.value},
-                      {"iterated_rounds", res.horizon->iterated},
-                      {"error_bound", res.horizon->bound}};
-    j["states"] = res.states;
-    j["transitions"] = res.transitions;
-    j["stuck_states"] = res.stuck_states;
-    j["lumped"] = res.lumped;
-    j["underflow"] = res.underflow;
-    j["underflow_source"] = res.tiny_probability ? nlohmann::json(res.tiny_probability->str()) : nlohmann::json(nullptr);
-    j["solver"] = res.solver;
-    j["residual"] = res.residual;
-    j["build_seconds"] = res.build_seconds;
-    j["solve_seconds"] = res.solve_seconds;
-    if (res.p_success.exact) {
-      j["p_success_exact"] = res.p_success.exact->get_str();
-      j["p_failure_exact"] = res.p_failure.exact->get_str();
-      j["p_stuck_exact"] = res.p_stuck.exact->get_str();
-      nlohmann::json te = nlohmann::json::object(), re = nlohmann::json::object();
-      for (const auto& [t, p] : res.terminal) te[m.state_name(t)] = p.exact->get_str();
-      for (StateId s = 0; s < m.state_count(); ++s) re[m.state_name(s)] = res.reach[static_cast<std::size_t>(s)].exact->get_str();
-      j["terminal_exact"] = te;
-      j["reach_exact"] = re;
-      j["expected_rounds_exact"] = res.expected_rounds ? nlohmann::json(res.expected_rounds->exact->get_str()) : nlohmann::json(nullptr);
-      j["expected_rounds_success_exact"] =
-          res.expected_rounds_success ? nlohmann::json(res.expected_rounds_success->exact->get_str()) : nlohmann::json(nullptr);
-    }
-    if (ex && opt.explain) j["explain"] = explain_json(m, *ex);
+    nlohmann::json j = analyze_json(rep);
     if (pictures.wanted()) j["files"] = files;
-    if (query_result) j["properties"] = properties_json(props, *query_result);
     std::cout << json_text(j) << "\n";
-    return query_result ? verdict_exit_code(*query_result) : 0;
+    return rep.exit_code();
   }
 
   auto line = [](const std::string& label, const Number& n) {
@@ -293,7 +195,7 @@ int run_analyze(const AnalyzeOptions& opt) {
 }  // namespace
 
 void register_analyze(CLI::App& app, Runner& run) {
-  auto opt = std::make_shared<AnalyzeOptions>();
+  auto opt = std::make_shared<AnalyzeArgs>();
   CLI::App* cmd = app.add_subcommand("analyze", "Exact analysis: compile the model into an absorbing Markov chain and solve it");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");

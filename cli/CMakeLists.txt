@@ -1,4 +1,4 @@
-# cli/: the thin `mrsc` command. Each subcommand is one file.
+# cli/: the thin `mrsc` command. Each subcommand is one file; check, analyze and simulate call the facade (api/).
 add_executable(mrsc
   main.cpp
   CheckCommand.cpp
@@ -21,7 +21,7 @@ add_executable(mrsc
   MergeCommand.cpp
   Distributed.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
+target_link_libraries(mrsc PRIVATE mrsc_api mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 # MRSC_MPI (cmake/Dependencies.cmake): the MPI layer is cli/Mpi.cpp, else the one-process cli/NoMpi.cpp.

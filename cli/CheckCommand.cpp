@@ -21,7 +21,7 @@ namespace {
 std::uint64_t co_unlumped_max_states() { return ControllerCheckOptions{}.unlumped_max_states; }
 std::uint64_t co_unlumped_max_transitions() { return ControllerCheckOptions{}.unlumped_max_transitions; }
 
-struct CheckOptions {
+struct CheckArgs {
   std::string model;
   bool json = false;
   std::optional<long long> robots;
@@ -35,44 +35,10 @@ std::size_t z(int i) { return static_cast<std::size_t>(i); }
 // What the text report lists of a long list (states, findings of one code) before it counts the rest.
 constexpr std::size_t kMaxListed = 20;
 
-nlohmann::json names_of(const Model& m, const std::vector<ObsId>& xs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (ObsId x : xs) a.push_back(m.obs_name(x));
-  return a;
-}
-
 std::string set_text(const Model& m, const std::vector<ObsId>& xs) {
   std::string out = "{";
   for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
   return out + "}";
-}
-
-nlohmann::json finding_json(const Model& m, const Finding& f) {
-  nlohmann::json j;
-  j["severity"] = std::string(severity_name(f.severity));
-  j["code"] = f.code;
-  j["message"] = f.message;
-  j["location"] = f.loc.known() ? nlohmann::json(f.loc.str()) : nlohmann::json(nullptr);
-  nlohmann::json states = nlohmann::json::array(), actions = nlohmann::json::array(), istates = nlohmann::json::array(),
-                 messages = nlohmann::json::array(), witness = nlohmann::json::array();
-  nlohmann::json related = nlohmann::json::array();
-  for (StateId s : f.states) states.push_back(m.state_name(s));
-  for (StateId s : f.related_states) related.push_back(m.state_name(s));
-  for (ActionId a : f.actions) actions.push_back(m.action_name(a));
-  if (m.controller) {
-    for (IStateId s : f.istates) istates.push_back(s == kAnyIState ? std::string("*") : m.controller->istates.name(s));
-    for (MessageId c : f.messages) messages.push_back(m.controller->messages.name(c));
-  }
-  for (const WitnessStep& w : f.witness) witness.push_back({{"state", w.state}, {"probability", w.probability}});
-  j["states"] = states;
-  j["related_states"] = related;
-  j["observations"] = names_of(m, f.observations);
-  j["actions"] = actions;
-  j["istates"] = istates;
-  j["messages"] = messages;
-  j["rules"] = f.rules;
-  if (!f.witness.empty()) j["witness"] = witness;
-  return j;
 }
 
 void print_finding(const Finding& f) {
@@ -88,96 +54,29 @@ void print_finding(const Finding& f) {
   }
 }
 
-int run_check(const CheckOptions& opt) {
+int run_check(const CheckArgs& opt) {
   RunContext ctx(*opt.run, "check", opt.json);
-  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
-  Model& m = r.model;
-  apply_robots(m, opt.robots);
+  // The checks are the facade's (api/Facade.hpp); this prints its report.
+  CheckRequest request;
+  request.robots = opt.robots;
+  request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  request.no_chain = opt.no_chain;
+  request.stop = ctx.stop();
+  const CheckReport rep = check(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const LoadedModel& r = rep.model;
+  const Model& m = r.model;
   int nonterminal = 0;
   for (StateId s = 0; s < m.state_count(); ++s) nonterminal += m.task.is_terminal(s) ? 0 : 1;
-  std::size_t rules = 0;
-  std::string cls = "none";
-  if (m.controller) {
-    rules = m.controller->istate.size() + m.controller->comm.size() + m.controller->act.size();
-    cls = classify(*m.controller).str();
-  }
-
-  // The design checks (docs/checks.md): observability always, the controller checks when there is one.
-  ObservabilityReport obs = observability(m);
-  std::vector<Finding> findings = check_observability(m, obs);
-  if (m.population)  // a population world's aliased targets (Section 5.2.3.1), with or without a controller
-    for (auto& f : check_population(m))
-      if (f.code == "aliased-targets") findings.push_back(std::move(f));
-  std::optional<ControllerReport> ctl;
-  if (m.controller) {
-    ControllerCheckOptions co;
-    co.use_chain = !opt.no_chain;
-    co.max_states = static_cast<std::uint64_t>(opt.max_states);
-    co.stop = ctx.stop();
-    ctl = check_controller(m, co);
-    findings.insert(findings.end(), ctl->findings.begin(), ctl->findings.end());
-  }
-  sort_by_severity(findings);
-  const int errors = count_severity(findings, Severity::Error);
+  const std::string& cls = rep.controller_class;
+  const ObservabilityReport& obs = rep.observability;
+  const std::vector<Finding>& findings = rep.findings;
+  const std::optional<ControllerReport>& ctl = rep.controller;
+  const int errors = rep.errors;
   const int exit_code = errors > 0 ? 1 : 0;
   ctx.computed();
 
   if (opt.json) {
-    nlohmann::json j;
-    j["model"] = opt.model;
-    j["name"] = m.name;
-    j["robots"] = m.robots;
-    j["states"] = m.state_count();
-    j["terminal_states"] = m.task.terminals.size();
-    j["edges"] = m.task.edges.size();
-    j["observations"] = m.world.observations.size();
-    j["actions"] = m.world.actions.size();
-    j["rules"] = rules;
-    j["class"] = m.controller ? nlohmann::json(cls) : nlohmann::json(nullptr);
-    j["declared_class"] = m.controller && m.controller->declared ? nlohmann::json(m.controller->declared->str()) : nlohmann::json(nullptr);
-    nlohmann::json warnings = nlohmann::json::array();
-    for (const auto& w : r.warnings) warnings.push_back({{"location", w.loc.str()}, {"message", w.message}});
-    j["warnings"] = warnings;
-
-    nlohmann::json states = nlohmann::json::array();
-    for (StateId s : obs.states)
-      states.push_back({{"state", m.state_name(s)},
-                        {"observations", names_of(m, obs.observation_set[z(s)])},
-                        {"unique", names_of(m, obs.unique[z(s)])}});
-    nlohmann::json o;
-    o["states"] = states;
-    if (obs.closest)
-      o["closest"] = {{"states", {m.state_name(obs.closest->a), m.state_name(obs.closest->b)}},
-                      {"distance", obs.closest->value},
-                      {"distance_exact", exact_text(obs.closest->exact)}};
-    else
-      o["closest"] = nullptr;
-    o["closest_skipped"] = obs.closest_skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(obs.closest_skipped);
-    j["observability"] = o;
-    if (ctl) {
-      nlohmann::json c;
-      c["class"] = ctl->derived.str();
-      c["declared_class"] = ctl->declared ? nlohmann::json(ctl->declared->str()) : nlohmann::json(nullptr);
-      c["harmless_aliasing"] = ctl->aliasing.harmless;
-      c["chain"] = {{"built", ctl->chain.built},
-                    {"skipped", ctl->chain.built ? nlohmann::json(nullptr) : nlohmann::json(ctl->chain.skipped)},
-                    {"states", ctl->chain.states},
-                    {"transitions", ctl->chain.transitions},
-                    {"closed_classes", ctl->chain.closed_classes},
-                    {"exact", ctl->chain.exact},
-                    {"lumped", ctl->chain.lumped},
-                    {"success_reachable", ctl->chain.built ? nlohmann::json(ctl->chain.success_reachable) : nlohmann::json(nullptr)}};
-      j["controller_checks"] = c;
-    } else {
-      j["controller_checks"] = nullptr;
-    }
-    nlohmann::json fs = nlohmann::json::array();
-    for (const Finding& f : findings) fs.push_back(finding_json(m, f));
-    j["findings"] = fs;
-    j["finding_counts"] = {{"error", errors},
-                           {"warning", count_severity(findings, Severity::Warning)},
-                           {"note", count_severity(findings, Severity::Note)}};
-    std::cout << json_text(j) << "\n";
+    std::cout << to_json(rep) << "\n";
     return exit_code;
   }
 
@@ -249,7 +148,7 @@ int run_check(const CheckOptions& opt) {
 }  // namespace
 
 void register_check(CLI::App& app, Runner& run) {
-  auto opt = std::make_shared<CheckOptions>();
+  auto opt = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand("check", "Validate a model file, summarise it and run the design checks (docs/checks.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_flag("--json", opt->json, "Print the summary and the findings as one JSON object");

@@ -110,7 +110,7 @@ void write_dot(const std::string& path, const Model& m, const InterferenceGraph&
 
 int run_color(const ColorOptions& opt) {
   if (!std::isfinite(opt.time_limit) || opt.time_limit < 0) throw InputError("--time-limit must be a number of seconds >= 0");
-  ReadResult r = load_model(opt.model, opt.json, max_input_bytes(*opt.run));
+  LoadedModel r = load_model(opt.model, opt.json, max_input_bytes(*opt.run));
   const Model& m = r.model;
   bool from_controller = false;
   const std::vector<ActRule> rules = action_rules_for_coloring(m, &from_controller);

@@ -47,7 +47,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   o.simulation.progress = [&](const mc::SimulationProgress& p) {
     if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show("mrsc crosscheck: " + simulation_progress_text(p, o.simulation));
   };
-  ReadResult read = load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes());
+  LoadedModel read = load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes());
   Model& m = read.model;
   apply_robots(m, robots_option(*args.simulation));
   require_controller(m);

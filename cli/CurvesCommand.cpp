@@ -45,7 +45,7 @@ int run_curves(const CurvesOptions& opt) {
     if (m != "exact" && m != "mc" && m != "meanfield" && m != "all")
       throw InputError("--method must be exact, mc, meanfield or all, got '" + m + "'");
   RunContext ctx(*opt.run, "curves", opt.json);
-  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);

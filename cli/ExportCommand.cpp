@@ -102,7 +102,7 @@ int run_export(const ExportOptions& opt) {
   if (opt.prism.empty() && (opt.exact || opt.mid_round)) throw InputError("--exact and --mid-round shape the --prism files: give --prism PREFIX");
   if (!opt.sent.empty() && !opt.mid_round) throw InputError("--sent labels the moments of the moment chain: give --mid-round too");
   RunContext ctx(*opt.run, "export", opt.json);
-  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);

@@ -27,8 +27,8 @@ std::string range_text(long long min, long long max) {
 
 }  // namespace
 
-ReadResult load_model(const std::string& path, bool quiet, std::uint64_t max_bytes) {
-  ReadResult r = read_model_file(path, max_bytes);
+LoadedModel load_model(const std::string& path, bool quiet, std::uint64_t max_bytes) {
+  LoadedModel r = mrsc::load_model(path, max_bytes);
   if (!quiet)
     for (const auto& w : r.warnings) std::cerr << w.str() << "\n";
   return r;
@@ -39,12 +39,6 @@ void apply_robots(Model& model, std::optional<long long> robots) {
   if (*robots < 1 || *robots > kMaxRobots)
     throw InputError("--robots must be " + range_text(1, kMaxRobots) + ", got " + std::to_string(*robots));
   model.robots = static_cast<int>(*robots);
-}
-
-const Controller& require_controller(const Model& model) {
-  if (!model.controller)
-    throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller (add a `controller:` section, or use `mrsc synth`)");
-  return *model.controller;
 }
 
 std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,

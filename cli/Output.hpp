@@ -2,9 +2,10 @@
 // for integer options, number text, the exit codes of --help and the JSON shape of an error.
 #pragma once
 
+#include "mrsc/api/Facade.hpp"
+#include "mrsc/api/Json.hpp"
 #include "mrsc/model/Files.hpp"
 #include "mrsc/model/SourceLoc.hpp"
-#include "mrsc/parse/ModelReader.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,18 +16,15 @@
 
 namespace mrsc::cli {
 
-// Reads and validates the model (at most max_bytes, --max-input-bytes); prints its warnings to stderr
-// unless quiet. Throws InputError.
-ReadResult load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes);
+// Reads and validates the model (at most max_bytes, --max-input-bytes) with the facade's load_model;
+// prints its warnings to stderr unless quiet. Throws InputError.
+LoadedModel load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes);
 
 // The largest --robots (and `robots:` of a model file).
 inline constexpr long long kMaxRobots = 1000000;
 
 // Applies --robots N (N >= 1) over the file's `robots`.
 void apply_robots(Model& model, std::optional<long long> robots);
-
-// A model given to simulate/analyze must have a controller; throws InputError naming the file.
-const Controller& require_controller(const Model& model);
 
 // Every integer option follows one rule: digits, optionally with an exponent that keeps it a whole
 // number ("100000", "1e6"); no sign, no decimal point. Out of range or malformed: InputError naming the
@@ -49,13 +47,6 @@ void add_exit_codes(CLI::App* cmd);
 // {"error": {"code": 2, "file": ..., "line": ..., "column": ..., "message": ...}}: what --json prints
 // on stdout instead of a result (file, line and column null when unknown).
 std::string error_json(int code, const SourceLoc* loc, const std::string& message);
-
-// A command's --json output: indented, and a byte of a file name that is not UTF-8 replaced rather
-// than an exception (model text is UTF-8, the reader checks; file names come from the shell).
-template <class Json>
-std::string json_text(const Json& j) {
-  return j.dump(2, ' ', false, Json::error_handler_t::replace);
-}
 
 // One entry of --json's "files", what a command wrote (export, analyze --dot/--svg).
 template <class Json>

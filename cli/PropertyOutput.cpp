@@ -16,16 +16,6 @@ std::string g(double x) {
 
 }  // namespace
 
-std::vector<Property> load_properties(const Model& model, const std::vector<std::string>& texts, const std::string& file) {
-  std::vector<Property> out;
-  for (std::size_t i = 0; i < texts.size(); ++i) out.push_back(parse_property(texts[i], "<property " + std::to_string(i + 1) + ">"));
-  if (!file.empty())
-    for (auto& p : read_properties_file(file)) out.push_back(std::move(p));
-  if (out.empty()) throw InputError("no property to check: give one or more PROPERTY arguments or --properties FILE");
-  for (auto& p : out) bind_property(p, model);
-  return out;
-}
-
 void print_properties(const std::vector<Property>& properties, const QueryResult& result) {
   std::size_t width = 0;
   for (const auto& p : properties) width = std::max(width, to_string(p).size());
@@ -46,22 +36,6 @@ void print_properties(const std::vector<Property>& properties, const QueryResult
     }
     std::printf("  %-*s  %s\n", static_cast<int>(width), to_string(p).c_str(), shown.c_str());
   }
-}
-
-nlohmann::json properties_json(const std::vector<Property>& properties, const QueryResult& result) {
-  nlohmann::json a = nlohmann::json::array();
-  for (std::size_t i = 0; i < properties.size(); ++i) {
-    const PropertyValue& v = result.values[i];
-    nlohmann::json j;
-    j["property"] = properties[i].text;
-    j["normal_form"] = to_string(properties[i]);
-    j["value"] = v.infinite ? nlohmann::json(nullptr) : nlohmann::json(v.value.value);
-    j["infinite"] = v.infinite;
-    if (v.value.exact) j["exact"] = v.value.exact->get_str();
-    if (v.verdict) j["verdict"] = *v.verdict;
-    a.push_back(j);
-  }
-  return a;
 }
 
 int verdict_exit_code(const QueryResult& result) {

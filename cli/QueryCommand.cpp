@@ -28,7 +28,7 @@ struct QueryCommandOptions {
 
 int run_query(const QueryCommandOptions& opt) {
   RunContext ctx(*opt.run, "query", opt.json);
-  ReadResult r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);

@@ -29,10 +29,10 @@ struct SimulateArgs {
 };
 
 // --shard: the part file on stdout or in --out (rank 0 only), for `mrsc merge`.
-void write_part(const SimulateArgs& args, const ReadResult& read, const mc::SimulationOptions& options,
+void write_part(const SimulateArgs& args, const LoadedModel& read, const mc::SimulationOptions& options,
                 const dist::JobDistribution& job, const mc::SimulationResult& r, const mc::TrialCounts& counts) {
   SimulationPart part;
-  part.model = summarize_model(args.model, read);
+  part.model = summarize_model(read);
   part.digest = model_digest(read.model);
   part.robots = r.robots;
   part.options = options;
@@ -61,7 +61,7 @@ int run_simulate(const SimulateArgs& args) {
   if (args.out && !shard) throw InputError("--out needs --shard (it names the part file of the shard)");
   RunContext ctx(*args.run, "simulate", args.json);
   // With --json the model's warnings go into the object, as with `mrsc check --json`.
-  ReadResult read = load_model(args.model, ctx.quiet() || args.json || shard, ctx.max_input_bytes());
+  LoadedModel read = load_model(args.model, ctx.quiet() || args.json || shard, ctx.max_input_bytes());
   Model& model = read.model;
   apply_robots(model, robots_option(*args.options));
   require_controller(model);
@@ -78,9 +78,13 @@ int run_simulate(const SimulateArgs& args) {
   dist::JobDistribution job(shard.value_or(dist::Shard{}));
   // A single process keeps the trials' own path: nothing to split or add up.
   if (shard || dist::size() > 1) options.distribution = &job;
-  const mc::SimulationResult result = mc::simulate(model, options);
+  // The run is the facade's (api/Facade.hpp); the shard and MPI parts are this command's.
+  SimulateRequest request;
+  request.options = options;
+  const SimulateReport report = simulate(read, request);
+  const mc::SimulationResult& result = report.result;
   ctx.computed();
-  const ModelSummary summary = summarize_model(args.model, read);
+  const ModelSummary& summary = report.model;
   if (dist::root()) print_simulation_notes(summary, options, result, ctx.quiet());
   if (shard) {
     write_part(args, read, options, job, result, job.counts());

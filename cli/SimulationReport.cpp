@@ -4,7 +4,7 @@
 
 #include "Output.hpp"
 
-#include "mrsc/model/Underflow.hpp"
+#include "mrsc/api/Json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -14,19 +14,6 @@
 #include <sstream>
 
 namespace mrsc::cli {
-
-ModelSummary summarize_model(const std::string& path, const ReadResult& read) {
-  ModelSummary s;
-  s.path = path;
-  s.name = read.model.name;
-  for (StateId u = 0; u < read.model.state_count(); ++u) {
-    s.states.push_back(read.model.state_name(u));
-    s.terminal.push_back(read.model.task.is_terminal(u));
-  }
-  for (const auto& w : read.warnings) s.warnings.emplace_back(w.loc.str(), w.message);
-  if (auto tiny = first_tiny_probability(read.model)) s.tiny_probability = tiny->str();
-  return s;
-}
 
 namespace {
 
@@ -44,80 +31,9 @@ std::string percent(double confidence) {
   return s.str() + "%";
 }
 
-std::string stop_description(const mc::SimulationResult& r) {
-  if (r.interrupted) return "STOPPED before the planned trials: " + r.stopped_by;
-  std::ostringstream s;
-  switch (r.stop) {
-    case mc::StopRule::Trials: return "the number of trials given by --trials";
-    case mc::StopRule::Hoeffding:
-      s << "n >= ln(2/delta)/(2 E^2) with E = " << r.precision << ", delta = " << 1.0 - r.confidence
-        << " (Hoeffding): P(|estimate - p| >= E) <= delta for each of P(success), P(failure)";
-      return s.str();
-    case mc::StopRule::Paper:
-      s << "the dissertation's rule: stopped when the estimate changed by less than " << r.precision << " between checks "
-        << mc::kPaperBatch << " trials apart; NO coverage guarantee";
-      return s.str();
-  }
-  return "";
-}
-
-nlohmann::ordered_json interval_json(const mc::ProportionInterval& ci) {
-  return {{"estimate", ci.estimate},
-          {"low", ci.low},
-          {"high", ci.high},
-          {"confidence", ci.confidence},
-          {"method", std::string(mc::method_name(ci.method))}};
-}
-
 }  // namespace
 
-void print_simulation_json(const ModelSummary& m, const mc::SimulationResult& r) {
-  nlohmann::ordered_json j;
-  j["model"] = m.path;
-  j["name"] = m.name;
-  j["robots"] = r.robots;
-  j["trials"] = r.trials;
-  j["seed"] = r.seed;
-  j["threads"] = r.threads;
-  j["max_rounds"] = r.max_rounds;
-  nlohmann::ordered_json stop = {{"rule", std::string(mc::stop_rule_name(r.stop))}};
-  if (r.stop != mc::StopRule::Trials) stop["precision"] = r.precision;
-  stop["guarantee"] = r.stop != mc::StopRule::Paper;
-  stop["description"] = stop_description(r);
-  j["stop"] = stop;
-  j["successes"] = r.successes;
-  j["failures"] = r.failures;
-  j["timeouts"] = r.timeouts;
-  j["stuck"] = r.stuck;
-  j["p_success"] = interval_json(r.p_success);
-  j["p_failure"] = interval_json(r.p_failure);
-  j["p_timeout"] = interval_json(r.p_timeout);
-  j["ended"] = r.rounds.count;
-  j["mean_rounds"] = r.rounds.count ? nlohmann::ordered_json(r.rounds.mean) : nlohmann::ordered_json(nullptr);
-  if (r.rounds.has_interval)
-    j["mean_rounds_interval"] = {{"low", r.rounds.low},
-                                 {"high", r.rounds.high},
-                                 {"confidence", r.rounds.confidence},
-                                 {"method", std::string(mc::kMeanIntervalMethod)}};
-  else
-    j["mean_rounds_interval"] = nullptr;
-  nlohmann::ordered_json reach = nlohmann::ordered_json::object(), terminal = nlohmann::ordered_json::object();
-  for (StateId s = 0; s < m.state_count(); ++s) {
-    reach[m.states[static_cast<std::size_t>(s)]] = r.reach_fraction(s);
-    if (m.terminal[static_cast<std::size_t>(s)]) terminal[m.states[static_cast<std::size_t>(s)]] = r.terminal_fraction(s);
-  }
-  j["reach"] = reach;
-  j["terminal"] = terminal;
-  j["rounds_simulated"] = r.rounds_simulated;
-  j["interrupted"] = r.interrupted;
-  j["stopped_by"] = r.interrupted ? nlohmann::ordered_json(r.stopped_by) : nlohmann::ordered_json(nullptr);
-  j["underflow"] = m.tiny_probability.has_value();
-  j["underflow_source"] = m.tiny_probability ? nlohmann::ordered_json(*m.tiny_probability) : nlohmann::ordered_json(nullptr);
-  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();  // as `mrsc check --json` gives them
-  for (const auto& [location, message] : m.warnings) warnings.push_back({{"location", location}, {"message", message}});
-  j["warnings"] = warnings;
-  std::cout << json_text(j) << "\n";
-}
+void print_simulation_json(const ModelSummary& m, const mc::SimulationResult& r) { std::cout << json_text(simulation_json(m, r)) << "\n"; }
 
 namespace {
 

@@ -230,7 +230,7 @@ std::string noise_floor_line(const synth::SynthesisResult& r) {
 int run_synth(const SynthArgs& a) {
   synth::SynthOptions opts = options_of(a);
   RunContext ctx(*a.run, "synth", a.json);
-  ReadResult input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes());
   const int file_robots = input.model.robots;
   apply_robots(input.model, a.robots);
   opts.evaluator.stop = ctx.stop();

@@ -6,12 +6,14 @@ set(MRSC_HEADER_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${MRSC_HEADER_ROOT}/mrsc)
 set(MRSC_HEADER_DIRS
   model lib/model  parse lib/parse  world lib/world  montecarlo lib/montecarlo
-  construction lib/construction  util lib/util  verifier verifier  synth synth)
+  construction lib/construction  util lib/util  verifier verifier  synth synth  api api)
 set(_pairs ${MRSC_HEADER_DIRS})
 while(_pairs)
   list(POP_FRONT _pairs _name _dir)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_dir} ${MRSC_HEADER_ROOT}/mrsc/${_name} SYMBOLIC)
 endwhile()
+# The one umbrella header sits at the root: #include "mrsc/mrsc.hpp" (the facade, api/).
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/api/mrsc.hpp ${MRSC_HEADER_ROOT}/mrsc/mrsc.hpp SYMBOLIC)
 
 # mrsc_headers: what every mrsc library links to find the headers of the others.
 add_library(mrsc_headers INTERFACE)

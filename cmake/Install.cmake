@@ -14,6 +14,7 @@ add_library(mrsc_all INTERFACE)
 target_link_libraries(mrsc_all INTERFACE mrsc_synth mrsc_verifier mrsc_montecarlo mrsc_construction mrsc_parse)
 list(APPEND MRSC_EXPORTED_TARGETS mrsc_all:mrsc)
 if(TARGET mrsc_api)
+  target_link_libraries(mrsc_all INTERFACE mrsc_api)  # the facade, mrsc/mrsc.hpp
   list(APPEND MRSC_EXPORTED_TARGETS mrsc_api:api)
 endif()
 
@@ -39,6 +40,7 @@ while(_pairs)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrsc/${_name}
     FILES_MATCHING PATTERN "*.hpp")
 endwhile()
+install(FILES ${PROJECT_SOURCE_DIR}/api/mrsc.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrsc)
 
 set(MRSC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrsc)
 install(EXPORT mrscTargets NAMESPACE mrsc:: DESTINATION ${MRSC_CMAKE_DIR})

@@ -30,6 +30,7 @@ add_subdirectory(support)
 add_subdirectory(lib)
 add_subdirectory(verifier)
 add_subdirectory(synth)
+add_subdirectory(api)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 

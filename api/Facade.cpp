@@ -1,0 +1,277 @@
+// The facade's loading, parameters and runs (api/Facade.hpp): what cli/*Command.cpp did between
+// parsing the options and printing, moved here unchanged so that the command and the library agree.
+#include "mrsc/api/Facade.hpp"
+
+#include "mrsc/construction/Layout.hpp"
+#include "mrsc/construction/ModelFile.hpp"
+#include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Underflow.hpp"
+#include "mrsc/parse/ModelValidate.hpp"
+#include "mrsc/parse/ModelWriter.hpp"
+#include "mrsc/verifier/analysis/Property.hpp"
+#include "mrsc/verifier/analysis/TaskDot.hpp"
+#include "mrsc/verifier/checks/PopulationChecks.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
+
+#include <filesystem>
+
+namespace mrsc {
+namespace {
+
+std::string range_text(long long min, long long max) {
+  return "an integer between " + std::to_string(min) + " and " + std::to_string(max);
+}
+
+// A rule's text without its " = p": the name of its probability.
+std::string without_probability(const std::string& text) { return text.substr(0, text.rfind(" = ")); }
+
+Probability parse_value(const std::string& name, const std::string& value) {
+  std::string why;
+  std::optional<Probability> p = Probability::parse(value, &why);
+  if (!p) throw InputError("parameter " + name + ": '" + value + "' is not a probability (" + why + ")");
+  if (p->exact() < 0 || p->exact() > 1) throw InputError("parameter " + name + ": " + value + " is not between 0 and 1");
+  return *p;
+}
+
+// The K of "act[K]", or nullopt when `name` is not of the form "<list>[K]".
+std::optional<std::size_t> indexed(const std::string& name, const std::string& list) {
+  if (name.size() < list.size() + 3 || name.compare(0, list.size() + 1, list + "[") != 0 || name.back() != ']') return std::nullopt;
+  const std::string digits = name.substr(list.size() + 1, name.size() - list.size() - 2);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) return std::nullopt;
+  return static_cast<std::size_t>(std::stoul(digits));
+}
+
+// Finds the rule of `rules` that `name` designates (by index or by text) and sets its probability.
+template <class Rule>
+bool set_rule(const Model& m, std::vector<Rule>& rules, const std::string& list, const std::string& name, const Probability& p) {
+  if (auto k = indexed(name, list)) {
+    if (*k < 1 || *k > rules.size())
+      throw InputError("parameter " + name + ": the controller has " + std::to_string(rules.size()) + " " + list + " rules");
+    rules[*k - 1].p = p;
+    return true;
+  }
+  Rule* found = nullptr;
+  for (auto& r : rules)
+    if (without_probability(rule_text(m, r)) == name) {
+      if (found) throw InputError("parameter " + name + ": several rules have this text; name one as " + list + "[K]");
+      found = &r;
+    }
+  if (!found) return false;
+  found->p = p;
+  return true;
+}
+
+// "O(S, x)" split into S and x; the observation's name may itself hold ", " (construction sites do not).
+std::optional<std::pair<std::string, std::string>> observation_name(const std::string& name) {
+  if (name.size() < 6 || name.compare(0, 2, "O(") != 0 || name.back() != ')') return std::nullopt;
+  const std::string inner = name.substr(2, name.size() - 3);
+  const std::size_t comma = inner.find(", ");
+  if (comma == std::string::npos) return std::nullopt;
+  return std::make_pair(inner.substr(0, comma), inner.substr(comma + 2));
+}
+
+}  // namespace
+
+LoadedModel load_model(const std::string& path, std::uint64_t max_input_bytes) {
+  ReadResult r = read_model_file(path, max_input_bytes);
+  return LoadedModel{path, std::move(r.model), std::move(r.warnings)};
+}
+
+LoadedModel load_model_text(const std::string& yaml, const std::string& name) {
+  ReadResult r = read_model_string(yaml, name);
+  return LoadedModel{name, std::move(r.model), std::move(r.warnings)};
+}
+
+LoadedModel load_construction(const std::string& layout_path, const ConstructionOptions& options, std::uint64_t max_input_bytes) {
+  construction::Layout layout = construction::read_layout_file(layout_path, max_input_bytes);
+  for (const auto& [name, value] : options.noise) {
+    const mpq_class q = parse_value("noise." + name, value).exact();
+    construction::Noise& n = layout.noise;
+    if (name == "perceive") n.perceive = q;
+    else if (name == "flush_as_corner") n.flush_as_corner = q;
+    else if (name == "corner_as_flush") n.corner_as_flush = q;
+    else if (name == "flush_success") n.flush_success = q;
+    else if (name == "corner_success") n.corner_success = q;
+    else
+      throw InputError("noise." + name + ": unknown; the noise values are perceive, flush_as_corner, corner_as_flush, "
+                       "flush_success, corner_success");
+  }
+  construction::BuildOptions build;
+  build.all_actions = options.all_actions;
+  build.noise_off = options.noise_off;
+  std::optional<construction::ControllerText> controller;
+  if (!options.controller.empty()) controller = construction::read_controller_file(options.controller, max_input_bytes);
+  const std::string name = std::filesystem::path(layout_path).filename().string();
+  const construction::ModelFile file = construction::model_file(layout, build, name, controller);
+  LoadedModel m = load_model_text(file.text, layout_path);
+  m.warnings = file.warnings;
+  return m;
+}
+
+void set_robots(LoadedModel& model, long long n) {
+  if (n < 1 || n > kMaxRobots) throw InputError("robots must be " + range_text(1, kMaxRobots) + ", got " + std::to_string(n));
+  model.model.robots = static_cast<int>(n);
+}
+
+std::vector<std::string> parameter_names(const LoadedModel& lm) {
+  const Model& m = lm.model;
+  std::vector<std::string> out;
+  for (StateId s = 0; s < m.state_count(); ++s)
+    for (const auto& w : m.world.O.by_state[static_cast<std::size_t>(s)]) out.push_back("O(" + m.state_name(s) + ", " + m.obs_name(w.obs) + ")");
+  if (m.controller) {
+    for (const auto& r : m.controller->istate) out.push_back(without_probability(rule_text(m, r)));
+    for (const auto& r : m.controller->comm) out.push_back(without_probability(rule_text(m, r)));
+    for (const auto& r : m.controller->act) out.push_back(without_probability(rule_text(m, r)));
+  }
+  return out;
+}
+
+void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
+  Model& m = lm.model;
+  const Probability p = parse_value(name, value);
+  bool done = false;
+  if (auto o = observation_name(name)) {
+    const auto s = m.world.states.find(o->first);
+    if (!s) throw InputError("parameter " + name + ": no task state " + o->first);
+    const auto x = m.world.observations.find(o->second);
+    for (auto& w : m.world.O.by_state[static_cast<std::size_t>(*s)])
+      if (x && w.obs == *x) {
+        w.p = p;
+        done = true;
+      }
+    if (!done) throw InputError("parameter " + name + ": task state " + o->first + " lists no observation " + o->second);
+  } else if (m.controller) {
+    Controller& c = *m.controller;
+    done = set_rule(m, c.istate, "istate", name, p) || set_rule(m, c.comm, "comm", name, p) || set_rule(m, c.act, "act", name, p);
+  }
+  if (!done)
+    throw InputError("parameter " + name + ": no such probability; names are O(STATE, OBSERVATION), a rule's text without \" = p\", "
+                     "or act[K], istate[K], comm[K]");
+  std::vector<Diagnostic> warnings;
+  validate_model(m, warnings);  // the sums and the rules, as when the file is read
+  lm.warnings = std::move(warnings);
+}
+
+const Controller& require_controller(const Model& model) {
+  if (!model.controller)
+    throw InputError(SourceLoc{model.file, 0, 0}, "the model has no controller (add a `controller:` section, or use `mrsc synth`)");
+  return *model.controller;
+}
+
+std::vector<Property> load_properties(const Model& model, const std::vector<std::string>& texts, const std::string& file) {
+  std::vector<Property> out;
+  for (std::size_t i = 0; i < texts.size(); ++i) out.push_back(parse_property(texts[i], "<property " + std::to_string(i + 1) + ">"));
+  if (!file.empty())
+    for (auto& p : read_properties_file(file)) out.push_back(std::move(p));
+  if (out.empty()) throw InputError("no property to check: give one or more PROPERTY arguments or --properties FILE");
+  for (auto& p : out) bind_property(p, model);
+  return out;
+}
+
+// ---- check ---------------------------------------------------------------------------------------
+
+CheckReport check(LoadedModel model, const CheckRequest& request) {
+  CheckReport rep;
+  if (request.robots) set_robots(model, *request.robots);
+  const Model& m = model.model;
+  if (m.controller) {
+    rep.rules = m.controller->istate.size() + m.controller->comm.size() + m.controller->act.size();
+    rep.controller_class = classify(*m.controller).str();
+  }
+  // The design checks (docs/checks.md): observability always, the controller checks when there is one.
+  rep.observability = observability(m);
+  rep.findings = check_observability(m, rep.observability);
+  if (m.population)  // a population world's aliased targets (Section 5.2.3.1), with or without a controller
+    for (auto& f : check_population(m))
+      if (f.code == "aliased-targets") rep.findings.push_back(std::move(f));
+  if (m.controller) {
+    ControllerCheckOptions co;
+    co.use_chain = !request.no_chain;
+    co.max_states = request.max_states;
+    co.stop = request.stop;
+    rep.controller = check_controller(m, co);
+    rep.findings.insert(rep.findings.end(), rep.controller->findings.begin(), rep.controller->findings.end());
+  }
+  sort_by_severity(rep.findings);
+  rep.errors = count_severity(rep.findings, Severity::Error);
+  rep.model = std::move(model);
+  return rep;
+}
+
+// ---- analyze -------------------------------------------------------------------------------------
+
+int AnalyzeReport::exit_code() const {
+  if (query)
+    for (const auto& v : query->values)
+      if (v.verdict && !*v.verdict) return 1;
+  return 0;
+}
+
+AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
+  AnalyzeReport rep;
+  if (request.robots) set_robots(model, *request.robots);
+  const Model& m = model.model;
+  require_controller(m);
+  AnalysisOptions a;
+  a.solver.kind = solver::parse_solver_kind(request.solver);
+  a.solver.stop = request.stop;
+  a.build.max_states = request.max_states;
+  a.build.lump = !request.no_lumping;
+  a.build.stop = request.stop;
+  if (request.horizon) a.horizon = *request.horizon;
+  if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis
+  rep.result = analyze(m, a);
+  if (!rep.properties.empty()) {
+    QueryOptions q;
+    q.solver = a.solver;
+    q.build = a.build;
+    rep.query = query(m, rep.properties, q);
+  }
+  rep.explain = request.explain;
+  if (request.explain || request.picture) {  // the picture's failure, stuck and edge numbers are explain's
+    ExplainOptions eo;
+    eo.solver = a.solver;
+    if (eo.solver.kind == solver::SolverKind::Rational) eo.solver.kind = solver::SolverKind::Topological;
+    eo.build = a.build;
+    eo.paths = request.explain ? request.paths : 0;
+    rep.explanation = explain(m, eo);
+  }
+  rep.model = std::move(model);
+  return rep;
+}
+
+std::string task_dot(const AnalyzeReport& report) {
+  if (!report.explanation) throw InputError("the task DAG picture needs an analysis with `picture` or `explain`");
+  return task_dot(report.model.model, report.result, *report.explanation);
+}
+
+// ---- simulate ------------------------------------------------------------------------------------
+
+ModelSummary summarize_model(const LoadedModel& model) {
+  ModelSummary s;
+  s.path = model.source;
+  s.name = model.model.name;
+  for (StateId u = 0; u < model.model.state_count(); ++u) {
+    s.states.push_back(model.model.state_name(u));
+    s.terminal.push_back(model.model.task.is_terminal(u));
+  }
+  for (const auto& w : model.warnings) s.warnings.emplace_back(w.loc.str(), w.message);
+  if (auto tiny = first_tiny_probability(model.model)) s.tiny_probability = tiny->str();
+  return s;
+}
+
+int SimulateReport::exit_code() const {
+  if (result.interrupted) return result.interrupted_by_signal ? 130 : 3;
+  return 0;
+}
+
+SimulateReport simulate(LoadedModel model, const SimulateRequest& request) {
+  if (request.robots) set_robots(model, *request.robots);
+  require_controller(model.model);
+  SimulateReport rep;
+  rep.result = mc::simulate(model.model, request.options);
+  rep.model = summarize_model(model);
+  return rep;
+}
+
+}  // namespace mrsc
