@@ -1,5 +1,5 @@
 # mrsc: principled design of controllers for minimalist multi-robot systems (Jones 2005).
-# Layers, dependencies pointing down only: lib <- verifier <- synth <- api <- cli.
+# Layers, dependencies pointing down only: lib <- verifier <- synth <- api <- cli (and python/).
 cmake_minimum_required(VERSION 3.25)
 project(mrsc VERSION 0.1.0 LANGUAGES CXX)
 
@@ -19,6 +19,19 @@ option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_L
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
 # MRSC_MPI (mpirun -np K mrsc simulate) is declared in cmake/Dependencies.cmake: ON when MPI is found.
+# The Python module (python/) needs pybind11 (Debian pybind11-dev, python3-pybind11): ON when it is found.
+# The Debian packages (python3-pybind11, python3-pytest, python3-matplotlib) serve /usr/bin/python3; a
+# python3 earlier on PATH (pyenv, a virtualenv) would lack them, so /usr/bin/python3 is preferred
+# unless -DPython_EXECUTABLE=... names another. FindPython (not pybind11's older search) finds it.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(MRSC_BUILD_PYTHON "Build the Python module mrsc (python/, pybind11)" ${pybind11_FOUND})
+if(MRSC_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "mrsc: MRSC_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-pybind11)")
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # The static libraries also go into shared objects (the Python module).
@@ -55,6 +68,9 @@ add_subdirectory(verifier)
 add_subdirectory(synth)
 add_subdirectory(api)
 add_subdirectory(cli)
+if(MRSC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(NOT MRSC_BUILD_CLI_TESTS)
   set_target_properties(mrsc PROPERTIES EXCLUDE_FROM_ALL TRUE)  # nothing to run it (the sanitizer tree of make test)
 endif()

@@ -33,13 +33,18 @@ add_subdirectory(synth)
 add_subdirectory(api)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+if(MRSC_BUILD_PYTHON AND MRSC_BUILD_CLI_TESTS)  # they compare the module with the command
+  add_subdirectory(python)
+endif()
 
 # The installed package as a user's project sees it (tests/consumer): cmake --install into a temporary
-# prefix, find_package(mrsc), build, and the program's P(success) equals the command's. Release tree only:
+# prefix, find_package(mrsc), build, and the program's P(success) equals the command's (and the installed
+# Python module's, when it is built). Release tree only:
 # it installs the command too, which the sanitizer tree does not build.
 if(MRSC_BUILD_CLI_TESTS)
   add_test(NAME "consumer: find_package(mrsc) from an installed prefix"
     COMMAND sh ${PROJECT_SOURCE_DIR}/tests/consumer/run-consumer.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:mrsc>
-            ${PROJECT_SOURCE_DIR}/examples/construction/task1-dact-nois-nocomm.yaml)
+            ${PROJECT_SOURCE_DIR}/examples/construction/task1-dact-nois-nocomm.yaml
+            $<$<BOOL:${MRSC_BUILD_PYTHON}>:${Python_EXECUTABLE}>)
   set_tests_properties("consumer: find_package(mrsc) from an installed prefix" PROPERTIES LABELS package)
 endif()

@@ -1,5 +1,5 @@
-# tests/api: the facade (mrsc/mrsc.hpp) against the command, and the C++ example of the facade,
-# built and run on an example model.
+# tests/api: the facade (mrsc/mrsc.hpp) against the command, and the example of docs/library.md,
+# built from the same source as the page shows and run on an example model.
 mrsc_add_test(test_api RUNS_BINARY SOURCES facade_test.cpp LIBS mrsc_api mrsc_test_support nlohmann_json::nlohmann_json)
 
 if(MRSC_BUILD_CLI_TESTS)

@@ -125,3 +125,10 @@ TEST_CASE("set_parameter gives the analysis of the file edited the same way") {
   CHECK(mrsc::analyze(by_index, r).result.p_success.exact == want);
   CHECK(mrsc::analyze(m, r).result.p_success.exact != want);
 }
+
+TEST_CASE("docs/library.md shows the example that is built and run") {
+  const std::string page = read_text(source("docs/library.md"));
+  std::string code = read_text(source("tests/api/library_example.cpp"));
+  code = code.substr(code.find("#include <mrsc/mrsc.hpp>"));  // the page leaves out the two-line header
+  CHECK(page.find(code) != std::string::npos);
+}

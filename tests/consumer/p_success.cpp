@@ -1,7 +1,6 @@
 // The consumer project's one program: P(success) of a model file, from the installed mrsc library.
 // It prints the double with 17 significant digits, so run-consumer.sh can compare it with the command's.
-#include <mrsc/parse/ModelReader.hpp>
-#include <mrsc/verifier/analysis/Analysis.hpp>
+#include <mrsc/mrsc.hpp>  // the facade, as a user's program includes it
 
 #include <cstdio>
 #include <exception>
@@ -12,9 +11,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const mrsc::ReadResult read = mrsc::read_model_file(argv[1]);
-    const mrsc::AnalysisResult result = mrsc::analyze(read.model, mrsc::AnalysisOptions{});
-    std::printf("%.17g\n", result.p_success.value);
+    const mrsc::AnalyzeReport report = mrsc::analyze(mrsc::load_model(argv[1]));
+    std::printf("%.17g\n", report.result.p_success.value);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "p_success: %s\n", e.what());
     return 2;
