@@ -21,6 +21,8 @@ std::string json_text(const Json& j) {
 nlohmann::json check_json(const CheckReport& report);
 nlohmann::json analyze_json(const AnalyzeReport& report);
 nlohmann::ordered_json simulation_json(const ModelSummary& model, const mc::SimulationResult& result);
+struct SynthesizeReport;  // api/Synthesize.hpp
+nlohmann::json synthesize_json(const SynthesizeReport& report);
 
 // [{"property", "value", "exact", "infinite", "verdict"}, ...]
 nlohmann::json properties_json(const std::vector<Property>& properties, const QueryResult& result);

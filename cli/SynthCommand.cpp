@@ -1,11 +1,11 @@
-// `mrsc synth MODEL --method M`: runs a synthesis method of synth/ (docs/synthesis.md), writes the model
-// with the controller (-o), prints it in the table notation of Tables 5.1-5.4, the decisions, the
-// analysis and the design-check findings. Exit 1 when the controller has an error-level finding.
+// `mrsc synth MODEL --method M`: the facade's synthesis (api/Synthesize.hpp) with -o, the controller in
+// the notation of Tables 5.1-5.4, decisions, analysis and findings. Exit 1 with an error-level finding.
 #include "Commands.hpp"
 #include "Distributed.hpp"
 #include "Output.hpp"
 #include "RunControl.hpp"
 
+#include "mrsc/api/Synthesize.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/model/Files.hpp"
 #include "mrsc/montecarlo/Simulate.hpp"
@@ -143,50 +143,6 @@ synth::SynthOptions options_of(const SynthArgs& a) {
   return o;
 }
 
-// The controller in the notation of Tables 5.1-5.4: Act rules first, then IState, then Comm.
-std::vector<std::string> table(const Model& m) {
-  std::vector<std::string> lines;
-  const Controller& c = *m.controller;
-  for (const auto& r : c.act) lines.push_back(rule_text(m, r));
-  for (const auto& r : c.istate) lines.push_back(rule_text(m, r));
-  for (const auto& r : c.comm) lines.push_back(rule_text(m, r));
-  return lines;
-}
-
-// The -o file: a comment header with what was decided, then the model.
-std::string file_text(const SynthArgs& a, const synth::SynthesisResult& r, const Model& written) {
-  std::string t = "# Synthesized by `mrsc synth " + a.model + a.given + "` (docs/synthesis.md), " +
-                  std::to_string(r.model.robots) + " robots, evaluator: " + r.evaluator + ".\n";
-  // No times here: the same run writes the same file.
-  t += "# " + std::to_string(r.evaluations) + " evaluations. Decisions:\n";
-  for (const auto& d : r.decisions) {
-    if (d.kind == "generation") continue;
-    std::string line = "#  [" + d.kind + "] " + d.text;
-    for (char& ch : line)
-      if (ch == '\n') ch = ' ';
-    t += line + "\n";
-    for (const auto& c : d.candidates) t += "#      " + std::string(c.chosen ? "* " : "  ") + c.label + "  " + short_num(c.score) + "\n";
-    if (d.kind != "baseline")
-      for (const auto& rule : d.rules) t += "#      " + rule + "\n";
-  }
-  return t + write_model_yaml(written);
-}
-
-nlohmann::json finding_json(const Model& m, const Finding& f) {
-  nlohmann::json j;
-  j["severity"] = std::string(severity_name(f.severity));
-  j["code"] = f.code;
-  j["message"] = f.message;
-  j["location"] = f.loc.known() ? nlohmann::json(f.loc.str()) : nlohmann::json(nullptr);
-  nlohmann::json states = nlohmann::json::array(), related = nlohmann::json::array();
-  for (StateId s : f.states) states.push_back(m.state_name(s));
-  for (StateId s : f.related_states) related.push_back(m.state_name(s));
-  j["states"] = states;
-  j["related_states"] = related;
-  j["rules"] = f.rules;
-  return j;
-}
-
 void print_finding(const Finding& f) {
   std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
 }
@@ -196,20 +152,6 @@ void write_output(const std::string& path, const std::string& text) {
   OutputFile f(path);
   f.write(text);
   f.commit();
-}
-
-// Methods 2 and 3: the floor used and, with auto, every candidate's P(success); null for methods 1 and 4.
-nlohmann::json noise_floor_json(const synth::SynthesisResult& r) {
-  if (!r.noise_floor) return nullptr;
-  nlohmann::json tried = nlohmann::json::array();
-  for (const auto& t : r.noise_floor->tried)
-    tried.push_back({{"floor", t.floor},
-                     {"p_success", t.skipped.empty() ? nlohmann::json(t.p_success) : nlohmann::json(nullptr)},
-                     {"evaluations", t.evaluations},
-                     {"seconds", t.seconds},
-                     {"chosen", t.chosen},
-                     {"skipped", t.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.skipped)}});
-  return {{"mode", r.noise_floor->automatic ? "auto" : "given"}, {"chosen", r.noise_floor->chosen}, {"candidates", tried}};
 }
 
 // "noise floor: auto, chose 0.0575 (P(success) 0.0158; best of 27 candidates, the [noise-floor] decision lists them)"
@@ -231,8 +173,7 @@ int run_synth(const SynthArgs& a) {
   synth::SynthOptions opts = options_of(a);
   RunContext ctx(*a.run, "synth", a.json);
   LoadedModel input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes());
-  const int file_robots = input.model.robots;
-  apply_robots(input.model, a.robots);
+  const int file_robots = input.model.robots;  // the facade applies --robots; the file keeps these
   opts.evaluator.stop = ctx.stop();
   // Under mpirun the ranks share each Monte Carlo evaluation's trials and run the same synthesis in
   // step (every evaluation gives every rank the same numbers); rank 0 prints and writes -o.
@@ -245,9 +186,18 @@ int run_synth(const SynthArgs& a) {
   }
   synth::BestSoFar best;
   opts.best_so_far = &best;
-  synth::SynthesisResult r;
+  // The synthesis, its analysis and checks are the facade's (api/Synthesize.hpp); this prints the report.
+  SynthesizeRequest request;
+  request.robots = a.robots;
+  request.method = a.method;
+  request.options = opts;
+  request.command = "mrsc synth " + a.model + a.given;
+  request.output = a.out;
+  if (!a.out.empty() && dist::root()) request.write = [&a](const std::string& text) { write_output(a.out, text); };
+  request.stop = ctx.stop();
+  std::optional<SynthesizeReport> report;
   try {
-    r = synth::synthesize(input.model, opts);
+    report.emplace(synthesize(input, request));
   } catch (const StoppedError&) {
     // Stopped (Ctrl-C, --time-limit): with -o, the best controller evaluated so far is written, whole,
     // with a header that says so; then the stop takes its exit code (130 or 3) in main.
@@ -267,112 +217,34 @@ int run_synth(const SynthArgs& a) {
     }
     throw;
   }
-  ctx.progress().clear();
-
-  // The file keeps the input's `robots`; read it back so that the output is what the reader accepts.
-  Model written = r.model;
-  written.robots = file_robots;
-  const std::string text = file_text(a, r, written);
-  if (!a.out.empty() && dist::root()) write_output(a.out, text);
-  Model checked = read_model_string(text, a.out.empty() ? "<synthesized>" : a.out).model;
-  checked.robots = r.model.robots;
-
-  // The analysis of the result: exact, or Monte Carlo with the evaluator's trials and seed.
-  nlohmann::json analysis;
+  const synth::SynthesisResult& r = report->result;
+  const std::vector<Finding>& findings = report->findings;
+  const int errors = report->errors;
+  const std::string& cls = report->controller_class;
   std::vector<std::pair<std::string, std::string>> rows;
-  if (opts.evaluator.kind == synth::EvaluatorKind::Exact) {
-    AnalysisOptions ao;
-    ao.build.max_states = opts.evaluator.max_states;
-    ao.build.stop = ctx.stop();
-    ao.solver.stop = ctx.stop();
-    if (opts.objective.kind == synth::Objective::Kind::Within) ao.horizon = opts.objective.horizon;
-    const AnalysisResult res = analyze(checked, ao);
-    analysis = {{"engine", "exact"}, {"p_success", res.p_success.value}, {"p_failure", res.p_failure.value},
-                {"p_stuck", res.p_stuck.value}, {"states", res.states},
-                {"expected_rounds", res.expected_rounds ? nlohmann::json(res.expected_rounds->value) : nlohmann::json(nullptr)}};
+  if (report->exact) {
+    const AnalysisResult& res = *report->exact;
     rows = {{"P(success)", g(res.p_success.value)}, {"P(failure)", g(res.p_failure.value)}, {"P(stuck)", g(res.p_stuck.value)},
             {"E[rounds]", res.expected_rounds ? g(res.expected_rounds->value) : "infinite (P(stuck) > 0)"}};
-    if (res.horizon) {
-      analysis["p_success_within"] = res.horizon->p_success.value;
-      analysis["horizon"] = res.horizon->rounds;
-      rows.push_back({"P(success within " + std::to_string(res.horizon->rounds) + ")", g(res.horizon->p_success.value)});
-    }
+    if (res.horizon) rows.push_back({"P(success within " + std::to_string(res.horizon->rounds) + ")", g(res.horizon->p_success.value)});
   } else {
-    mc::SimulationOptions so;
-    so.trials = opts.evaluator.trials;
-    so.seed = opts.evaluator.seed;
-    so.threads = opts.evaluator.threads;
-    so.stop_condition = ctx.stop();
-    so.distribution = opts.evaluator.distribution;
-    const mc::SimulationResult res = mc::simulate(checked, so);
-    if (res.interrupted) ctx.stop()->check("the Monte Carlo analysis of the synthesized controller");
-    analysis = {{"engine", "mc"}, {"trials", res.trials}, {"p_success", res.p_success.estimate}, {"p_failure", res.p_failure.estimate},
-                {"p_timeout", res.p_timeout.estimate},
-                {"mean_rounds", res.rounds.count ? nlohmann::json(res.rounds.mean) : nlohmann::json(nullptr)}};
+    const mc::SimulationResult& res = *report->monte_carlo;
     auto ci = [](const mc::ProportionInterval& p) { return g(p.estimate) + "  [" + short_num(p.low) + ", " + short_num(p.high) + "]"; };
     rows = {{"P(success)", ci(res.p_success)}, {"P(failure)", ci(res.p_failure)},
             {"P(timeout)", ci(res.p_timeout) + " (not ended after " + std::to_string(res.max_rounds) + " rounds)"},
             {"mean rounds", res.rounds.count ? g(res.rounds.mean) + " (over the trials that ended)" : "-"}};
   }
-
-  // The design checks, as `mrsc check` runs them.
-  std::vector<Finding> findings = check_observability(checked);
-  ControllerCheckOptions co;
-  co.max_states = opts.evaluator.max_states;
-  co.stop = ctx.stop();
-  const ControllerReport report = check_controller(checked, co);
-  findings.insert(findings.end(), report.findings.begin(), report.findings.end());
-  sort_by_severity(findings);
-  const int errors = count_severity(findings, Severity::Error);
-  const std::string cls = classify(*checked.controller).str();
   ctx.computed();
 
   if (a.json) {
-    nlohmann::json j;
-    j["model"] = a.model;
-    j["method"] = a.method;
-    j["robots"] = r.model.robots;
-    j["evaluator"] = r.evaluator;
-    j["class"] = cls;
-    nlohmann::json ctl;
-    auto list = [&](const auto& rules) {
-      nlohmann::json l = nlohmann::json::array();
-      for (const auto& rule : rules) l.push_back(rule_text(checked, rule));
-      return l;
-    };
-    ctl["initial"] = checked.controller->istates.name(checked.controller->initial);
-    ctl["istate"] = list(checked.controller->istate);
-    ctl["comm"] = list(checked.controller->comm);
-    ctl["act"] = list(checked.controller->act);
-    j["controller"] = ctl;
-    j["table"] = table(checked);
-    nlohmann::json ds = nlohmann::json::array();
-    for (const auto& d : r.decisions) {
-      nlohmann::json cs = nlohmann::json::array();
-      for (const auto& c : d.candidates)
-        cs.push_back({{"label", c.label}, {"score", c.score}, {"tiebreak", c.tiebreak ? nlohmann::json(*c.tiebreak) : nlohmann::json(nullptr)},
-                      {"chosen", c.chosen}});
-      ds.push_back({{"kind", d.kind}, {"text", d.text}, {"rules", d.rules}, {"score", d.score}, {"candidates", cs}});
-    }
-    j["decisions"] = ds;
-    j["noise_floor"] = noise_floor_json(r);
-    j["evaluations"] = r.evaluations;
-    j["evaluation_seconds"] = r.evaluation_seconds;
-    j["seconds"] = r.seconds;
-    j["analysis"] = analysis;
-    nlohmann::json fs = nlohmann::json::array();
-    for (const Finding& f : findings) fs.push_back(finding_json(checked, f));
-    j["findings"] = fs;
-    j["finding_counts"] = {{"error", errors}, {"warning", count_severity(findings, Severity::Warning)}, {"note", count_severity(findings, Severity::Note)}};
-    j["output"] = a.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.out);
-    std::cout << json_text(j) << "\n";
-    return errors > 0 ? 1 : 0;
+    std::cout << to_json(*report) << "\n";
+    return report->exit_code();
   }
 
   std::cout << "mrsc synth --method " << a.method << ": " << a.model << ", " << r.model.robots << (r.model.robots == 1 ? " robot" : " robots")
             << ", evaluator: " << r.evaluator << (r.noise_floor ? ", " + noise_floor_line(r) : "") << "\n\n";
   std::cout << cls << " controller\n";
-  for (const auto& line : table(checked)) std::cout << "  " << line << "\n";
+  for (const auto& line : report->table()) std::cout << "  " << line << "\n";
   std::cout << "\nDecisions\n";
   for (const auto& d : r.decisions) {
     std::cout << "  [" << d.kind << "] " << d.text << "\n";
@@ -384,7 +256,7 @@ int run_synth(const SynthArgs& a) {
     }
     for (const auto& rule : d.rules) std::cout << "      " << rule << "\n";
   }
-  std::cout << "\nAnalysis (" << r.model.robots << (r.model.robots == 1 ? " robot, " : " robots, ") << analysis["engine"].get<std::string>() << ")\n";
+  std::cout << "\nAnalysis (" << r.model.robots << (r.model.robots == 1 ? " robot, " : " robots, ") << (report->exact ? "exact" : "mc") << ")\n";
   for (const auto& [k, v] : rows) std::printf("  %-22s %s\n", k.c_str(), v.c_str());
   std::fflush(stdout);
   std::cout << "\nSynthesis: " << r.evaluations << " evaluation" << (r.evaluations == 1 ? "" : "s") << " (" << r.evaluator << ") in "

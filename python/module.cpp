@@ -1,6 +1,7 @@
 // The compiled half of the Python module `mrsc` (mrsc._mrsc): models and the runs of the facade
 // (api/Facade.hpp), each result handed over as the command's --json text; python/mrsc/ wraps them.
 #include "mrsc/api/Facade.hpp"
+#include "mrsc/api/Synthesize.hpp"
 #include "mrsc/model/StopCondition.hpp"
 
 #include <pybind11/pybind11.h>
@@ -66,7 +67,7 @@ auto run_released(Interrupt& interrupt, F&& f) {
 }  // namespace
 
 PYBIND11_MODULE(_mrsc, m) {
-  m.doc() = "mrsc's compiled core: models and the check/analyze/simulate runs of the C++ facade (docs/library.md)";
+  m.doc() = "mrsc's compiled core: models and the check/analyze/simulate/synthesize runs of the C++ facade (docs/library.md)";
 
   // mrsc's typed exceptions (mrsc/model/Errors.hpp) as Python exceptions; ModelError carries file, line, column.
   static py::exception<mrsc::InputError> model_error(m, "ModelError", PyExc_ValueError);
@@ -218,6 +219,59 @@ PYBIND11_MODULE(_mrsc, m) {
       },
       py::arg("model"), py::arg("robots"), py::arg("trials"), py::arg("precision"), py::arg("stop"), py::arg("confidence"),
       py::arg("interval"), py::arg("seed"), py::arg("threads"), py::arg("max_rounds"), py::arg("time_limit"));
+
+  m.def(
+      "_synthesize",
+      [](const mrsc::LoadedModel& model, const std::string& method, std::optional<long long> robots, const std::string& evaluator,
+         std::uint64_t trials, std::uint64_t seed, std::uint64_t max_states, int threads, std::optional<double> noise_floor,
+         const std::string& optimizer, const std::string& objective, std::optional<long> horizon, int digits, int population,
+         int generations, std::optional<double> time_limit) {
+        namespace synth = mrsc::synth;
+        synth::SynthOptions o;
+        const auto kind = synth::parse_method(method);
+        if (!kind)
+          throw mrsc::InputError("method must be one of dact-nois-nocomm, dact-is-nocomm, dact-nois-comm, pact-nois-nocomm, got '" + method + "'");
+        o.method = *kind;
+        if (evaluator == "exact") o.evaluator.kind = synth::EvaluatorKind::Exact;
+        else if (evaluator == "mc") o.evaluator.kind = synth::EvaluatorKind::MonteCarlo;
+        else throw mrsc::InputError("evaluator must be 'exact' or 'mc', got '" + evaluator + "'");
+        o.evaluator.trials = trials;
+        o.evaluator.seed = seed;
+        o.evaluator.max_states = max_states;
+        o.evaluator.threads = threads;
+        o.noise_floor = noise_floor;
+        if (optimizer == "ga") o.optimizer = synth::Optimizer::Genetic;
+        else if (optimizer == "gradient") o.optimizer = synth::Optimizer::Gradient;
+        else throw mrsc::InputError("optimizer must be 'ga' or 'gradient', got '" + optimizer + "'");
+        if (objective == "success") o.objective.kind = synth::Objective::Kind::Success;
+        else if (objective == "within") o.objective.kind = synth::Objective::Kind::Within;
+        else throw mrsc::InputError("objective must be 'success' or 'within', got '" + objective + "'");
+        if (o.objective.kind == synth::Objective::Kind::Within) {
+          if (!horizon) throw mrsc::InputError("objective 'within' needs horizon");
+          o.objective.horizon = *horizon;
+        } else if (horizon) {
+          throw mrsc::InputError("horizon applies to objective 'within' only");
+        }
+        o.digits = digits;
+        o.genetic.population = population;
+        o.genetic.generations = generations;
+        o.seed = seed;
+        Interrupt interrupt;
+        auto stop = stop_for(interrupt, time_limit);
+        mrsc::SynthesizeRequest r;
+        r.robots = robots;
+        r.method = method;
+        r.options = o;
+        r.command = "mrsc.synthesize(" + model.source + ", method=" + method + ")";
+        r.stop = stop.get();
+        mrsc::SynthesizeReport rep = run_released(interrupt, [&] { return mrsc::synthesize(model, r); });
+        // The synthesized model as a Model too, read from the file text (the file keeps the input's robots).
+        mrsc::LoadedModel result = mrsc::load_model_text(rep.file_text, "<synthesized from " + model.source + ">");
+        return py::make_tuple(mrsc::to_json(rep), result, rep.file_text);
+      },
+      py::arg("model"), py::arg("method"), py::arg("robots"), py::arg("evaluator"), py::arg("trials"), py::arg("seed"),
+      py::arg("max_states"), py::arg("threads"), py::arg("noise_floor"), py::arg("optimizer"), py::arg("objective"),
+      py::arg("horizon"), py::arg("digits"), py::arg("population"), py::arg("generations"), py::arg("time_limit"));
 
   m.attr("DEFAULT_TRIALS") = mrsc::mc::kDefaultTrials;
   m.attr("DEFAULT_SEED") = mrsc::mc::kDefaultSeed;

@@ -1,4 +1,4 @@
-# The Python module mrsc: load a model, edit its robots and probabilities, check, analyze, simulate.
+# The Python module mrsc: load a model, edit its robots and probabilities, check, analyze, simulate, synthesize.
 # The numbers are the C++ facade's (api/Facade.hpp), so .to_dict() is exactly the command's --json.
 """mrsc: check, analyse and simulate controllers for minimalist multi-robot systems (Jones 2005).
 
@@ -29,7 +29,7 @@ from ._mrsc import (  # noqa: F401  (re-exported)
 )
 from . import _mrsc
 
-__all__ = ["load", "load_construction", "check", "analyze", "simulate", "Model", "Result", "ModelError",
+__all__ = ["load", "load_construction", "check", "analyze", "simulate", "synthesize", "Model", "Result", "ModelError",
            "LimitError", "AnalysisError", "ResourceError", "StoppedError"]
 
 DEFAULT_MAX_STATES = 10_000_000
@@ -135,3 +135,28 @@ def simulate(model, trials=DEFAULT_TRIALS, seed=DEFAULT_SEED, robots=None, preci
     numbers as the command, for any number of threads."""
     data = _mrsc._simulate(model, robots, trials, precision, stop, confidence, interval, seed, threads, max_rounds, time_limit)
     return SimulateResult(json.loads(data))
+
+
+class SynthesizeResult(Result):
+    """`mrsc synth --json`'s fields, plus .model (the synthesized model, an mrsc.Model that keeps the
+    input's robots) and .file_text (what `mrsc synth -o FILE` writes)."""
+
+    def __init__(self, data, model, file_text):
+        super().__init__(data)
+        self.model = model
+        self.file_text = file_text
+
+    def __repr__(self):
+        return f"<mrsc.SynthesizeResult {self.method}, {self._data['class']}, P(success) {self.analysis['p_success']!r}>"
+
+
+def synthesize(model, method, robots=None, evaluator="exact", trials=10000, seed=1, max_states=DEFAULT_MAX_STATES,
+               threads=0, noise_floor=None, optimizer="ga", objective="success", horizon=None, digits=4, population=20,
+               generations=30, time_limit=None):
+    """`mrsc synth MODEL --method METHOD` (docs/synthesis.md): a controller for the model's world and task,
+    its analysis and design checks. noise_floor=None is `--noise-floor auto`. The GIL is released while
+    it runs; Ctrl-C stops it (KeyboardInterrupt)."""
+    data, result_model, text = _mrsc._synthesize(model, method, robots, evaluator, trials, seed, max_states, threads,
+                                                 noise_floor, optimizer, objective, horizon, digits, population,
+                                                 generations, time_limit)
+    return SynthesizeResult(json.loads(data), result_model, text)

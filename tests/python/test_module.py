@@ -228,3 +228,22 @@ def test_ctrl_c_stops_a_long_run():
     out, _ = p.communicate(timeout=30)
     assert p.returncode == 0, out
     assert "interrupted" in out and "again 100" in out
+
+
+def without_synth_timings(d):
+    d = {k: v for k, v in d.items() if k not in ("seconds", "evaluation_seconds")}
+    if d.get("noise_floor"):
+        d["noise_floor"] = {**d["noise_floor"],
+                            "candidates": [{k: v for k, v in c.items() if k != "seconds"} for c in d["noise_floor"]["candidates"]]}
+    return d
+
+
+@pytest.mark.parametrize("method", ["dact-nois-nocomm", "dact-is-nocomm", "dact-nois-comm", "pact-nois-nocomm"])
+def test_synthesize_equals_cli_json(method):
+    path = os.path.join(SOURCE_DIR, "examples", "construction", "task1-world.yaml")
+    _, want = run_cli("synth", path, "--method", method, "--robots", "2", "--generations", "3", "--population", "6")
+    r = mrsc.synthesize(mrsc.load(path), method, robots=2, generations=3, population=6)
+    assert without_synth_timings(r.to_dict()) == without_synth_timings(want)
+    # The synthesized model is a Model: analysing it gives the synthesis's own analysis.
+    assert r.model.robots == mrsc.load(path).robots
+    assert mrsc.analyze(r.model, robots=2).p_success == want["analysis"]["p_success"]
