@@ -22,6 +22,8 @@ nlohmann::json check_json(const CheckReport& report);
 nlohmann::json analyze_json(const AnalyzeReport& report);
 nlohmann::ordered_json simulation_json(const ModelSummary& model, const mc::SimulationResult& result);
 struct SynthesizeReport;  // api/Synthesize.hpp
+struct CrosscheckReport;  // api/Crosscheck.hpp
+nlohmann::ordered_json crosscheck_json(const CrosscheckReport& report);
 nlohmann::json synthesize_json(const SynthesizeReport& report);
 
 // [{"property", "value", "exact", "infinite", "verdict"}, ...]

@@ -7,7 +7,7 @@
 #include "SimulationArgs.hpp"
 
 #include "mrsc/model/Errors.hpp"
-#include "mrsc/verifier/analysis/Crosscheck.hpp"
+#include "mrsc/api/Crosscheck.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -35,31 +35,31 @@ std::string num(double x) {
 }
 
 int run_crosscheck(const CrosscheckArgs& args) {
-  CrosscheckOptions o;
-  o.simulation = to_simulation_options(*args.simulation);
-  o.analysis.solver.kind = solver::parse_solver_kind(args.solver);
-  o.analysis.build.max_states = static_cast<std::uint64_t>(args.max_states);
-  o.analysis.build.lump = !args.no_lumping;
+  // The run is the facade's (api/Crosscheck.hpp); the MPI part and the printing are this command's.
+  CrosscheckRequest request;
+  request.simulation = to_simulation_options(*args.simulation);
+  request.solver = args.solver;
+  solver::parse_solver_kind(args.solver);  // a bad --solver fails before the model is read
+  request.max_states = static_cast<std::uint64_t>(args.max_states);
+  request.no_lumping = args.no_lumping;
   RunContext ctx(*args.run, "crosscheck", args.json);
-  o.analysis.build.stop = ctx.stop();
-  o.analysis.solver.stop = ctx.stop();
-  o.simulation.stop_condition = ctx.stop();
-  o.simulation.progress = [&](const mc::SimulationProgress& p) {
-    if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show("mrsc crosscheck: " + simulation_progress_text(p, o.simulation));
+  request.stop = ctx.stop();
+  const mc::SimulationOptions& shown = request.simulation;  // the progress line's options
+  request.simulation.progress = [&](const mc::SimulationProgress& p) {
+    if (p.seconds >= 1.0 && p.trials_done > 0) ctx.progress().show("mrsc crosscheck: " + simulation_progress_text(p, shown));
   };
-  LoadedModel read = load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes());
-  Model& m = read.model;
-  apply_robots(m, robots_option(*args.simulation));
-  require_controller(m);
+  request.robots = robots_option(*args.simulation);
   // Under mpirun the ranks share the Monte Carlo trials (each also does the exact side: it is the same).
   dist::JobDistribution job;
-  if (dist::size() > 1) o.simulation.distribution = &job;
-  CrosscheckResult r = crosscheck(m, o);
+  if (dist::size() > 1) request.simulation.distribution = &job;
+  const CrosscheckReport report = crosscheck(load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes()), request);
+  const CrosscheckResult& r = report.result;
+  const Model& m = report.model.model;
   ctx.computed();
   const bool agree = r.agree();
   const bool interrupted = r.simulation.interrupted;
   // Stopped during the Monte Carlo run: the comparison over the trials done, marked, exit 130 or 3.
-  const int code = interrupted ? (r.simulation.interrupted_by_signal ? 130 : 3) : agree ? 0 : 1;
+  const int code = report.exit_code();
   if (!dist::root()) {
     // Rank 0 prints; the others only had to take part.
   } else if (r.tiny_probability)
@@ -76,34 +76,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   if (interrupted && dist::root()) std::cerr << "error: " << r.simulation.stopped_by << "\n";
 
   if (args.json) {
-    nlohmann::ordered_json j;
-    j["model"] = args.model;
-    j["robots"] = m.robots;
-    j["max_rounds"] = r.simulation.max_rounds;
-    j["trials"] = r.simulation.trials;
-    j["seed"] = r.simulation.seed;
-    j["confidence"] = r.simulation.confidence;
-    j["solver"] = r.exact.solver;
-    nlohmann::ordered_json cmp = nlohmann::ordered_json::array();
-    for (const auto& c : r.comparisons)
-      cmp.push_back({{"quantity", c.quantity},
-                     {"exact", c.exact},
-                     {"estimate", c.estimate.estimate},
-                     {"low", c.estimate.low},
-                     {"high", c.estimate.high},
-                     {"method", std::string(mc::method_name(c.estimate.method))},
-                     {"z", std::isfinite(c.z) ? nlohmann::ordered_json(c.z) : nlohmann::ordered_json(c.z > 0 ? "inf" : "-inf")},
-                     {"agree", c.agree}});
-    j["comparisons"] = cmp;
-    j["p_success"] = r.exact.p_success.value;
-    j["p_stuck"] = r.exact.p_stuck.value;
-    j["timeouts"] = r.simulation.timeouts;
-    j["agree"] = agree;
-    j["interrupted"] = interrupted;
-    j["stopped_by"] = interrupted ? nlohmann::ordered_json(r.simulation.stopped_by) : nlohmann::ordered_json(nullptr);
-    j["underflow"] = r.underflow();
-    j["underflow_source"] = r.tiny_probability ? nlohmann::ordered_json(r.tiny_probability->str()) : nlohmann::ordered_json(nullptr);
-    std::cout << json_text(j) << "\n";
+    std::cout << to_json(report) << "\n";
     return code;
   }
   std::printf("%s: exact analysis vs %llu Monte Carlo trials (%d robots, trials cut at %d rounds, seed %llu)\n",

@@ -1,5 +1,6 @@
 // The compiled half of the Python module `mrsc` (mrsc._mrsc): models and the runs of the facade
 // (api/Facade.hpp), each result handed over as the command's --json text; python/mrsc/ wraps them.
+#include "mrsc/api/Crosscheck.hpp"
 #include "mrsc/api/Facade.hpp"
 #include "mrsc/api/Synthesize.hpp"
 #include "mrsc/model/StopCondition.hpp"
@@ -67,7 +68,7 @@ auto run_released(Interrupt& interrupt, F&& f) {
 }  // namespace
 
 PYBIND11_MODULE(_mrsc, m) {
-  m.doc() = "mrsc's compiled core: models and the check/analyze/simulate/synthesize runs of the C++ facade (docs/library.md)";
+  m.doc() = "mrsc's compiled core: models and the check/analyze/simulate/crosscheck/synthesize runs of the C++ facade (docs/library.md)";
 
   // mrsc's typed exceptions (mrsc/model/Errors.hpp) as Python exceptions; ModelError carries file, line, column.
   static py::exception<mrsc::InputError> model_error(m, "ModelError", PyExc_ValueError);
@@ -219,6 +220,36 @@ PYBIND11_MODULE(_mrsc, m) {
       },
       py::arg("model"), py::arg("robots"), py::arg("trials"), py::arg("precision"), py::arg("stop"), py::arg("confidence"),
       py::arg("interval"), py::arg("seed"), py::arg("threads"), py::arg("max_rounds"), py::arg("time_limit"));
+
+  m.def(
+      "_crosscheck",
+      [](const mrsc::LoadedModel& model, std::optional<long long> robots, const std::string& solver, std::uint64_t max_states,
+         bool no_lumping, std::uint64_t trials, double confidence, const std::string& interval, std::uint64_t seed, int threads,
+         int max_rounds, std::optional<double> time_limit) {
+        Interrupt interrupt;
+        auto stop = stop_for(interrupt, time_limit);
+        mrsc::CrosscheckRequest r;
+        r.robots = robots;
+        r.solver = solver;
+        r.max_states = max_states;
+        r.no_lumping = no_lumping;
+        mrsc::mc::SimulationOptions& o = r.simulation;
+        o.trials = trials;
+        o.confidence = confidence;
+        auto method = mrsc::mc::parse_interval_method(interval);
+        if (!method) throw mrsc::InputError("interval must be 'wilson' or 'clopper-pearson', got '" + interval + "'");
+        o.interval = *method;
+        o.seed = seed;
+        o.threads = threads;
+        o.max_rounds = max_rounds;
+        mrsc::mc::validate(o);
+        o.progress = [&interrupt](const mrsc::mc::SimulationProgress&) { interrupt.poll(); };
+        o.progress_interval = 0.1;
+        r.stop = stop.get();
+        return run_released(interrupt, [&] { return mrsc::to_json(mrsc::crosscheck(model, r)); });
+      },
+      py::arg("model"), py::arg("robots"), py::arg("solver"), py::arg("max_states"), py::arg("no_lumping"), py::arg("trials"),
+      py::arg("confidence"), py::arg("interval"), py::arg("seed"), py::arg("threads"), py::arg("max_rounds"), py::arg("time_limit"));
 
   m.def(
       "_synthesize",

@@ -1,4 +1,4 @@
-# The Python module mrsc: load a model, edit its robots and probabilities, check, analyze, simulate, synthesize.
+# The Python module mrsc: load a model, edit robots and probabilities, check, analyze, simulate, crosscheck, synthesize.
 # The numbers are the C++ facade's (api/Facade.hpp), so .to_dict() is exactly the command's --json.
 """mrsc: check, analyse and simulate controllers for minimalist multi-robot systems (Jones 2005).
 
@@ -29,7 +29,7 @@ from ._mrsc import (  # noqa: F401  (re-exported)
 )
 from . import _mrsc
 
-__all__ = ["load", "load_construction", "check", "analyze", "simulate", "synthesize", "Model", "Result", "ModelError",
+__all__ = ["load", "load_construction", "check", "analyze", "simulate", "crosscheck", "synthesize", "Model", "Result", "ModelError",
            "LimitError", "AnalysisError", "ResourceError", "StoppedError"]
 
 DEFAULT_MAX_STATES = 10_000_000
@@ -160,3 +160,17 @@ def synthesize(model, method, robots=None, evaluator="exact", trials=10000, seed
                                                  noise_floor, optimizer, objective, horizon, digits, population,
                                                  generations, time_limit)
     return SynthesizeResult(json.loads(data), result_model, text)
+
+
+class CrosscheckResult(Result):
+    pass
+
+
+def crosscheck(model, trials=DEFAULT_TRIALS, seed=DEFAULT_SEED, robots=None, solver="topological",
+               max_states=DEFAULT_MAX_STATES, no_lumping=False, confidence=0.95, interval="wilson", threads=0,
+               max_rounds=DEFAULT_MAX_ROUNDS, time_limit=None):
+    """`mrsc crosscheck`: the exact analysis and a Monte Carlo run side by side; .agree is whether every
+    interval covers its exact value."""
+    data = _mrsc._crosscheck(model, robots, solver, max_states, no_lumping, trials, confidence, interval, seed, threads,
+                             max_rounds, time_limit)
+    return CrosscheckResult(json.loads(data))

@@ -247,3 +247,11 @@ def test_synthesize_equals_cli_json(method):
     # The synthesized model is a Model: analysing it gives the synthesis's own analysis.
     assert r.model.robots == mrsc.load(path).robots
     assert mrsc.analyze(r.model, robots=2).p_success == want["analysis"]["p_success"]
+
+
+def test_crosscheck_equals_cli_json():
+    path = os.path.join(SOURCE_DIR, "examples", "aliasing", "internal-state.yaml")
+    _, want = run_cli("crosscheck", path, "--trials", "4000", "--seed", "3", "--threads", "2")
+    got = mrsc.crosscheck(mrsc.load(path), trials=4000, seed=3, threads=2)
+    assert got.to_dict() == want
+    assert got.agree == want["agree"]
