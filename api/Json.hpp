@@ -23,6 +23,8 @@ nlohmann::json analyze_json(const AnalyzeReport& report);
 nlohmann::ordered_json simulation_json(const ModelSummary& model, const mc::SimulationResult& result);
 struct SynthesizeReport;  // api/Synthesize.hpp
 struct CrosscheckReport;  // api/Crosscheck.hpp
+struct ExportReport;      // api/Export.hpp
+nlohmann::ordered_json export_json(const ExportReport& report);
 nlohmann::ordered_json crosscheck_json(const CrosscheckReport& report);
 nlohmann::json synthesize_json(const SynthesizeReport& report);
 

@@ -1,4 +1,4 @@
-# cli/: the thin `mrsc` command. Each subcommand is one file; check, analyze, simulate, crosscheck and synth call the facade (api/).
+# cli/: the thin `mrsc` command. Each subcommand is one file; check, analyze, simulate, crosscheck, export and synth call the facade (api/).
 add_executable(mrsc
   main.cpp
   CheckCommand.cpp
