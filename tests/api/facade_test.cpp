@@ -8,6 +8,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -73,6 +76,46 @@ TEST_CASE("facade check and simulate equal the command's --json") {
   nlohmann::json sim_cli = cli_json("simulate " + example("aliasing/stateless.yaml") + " --trials 2000 --seed 7 --threads 2 --json");
   sim["model"] = sim_cli["model"];
   CHECK(sim == sim_cli);
+}
+
+TEST_CASE("facade crosscheck, export and synthesize equal the command's --json") {
+  const mrsc::LoadedModel model = mrsc::load_model(source("examples/aliasing/internal-state.yaml"));
+  mrsc::CrosscheckRequest c;
+  c.simulation.trials = 3000;
+  c.simulation.seed = 5;
+  c.simulation.threads = 2;
+  nlohmann::json cross = nlohmann::json::parse(mrsc::to_json(mrsc::crosscheck(model, c)));
+  nlohmann::json cross_cli = cli_json("crosscheck " + example("aliasing/internal-state.yaml") + " --trials 3000 --seed 5 --threads 2 --json");
+  cross["model"] = cross_cli["model"];
+  CHECK(cross == cross_cli);
+
+  const std::string dir = std::filesystem::temp_directory_path() / ("mrsc-api-export-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  mrsc::ExportRequest e;
+  e.prism = dir + "/lib";
+  e.mid_round = true;
+  const mrsc::ExportReport exported = mrsc::export_model(model, e);
+  nlohmann::json ex = nlohmann::json::parse(mrsc::to_json(exported));
+  nlohmann::json ex_cli = cli_json("export " + example("aliasing/internal-state.yaml") + " --mid-round --json --prism " + mrsc::test::quote(dir + "/cli"));
+  CHECK(read_text(dir + "/lib.tra") == read_text(dir + "/cli.tra"));
+  ex["model"] = ex_cli["model"];
+  for (auto& f : ex["files"]) f["path"] = "";
+  for (auto& f : ex_cli["files"]) f["path"] = "";
+  CHECK(ex == ex_cli);
+  std::filesystem::remove_all(dir);
+
+  const mrsc::LoadedModel world = mrsc::load_model(source("examples/construction/task1-world.yaml"));
+  mrsc::SynthesizeRequest s;
+  s.method = "dact-nois-nocomm";
+  s.robots = 2;
+  nlohmann::json syn = mrsc::synthesize_json(mrsc::synthesize(world, s));
+  nlohmann::json syn_cli = cli_json("synth " + example("construction/task1-world.yaml") + " --method dact-nois-nocomm --robots 2 --json");
+  for (auto* j : {&syn, &syn_cli}) {
+    (*j)["model"] = "";
+    j->erase("seconds");
+    j->erase("evaluation_seconds");
+  }
+  CHECK(syn == syn_cli);
 }
 
 TEST_CASE("facade errors are InputError with file:line:column") {
