@@ -1,4 +1,4 @@
-# cli/: the thin `mrsc` command. Each subcommand is one file.
+# cli/: the thin `mrsc` command. Each subcommand is one file; check, analyze, simulate, crosscheck, export and synth call the facade (api/).
 add_executable(mrsc
   main.cpp
   CheckCommand.cpp
@@ -25,7 +25,7 @@ target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # -O3. -O1 here costs nothing at run time and saves a third of their compile time, most of it CLI11's
 # and nlohmann/json's templates (measured on AnalyzeCommand.cpp: 17.9 s -> 10.9 s).
 target_compile_options(mrsc PRIVATE $<$<CONFIG:Release>:-O1>)
-target_link_libraries(mrsc PRIVATE mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
+target_link_libraries(mrsc PRIVATE mrsc_api mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 # MRSC_MPI (cmake/Dependencies.cmake): the MPI layer is cli/Mpi.cpp, else the one-process cli/NoMpi.cpp.
