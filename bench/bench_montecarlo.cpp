@@ -78,6 +78,8 @@ void run(benchmark::State& state, const Model& model, std::uint64_t trials, int 
   }
   state.counters["robot_rounds_per_s"] = benchmark::Counter(static_cast<double>(robot_rounds), benchmark::Counter::kIsRate);
   state.counters["threads"] = threads;
+  // Per iteration: with one iteration (--benchmark_min_time tiny) it divides a callgrind count.
+  state.counters["robot_rounds"] = benchmark::Counter(static_cast<double>(robot_rounds), benchmark::Counter::kAvgIterations);
 }
 
 int all_threads() {
