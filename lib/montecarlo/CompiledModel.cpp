@@ -2,6 +2,8 @@
 // rules grouped by observation in file order, outcome codes of step 5 of docs/semantics.md.
 #include "mrsc/montecarlo/CompiledModel.hpp"
 
+#include "mrsc/montecarlo/RoundFold.hpp"
+
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/world/WorldFunctions.hpp"
 
@@ -9,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <string>
 
 namespace mrsc::mc {
@@ -32,33 +35,6 @@ void check_id(int id, int count, const SourceLoc& loc, const std::string& file, 
 
 }  // namespace
 
-// Vose's alias method: O(1) draws from a fixed discrete distribution with K outcomes.
-void build_alias(const std::vector<double>& weights, const std::vector<std::int32_t>& values,
-                 std::vector<CompiledModel::AliasCell>& out) {
-  const std::size_t k = weights.size();
-  double total = 0.0;
-  for (double w : weights) total += w;
-  std::vector<double> scaled(k);
-  std::vector<std::size_t> small, large;
-  for (std::size_t i = 0; i < k; ++i) {
-    scaled[i] = weights[i] * static_cast<double>(k) / total;
-    (scaled[i] < 1.0 ? small : large).push_back(i);
-  }
-  const std::size_t base = out.size();
-  out.resize(base + k);
-  for (std::size_t i = 0; i < k; ++i) out[base + i] = {1.0, values[i], values[i]};
-  while (!small.empty() && !large.empty()) {
-    const std::size_t l = small.back();
-    small.pop_back();
-    const std::size_t g = large.back();
-    large.pop_back();
-    out[base + l] = {scaled[l], values[l], values[g]};
-    scaled[g] = (scaled[g] + scaled[l]) - 1.0;
-    (scaled[g] < 1.0 ? small : large).push_back(g);
-  }
-  // What is left is 1 up to rounding: those cells keep their own value.
-}
-
 namespace {
 
 // A world outcome as a code of step 5: a task state entered, or stay, or fail.
@@ -71,85 +47,6 @@ std::int32_t outcome_code(const ActionOutcome<Probability>& o) {
     case K::Success: return o.task;
   }
   return kOutcomeFail;
-}
-
-// The folded round of CompiledModel::folded: for each (s, m), the distribution over (m', a) of one
-// robot's steps 1, 2 and 4, built from the same tables the unfolded loop draws from, so that one
-// uniform replaces the several draws (observation, each IState rule, each Act rule) of a robot.
-void fold_rounds(CompiledModel& c) {
-  const auto M = static_cast<std::size_t>(c.istate_count);
-  if (c.roles_matter || c.messages_matter || static_cast<double>(c.state_count) * static_cast<double>(M) > 1e6) return;
-  c.round_begin.assign(static_cast<std::size_t>(c.state_count) * M + 1, 0);
-  for (StateId s = 0; s < c.state_count; ++s) {
-    for (std::size_t m = 0; m < M; ++m) {
-      c.round_begin[static_cast<std::size_t>(s) * M + m] = static_cast<std::uint32_t>(c.round_alias.size());
-      if (c.terminal[static_cast<std::size_t>(s)]) continue;
-      // Observation weights from the state's alias cells: cell i keeps `own` with threshold/K and
-      // gives `alias` with (1 - threshold)/K.
-      const std::uint32_t b = c.alias_begin[static_cast<std::size_t>(s)], e = c.alias_begin[static_cast<std::size_t>(s) + 1];
-      const double K = static_cast<double>(e - b);
-      std::vector<std::pair<std::int32_t, double>> obs;
-      auto add_obs = [&](std::int32_t x, double w) {
-        if (w <= 0.0) return;
-        for (auto& o : obs)
-          if (o.first == x) {
-            o.second += w;
-            return;
-          }
-        obs.emplace_back(x, w);
-      };
-      for (std::uint32_t i = b; i < e; ++i) {
-        add_obs(c.alias[i].own, c.alias[i].threshold / K);
-        add_obs(c.alias[i].alias, (1.0 - c.alias[i].threshold) / K);
-      }
-      std::vector<CompiledModel::RoundOutcome> values;
-      std::vector<double> weights;
-      auto add = [&](std::int32_t next, std::int32_t action, double w) {
-        if (w <= 0.0) return;
-        for (std::size_t i = 0; i < values.size(); ++i)
-          if (values[i].next == next && values[i].action == action) {
-            weights[i] += w;
-            return;
-          }
-        values.push_back({next, action});
-        weights.push_back(w);
-      };
-      const auto mm = static_cast<std::int32_t>(m);
-      for (const auto& [x, px] : obs) {
-        if (x == kNoObservation) {
-          add(mm, -1, px);
-          continue;
-        }
-        // Step 2, ordered with fall-through on the rules filed under x.
-        double go_on = 1.0;
-        std::vector<std::pair<std::int32_t, double>> next;
-        for (std::uint32_t i = c.istate_begin[static_cast<std::size_t>(x)]; i < c.istate_begin[static_cast<std::size_t>(x) + 1]; ++i) {
-          const auto& r = c.istate[i];
-          if (r.in != kAnyIState && r.in != mm) continue;
-          next.emplace_back(r.to, go_on * r.p);
-          go_on *= 1.0 - r.p;
-        }
-        next.emplace_back(mm, go_on);
-        for (const auto& [m2, pm] : next) {
-          // Step 4 on the updated internal state, no message needed by any rule.
-          double idle = 1.0;
-          for (std::uint32_t i = c.act_begin[static_cast<std::size_t>(x)]; i < c.act_begin[static_cast<std::size_t>(x) + 1]; ++i) {
-            const auto& r = c.act[i];
-            if (r.in != kAnyIState && r.in != m2) continue;
-            add(m2, r.action, px * pm * idle * r.p);
-            idle *= 1.0 - r.p;
-          }
-          add(m2, -1, px * pm * idle);
-        }
-      }
-      std::vector<std::int32_t> index(values.size());
-      for (std::size_t i = 0; i < values.size(); ++i) index[i] = static_cast<std::int32_t>(c.round_outcomes.size() + i);
-      c.round_outcomes.insert(c.round_outcomes.end(), values.begin(), values.end());
-      build_alias(weights, index, c.round_alias);
-    }
-  }
-  c.round_begin.back() = static_cast<std::uint32_t>(c.round_alias.size());
-  c.folded = true;
 }
 
 }  // namespace
@@ -193,6 +90,7 @@ CompiledModel compile(const Model& model) {
   // O(s, .) from the world functions, with ⊥ as one more outcome, zero weights left out. Where the
   // roles matter the observations change with the allocation: the trial runner asks the world then.
   c.alias_begin.push_back(0);
+  std::vector<std::vector<std::pair<std::int32_t, double>>> observed(static_cast<std::size_t>(states));  // for the fold
   std::vector<ObservationChance<Probability>> chances;
   for (StateId s = 0; s < states; ++s) {
     if (!c.terminal[static_cast<std::size_t>(s)] && !c.roles_matter) {
@@ -212,6 +110,8 @@ CompiledModel compile(const Model& model) {
         values.push_back(kNoObservation);
       }
       build_alias(weights, values, c.alias);
+      for (std::size_t i = 0; i < weights.size(); ++i)
+        if (weights[i] > 0.0) observed[static_cast<std::size_t>(s)].emplace_back(values[i], weights[i]);
     }
     c.alias_begin.push_back(static_cast<std::uint32_t>(c.alias.size()));
   }
@@ -256,18 +156,21 @@ CompiledModel compile(const Model& model) {
   c.messages_matter = std::any_of(c.act.begin(), c.act.end(), [](const auto& a) { return a.needs != 0; });
   c.istate_count = istates;
 
-  // P(s, a, .) of the listed actions as cumulative steps, each distribution divided by its total
-  // (semantics.md: sums within 1e-9 of 1); the last step catches every draw so rounding cannot fall
-  // off. Every other action has the world's unlisted effect.
+  // P(s, a, .) of the listed actions as alias tables over outcome codes, each distribution divided
+  // by its total (semantics.md: sums within 1e-9 of 1), outcomes of probability 0 left out. Every
+  // other action has the world's unlisted effect, one more table of one cell per state.
   c.effects_begin.push_back(0);
+  c.action_count = actions;
   std::vector<ActionOutcome<Probability>> outcomes;
+  std::vector<double> weights;
+  std::vector<std::int32_t> codes;
+  std::vector<CompiledModel::Effect> unlisted_effects;
   for (StateId s = 0; s < states; ++s) {
     std::vector<CompiledModel::Effect> listed;
     if (!c.terminal[static_cast<std::size_t>(s)] && !c.roles_matter) {
       for (ActionId a : world.listed_actions(s)) {
         check_id(a, actions, {}, file, "listed action");
         world.apply(s, nullptr, 0, a, outcomes);
-        CompiledModel::Effect eff{a, static_cast<std::uint32_t>(c.outcomes.size()), 0};
         double total = 0.0;
         for (const auto& o : outcomes) {
           check_probability(o.p, {}, file, "an outcome");
@@ -276,14 +179,16 @@ CompiledModel compile(const Model& model) {
         if (!(total > 0.0))
           throw InputError(where({}, file) + ": the outcomes of action " + model.action_name(a) + " in state " +
                            model.state_name(s) + " have total probability 0");
-        double cumulative = 0.0;
-        for (const auto& o : outcomes) {
-          cumulative += o.p.value() / total;
-          c.outcomes.push_back({cumulative, outcome_code(o)});
-        }
-        c.outcomes.back().cumulative = std::numeric_limits<double>::infinity();
-        eff.end = static_cast<std::uint32_t>(c.outcomes.size());
-        listed.push_back(eff);
+        weights.clear();
+        codes.clear();
+        for (const auto& o : outcomes)
+          if (o.p.value() > 0.0) {
+            weights.push_back(o.p.value() / total);
+            codes.push_back(outcome_code(o));
+          }
+        const auto first = static_cast<std::uint32_t>(c.outcome_alias.size());
+        build_alias(weights, codes, c.outcome_alias);
+        listed.push_back({a, first, static_cast<std::uint32_t>(codes.size())});
       }
     }
     std::sort(listed.begin(), listed.end(), [](const auto& a, const auto& b) { return a.action < b.action; });
@@ -304,7 +209,21 @@ CompiledModel compile(const Model& model) {
         else throw InputError(where({}, file) + ": an unlisted action has no single outcome in state " + model.state_name(s));
       }
     }
-    c.unlisted_code.push_back(unlisted);
+    unlisted_effects.push_back({-1, static_cast<std::uint32_t>(c.outcome_alias.size()), 1});
+    c.outcome_alias.push_back({~std::uint64_t{0}, unlisted, unlisted});
+  }
+  for (const auto& e : unlisted_effects) {
+    c.unlisted_effect.push_back(static_cast<std::uint32_t>(c.effects.size()));
+    c.effects.push_back(e);
+  }
+  // The direct index of step 5, where it is small enough (4 bytes per state and action).
+  if (!c.roles_matter && static_cast<double>(states) * static_cast<double>(actions) <= 1 << 24) {
+    std::vector<std::uint32_t> index(static_cast<std::size_t>(states) * static_cast<std::size_t>(actions));
+    for (StateId s = 0; s < states; ++s)
+      for (ActionId a = 0; a < actions; ++a)  // found by the search while c.effect_index is empty
+        index[static_cast<std::size_t>(s) * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a)] =
+            static_cast<std::uint32_t>(&c.effect(s, a) - c.effects.data());
+    c.effect_index = std::move(index);
   }
 
   // Dead states: over-approximate what can fire (any internal state; any message some robot could
@@ -330,20 +249,15 @@ CompiledModel compile(const Model& model) {
         const bool feasible = model.robots == 1 ? ((rule.needs & ~sendable_on(x)) == 0 && needed <= 1)
                                                 : ((rule.needs & ~sendable) == 0 && needed <= model.robots);
         if (!feasible) continue;
-        const auto* begin = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s)];
-        const auto* end = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s) + 1];
-        const auto* e = std::lower_bound(begin, end, rule.action, [](const auto& eff, int a) { return eff.action < a; });
-        if (e != end && e->action == rule.action) {
-          for (std::uint32_t k = e->begin; k < e->end; ++k)
-            if (c.outcomes[k].code != kOutcomeStay) can_change = true;
-        } else if (c.unlisted_code[static_cast<std::size_t>(s)] != kOutcomeStay) {
-          can_change = true;
-        }
+        // Every value of an effect's cells has positive probability (zero weights were left out).
+        const CompiledModel::Effect& e = c.effect(s, rule.action);
+        for (std::uint32_t k = e.first; k < e.first + e.count; ++k)
+          if (c.outcome_alias[k].own != kOutcomeStay || c.outcome_alias[k].alias != kOutcomeStay) can_change = true;
       }
     }
     c.dead[static_cast<std::size_t>(s)] = can_change ? 0 : 1;
   }
-  fold_rounds(c);
+  fold_rounds(c, observed);
   return c;
 }
 

@@ -77,8 +77,10 @@ private:
 
 // The stream of trial `trial` of a run with seed `seed`. Both words go through the mixer so that
 // neighbouring seeds and neighbouring trial indices give unrelated streams.
-inline Xoshiro256 trial_stream(std::uint64_t seed, std::uint64_t trial) {
-  return Xoshiro256(mix64(mix64(seed ^ 0x6A09E667F3BCC909ULL) ^ mix64(trial + 0xBB67AE8584CAA73BULL)));
+inline std::uint64_t seed_word(std::uint64_t seed) { return mix64(seed ^ 0x6A09E667F3BCC909ULL); }
+inline Xoshiro256 trial_stream_of_word(std::uint64_t seed_word, std::uint64_t trial) {
+  return Xoshiro256(mix64(seed_word ^ mix64(trial + 0xBB67AE8584CAA73BULL)));
 }
+inline Xoshiro256 trial_stream(std::uint64_t seed, std::uint64_t trial) { return trial_stream_of_word(seed_word(seed), trial); }
 
 }  // namespace mrsc::mc

@@ -14,12 +14,7 @@ namespace {
 
 // Step 1: one robot's observation, ⊥ included, from the state's alias table.
 inline std::int32_t observe(Xoshiro256& rng, const CompiledModel::AliasCell* cells, std::uint32_t count) {
-  if (count == 1) return cells[0].own;  // a certain observation needs no draw
-  const double u = rng.uniform01() * static_cast<double>(count);
-  std::uint32_t i = static_cast<std::uint32_t>(u);
-  if (i >= count) i = count - 1;
-  const CompiledModel::AliasCell& cell = cells[i];
-  return u - static_cast<double>(i) < cell.threshold ? cell.own : cell.alias;
+  return draw(rng, cells, count);  // a certain observation needs no draw
 }
 
 // Step 2: the first matching IState rule (on the pre-update m) that fires; m kept if none does.
@@ -50,17 +45,11 @@ inline std::int32_t choose(Xoshiro256& rng, const CompiledModel& c, std::int32_t
   return -1;
 }
 
-// Step 5, one action: an outcome code drawn from P(s_cur, a, .), or the unlisted policy.
+// Step 5, one action: an outcome code drawn from P(s_cur, a, .) (the unlisted policy included,
+// a table of one cell), found by the direct (s, a) index.
 inline std::int32_t apply(Xoshiro256& rng, const CompiledModel& c, StateId s, std::int32_t a) {
-  const auto* begin = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s)];
-  const auto* end = c.effects.data() + c.effects_begin[static_cast<std::size_t>(s) + 1];
-  const auto* e = std::lower_bound(begin, end, a, [](const CompiledModel::Effect& eff, std::int32_t v) { return eff.action < v; });
-  if (e == end || e->action != a) return c.unlisted_code[static_cast<std::size_t>(s)];
-  const auto* step = c.outcomes.data() + e->begin;
-  if (e->end - e->begin == 1) return step->code;
-  const double u = rng.uniform01();
-  while (!(u < step->cumulative)) ++step;  // the last step's cumulative is +infinity
-  return step->code;
+  const CompiledModel::Effect& e = c.effect(s, a);
+  return draw(rng, c.outcome_alias.data() + e.first, e.count);
 }
 
 }  // namespace
@@ -79,17 +68,25 @@ TrialRunner::TrialRunner(const CompiledModel& model)
       istate_(static_cast<std::size_t>(model.robots)),
       obs_(static_cast<std::size_t>(model.robots)),
       acts_(static_cast<std::size_t>(model.robots)),
+      waiting_(static_cast<std::size_t>(model.robots)),
+      act_tables_(model),
       reached_flag_(static_cast<std::size_t>(model.state_count), 0) {
   if (model.roles_matter && !model.world) throw InputError("the compiled model has no world functions");
   reached_.reserve(static_cast<std::size_t>(model.state_count));
 }
 
-void TrialRunner::reach(StateId s) {
+inline __attribute__((always_inline)) void TrialRunner::reach(StateId s) {
   char& flag = reached_flag_[static_cast<std::size_t>(s)];
   if (!flag) {
     flag = 1;
     reached_.push_back(s);  // within the reserved capacity: each state is reached once per trial
   }
+}
+
+// Forgets the states reached by the last trial.
+inline __attribute__((always_inline)) void TrialRunner::new_trial() {
+  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
+  reached_.clear();
 }
 
 TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds) {
@@ -99,14 +96,18 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
 TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run) {
   if (model_->roles_matter) return run_population(seed, trial, max_rounds, observer, free_run);
   const CompiledModel& c = *model_;
-  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
-  reached_.clear();
+  new_trial();
 
-  Xoshiro256 rng = trial_stream(seed, trial);
+  if (seed != seed_ || seed_word_ == 0) {
+    seed_ = seed;
+    seed_word_ = seed_word(seed);
+  }
+  Xoshiro256 rng = trial_stream_of_word(seed_word_, trial);
   StateId s = c.start;
   reach(s);
   if (c.terminal[static_cast<std::size_t>(s)]) return {TrialOutcome::Success, 0, s, false, 0};
   std::fill(istate_.begin(), istate_.end(), c.initial_istate);
+  if (c.folded) return c.deferred.empty() ? run_folded<false>(rng, max_rounds) : run_folded<true>(rng, max_rounds);
   const int n = c.robots;
 
   for (int round = 1; round <= max_rounds; ++round) {
@@ -114,18 +115,7 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
     const auto* cells = c.alias.data() + c.alias_begin[static_cast<std::size_t>(s)];
     const std::uint32_t cell_count = c.alias_begin[static_cast<std::size_t>(s) + 1] - c.alias_begin[static_cast<std::size_t>(s)];
     int acting = 0;
-    if (c.folded) {
-      // No Act rule reads Cr: a robot's steps 1, 2 and 4 are one draw from its (s, m) table.
-      const std::size_t base = static_cast<std::size_t>(s) * static_cast<std::size_t>(c.istate_count);
-      for (int r = 0; r < n; ++r) {
-        const auto m = static_cast<std::size_t>(istate_[static_cast<std::size_t>(r)]);
-        const std::uint32_t b = c.round_begin[base + m];
-        const std::int32_t k = observe(rng, c.round_alias.data() + b, c.round_begin[base + m + 1] - b);
-        const CompiledModel::RoundOutcome& o = c.round_outcomes[static_cast<std::size_t>(k)];
-        istate_[static_cast<std::size_t>(r)] = o.next;
-        if (o.action >= 0) acts_[static_cast<std::size_t>(acting++)] = o.action;
-      }
-    } else if (!c.messages_matter) {
+    if (!c.messages_matter) {
       // No Act rule reads Cr, so each robot's steps 1, 2 and 4 can run in one pass (step 3 has no effect).
       for (int r = 0; r < n; ++r) {
         const std::int32_t x = observe(rng, cells, cell_count);
@@ -169,6 +159,75 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
   return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
 }
 
+// run() on a folded model (CompiledModel::folded), from the start state after its checks: the same
+// rounds with every table read through local pointers, which the compiler may keep in registers.
+// `Waits`: the model has deferred contexts (some step 4 reads Cr); without them the loop keeps no list.
+template <bool Waits>
+TrialRunner::Summary TrialRunner::run_folded(Xoshiro256& rng, int max_rounds) {
+  const CompiledModel& c = *model_;
+  const int n = c.robots;
+  const auto M = static_cast<std::size_t>(c.istate_count);
+  const std::uint32_t* const round_begin = c.round_begin.data();
+  const CompiledModel::AliasCell* const round_alias = c.round_alias.data();
+  const CompiledModel::RoundOutcome* const outcomes = c.round_outcomes.data();
+  const char* const dead = c.dead.data();
+  const char* const terminal = c.terminal.data();
+  std::int32_t* const istate = istate_.data();
+  std::int32_t* const acts = acts_.data();
+  std::int32_t* const waiting_on = waiting_.data();
+
+  StateId s = c.start;
+  if (dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, 0};
+  const std::uint32_t* tables = round_begin + static_cast<std::size_t>(s) * M;  // of (s, m) for each m
+  for (int round = 1; round <= max_rounds; ++round) {
+    // Each robot's steps 1-3, and step 4 unless it needs Cr, are one draw from its (s, m) table;
+    // appends are unconditional writes with a counter that moves or not (no branch to mispredict).
+    std::uint64_t cr = 0;
+    int acting = 0, waiting = 0;
+    for (int r = 0; r < n; ++r) {
+      const auto m = static_cast<std::size_t>(istate[r]);
+      const std::uint32_t b = tables[m];
+      const CompiledModel::RoundOutcome& o = outcomes[draw(rng, round_alias + b, tables[m + 1] - b)];
+      istate[r] = o.next;
+      cr |= o.bit;
+      acts[acting] = o.act;
+      acting += o.act >= 0;
+      if constexpr (Waits) {
+        waiting_on[waiting] = CompiledModel::kDeferred - o.act;
+        waiting += o.act <= CompiledModel::kDeferred;
+      }
+    }
+    if (Waits && waiting > 0) {
+      // Step 4 of the robots whose rules read Cr, in robot order, from the tables of this Cr.
+      const std::uint32_t* begin = act_tables_.for_messages(cr);
+      const CompiledModel::AliasCell* act_cells = act_tables_.cells();
+      for (int i = 0; i < waiting; ++i) {
+        const auto k = static_cast<std::size_t>(waiting_on[i]);
+        const std::int32_t a = draw(rng, act_cells + begin[k], begin[k + 1] - begin[k]);
+        acts[acting] = a;
+        acting += a >= 0;
+      }
+    }
+    // Step 5 as in run(): a uniformly random order, one position at a time.
+    const StateId before = s;
+    for (int i = 0; i < acting; ++i) {
+      if (acting - i > 1) std::swap(acts[i], acts[i + static_cast<int>(rng.below(static_cast<std::uint32_t>(acting - i)))]);
+      const std::int32_t code = apply(rng, c, s, acts[i]);
+      if (code == kOutcomeStay) continue;
+      if (code == kOutcomeFail) return {TrialOutcome::Failure, round, -1, false, round};
+      s = code;
+      reach(s);
+      if (terminal[s]) return {TrialOutcome::Success, round, s, false, round};
+    }
+    if (s != before) {
+      // What run() finds at the start of the next round, if there is one.
+      if (round < max_rounds && dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, round};
+      tables = round_begin + static_cast<std::size_t>(s) * M;
+    }
+  }
+  return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+}
+
 std::pair<std::uint32_t, std::uint32_t> TrialRunner::observation_table(StateId s, RoleId own) {
   const CompiledModel& c = *model_;
   key_.clear();
@@ -202,8 +261,7 @@ std::pair<std::uint32_t, std::uint32_t> TrialRunner::observation_table(StateId s
 TrialRunner::Summary TrialRunner::run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer,
                                                  bool free_run) {
   const CompiledModel& c = *model_;
-  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
-  reached_.clear();
+  new_trial();
   Xoshiro256 rng = trial_stream(seed, trial);
   StateId s = c.start;
   reach(s);

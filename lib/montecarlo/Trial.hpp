@@ -2,7 +2,9 @@
 // dissertation's Fig. 4.2): from the start state until success, failure or the --max-rounds cut.
 #pragma once
 
+#include "mrsc/montecarlo/ActTables.hpp"
 #include "mrsc/montecarlo/CompiledModel.hpp"
+#include "mrsc/montecarlo/Random.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
 #include <cstdint>
@@ -49,6 +51,9 @@ public:
 
 private:
   void reach(StateId s);
+  void new_trial();
+  template <bool Waits>
+  Summary run_folded(Xoshiro256& rng, int max_rounds);
   Summary run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
   // The alias cells of O for a robot of role `own` with the current role counts: [first, count).
   std::pair<std::uint32_t, std::uint32_t> observation_table(StateId s, RoleId own);
@@ -57,6 +62,9 @@ private:
   std::vector<std::int32_t> istate_;  // m_r
   std::vector<std::int32_t> obs_;     // x_r, kept between the passes when messages matter
   std::vector<std::int32_t> acts_;    // the actions of this round's acting robots
+  std::vector<std::int32_t> waiting_;  // folded rounds: the deferred contexts of the robots whose step 4 needs Cr
+  ActTables act_tables_;
+  std::uint64_t seed_ = 0, seed_word_ = 0;  // the seed's half of trial_stream, computed once per seed
   std::vector<char> reached_flag_;
   std::vector<StateId> reached_;
   // Population worlds: every robot's role, the counts, and O's alias tables per configuration met
