@@ -102,11 +102,11 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
     seed_ = seed;
     seed_word_ = seed_word(seed);
   }
-  Xoshiro256 rng = trial_stream_of_word(seed_word_, trial);
   StateId s = c.start;
   reach(s);
   if (c.terminal[static_cast<std::size_t>(s)]) return {TrialOutcome::Success, 0, s, false, 0};
   std::fill(istate_.begin(), istate_.end(), c.initial_istate);
+  Xoshiro256 rng = trial_stream_of_word(seed_word_, trial);
   if (c.folded) return c.deferred.empty() ? run_folded<false>(rng, max_rounds) : run_folded<true>(rng, max_rounds);
   const int n = c.robots;
 
@@ -163,7 +163,7 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
 // rounds with every table read through local pointers, which the compiler may keep in registers.
 // `Waits`: the model has deferred contexts (some step 4 reads Cr); without them the loop keeps no list.
 template <bool Waits>
-TrialRunner::Summary TrialRunner::run_folded(Xoshiro256& rng, int max_rounds) {
+TrialRunner::Summary TrialRunner::run_folded(Xoshiro256 rng, int max_rounds) {
   const CompiledModel& c = *model_;
   const int n = c.robots;
   const auto M = static_cast<std::size_t>(c.istate_count);

@@ -53,7 +53,7 @@ private:
   void reach(StateId s);
   void new_trial();
   template <bool Waits>
-  Summary run_folded(Xoshiro256& rng, int max_rounds);
+  Summary run_folded(Xoshiro256 rng, int max_rounds);  // by value: its own copy can live in registers
   Summary run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
   // The alias cells of O for a robot of role `own` with the current role counts: [first, count).
   std::pair<std::uint32_t, std::uint32_t> observation_table(StateId s, RoleId own);
