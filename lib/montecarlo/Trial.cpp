@@ -89,10 +89,6 @@ inline __attribute__((always_inline)) void TrialRunner::new_trial() {
   reached_.clear();
 }
 
-TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds) {
-  return run(seed, trial, max_rounds, nullptr, false);
-}
-
 TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run) {
   if (model_->roles_matter) return run_population(seed, trial, max_rounds, observer, free_run);
   const CompiledModel& c = *model_;

@@ -34,7 +34,7 @@ public:
   // Trial number `trial` of a run with `seed`: its random stream depends on these two only.
   // A trial in a dead state is cut at once; its outcome (a timeout) and reached states are exactly
   // those of running it to max_rounds, so this changes no result, only the time taken.
-  Summary run(std::uint64_t seed, std::uint64_t trial, int max_rounds);
+  Summary run(std::uint64_t seed, std::uint64_t trial, int max_rounds) { return run(seed, trial, max_rounds, nullptr, false); }
 
   // The task states reached by the last run, in the order first reached (start first).
   const std::vector<StateId>& reached() const { return reached_; }
