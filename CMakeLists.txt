@@ -43,6 +43,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# LLVM's lld (Debian lld) links the test programs several times faster than GNU ld, which matters
+# most in the sanitizer tree (14 links of 4 s each, at the end of the build where nothing else runs).
+# Only the link speed changes; without lld the default linker is used.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld MRSC_HAVE_LLD)
+if(MRSC_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 # GCC 12 reports a false -Wrestrict in libstdc++'s string concatenation ("literal" + std::string&&,
 # GCC bug 105651, fixed in GCC 13); nothing in mrsc triggers it otherwise.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -77,7 +85,9 @@ if(MRSC_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 if(NOT MRSC_BUILD_CLI_TESTS)
-  set_target_properties(mrsc PROPERTIES EXCLUDE_FROM_ALL TRUE)  # nothing to run it (the sanitizer tree of make test)
+  # Nothing runs the command or the facade's tests there (the sanitizer tree of make test), so neither
+  # the command nor the facade above the layers is built by default.
+  set_target_properties(mrsc mrsc_api PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
 
 include(cmake/Install.cmake)
