@@ -65,6 +65,22 @@ auto run_released(Interrupt& interrupt, F&& f) {
   return std::move(*out);
 }
 
+// The Monte Carlo options that simulate and crosscheck share, checked as the command checks them;
+// progress reports are where a Ctrl-C is seen.
+void set_trial_options(mrsc::mc::SimulationOptions& o, double confidence, const std::string& interval, std::uint64_t seed,
+                       int threads, int max_rounds, Interrupt& interrupt) {
+  o.confidence = confidence;
+  auto method = mrsc::mc::parse_interval_method(interval);
+  if (!method) throw mrsc::InputError("interval must be 'wilson' or 'clopper-pearson', got '" + interval + "'");
+  o.interval = *method;
+  o.seed = seed;
+  o.threads = threads;
+  o.max_rounds = max_rounds;
+  mrsc::mc::validate(o);
+  o.progress = [&interrupt](const mrsc::mc::SimulationProgress&) { interrupt.poll(); };
+  o.progress_interval = 0.1;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_mrsc, m) {
@@ -204,17 +220,8 @@ PYBIND11_MODULE(_mrsc, m) {
           else if (stop_rule == "paper") o.stop = mrsc::mc::StopRule::Paper;
           else throw mrsc::InputError("stop must be 'hoeffding' or 'paper', got '" + stop_rule + "'");
         }
-        o.confidence = confidence;
-        auto method = mrsc::mc::parse_interval_method(interval);
-        if (!method) throw mrsc::InputError("interval must be 'wilson' or 'clopper-pearson', got '" + interval + "'");
-        o.interval = *method;
-        o.seed = seed;
-        o.threads = threads;
-        o.max_rounds = max_rounds;
-        mrsc::mc::validate(o);
+        set_trial_options(o, confidence, interval, seed, threads, max_rounds, interrupt);
         o.stop_condition = stop.get();
-        o.progress = [&interrupt](const mrsc::mc::SimulationProgress&) { interrupt.poll(); };
-        o.progress_interval = 0.1;
         std::string json = run_released(interrupt, [&] { return mrsc::to_json(mrsc::simulate(model, r)); });
         return json;
       },
@@ -235,16 +242,7 @@ PYBIND11_MODULE(_mrsc, m) {
         r.no_lumping = no_lumping;
         mrsc::mc::SimulationOptions& o = r.simulation;
         o.trials = trials;
-        o.confidence = confidence;
-        auto method = mrsc::mc::parse_interval_method(interval);
-        if (!method) throw mrsc::InputError("interval must be 'wilson' or 'clopper-pearson', got '" + interval + "'");
-        o.interval = *method;
-        o.seed = seed;
-        o.threads = threads;
-        o.max_rounds = max_rounds;
-        mrsc::mc::validate(o);
-        o.progress = [&interrupt](const mrsc::mc::SimulationProgress&) { interrupt.poll(); };
-        o.progress_interval = 0.1;
+        set_trial_options(o, confidence, interval, seed, threads, max_rounds, interrupt);
         r.stop = stop.get();
         return run_released(interrupt, [&] { return mrsc::to_json(mrsc::crosscheck(model, r)); });
       },
