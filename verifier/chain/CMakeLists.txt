@@ -6,5 +6,6 @@ add_library(mrsc_chain STATIC
   RoundKernel.cpp
   IStateLumping.cpp
   MemoryBudget.cpp
-  ChainBuilder.cpp)
+  ChainBuilder.cpp
+  Interval.cpp)
 target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world)

@@ -3,6 +3,7 @@
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/AbsorbingChain.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/Interval.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
 #include <chrono>
@@ -39,11 +40,25 @@ void check_row_sum(const Model& model, int robots, const Dual& sum, const std::s
       throw AnalysisError("internal check failed: the derivatives of one round from " + where + " do not sum to 0; please report this");
 }
 
+// An interval round must contain a distribution: its enclosure of the total contains 1 (within the
+// reader's tolerance, as for doubles).
+void check_row_sum(const Model& model, int robots, const Interval& sum, const std::string& where) {
+  const double tol = 1e-9 * (robots + 1.0) + 1e-12;
+  if (!(sum.lo <= 1.0 + tol && sum.hi >= 1.0 - tol)) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "internal check failed: one round from " << where << " has total probability in [" << sum.lo << ", " << sum.hi
+      << "], which does not contain 1 (model " << model.file << "); please report this";
+    throw AnalysisError(o.str());
+  }
+}
+
 // Bytes of one probability in the chain, heap included (MemoryBudget.hpp): rationals of a real chain
 // carry a few limbs in numerator and denominator; a Dual its derivative vector.
 std::uint64_t scalar_bytes(const double*, std::size_t) { return sizeof(double); }
 std::uint64_t scalar_bytes(const mpq_class*, std::size_t) { return sizeof(mpq_class) + 4 * sizeof(mp_limb_t); }
 std::uint64_t scalar_bytes(const Dual*, std::size_t parameters) { return sizeof(Dual) + 8 * parameters; }
+std::uint64_t scalar_bytes(const Interval*, std::size_t) { return sizeof(Interval); }
 
 }  // namespace
 
@@ -238,6 +253,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
 template AbsorbingChain<double> build_chain<double>(const Model&, const BuildOptions&);
 template AbsorbingChain<mpq_class> build_chain<mpq_class>(const Model&, const BuildOptions&);
 template AbsorbingChain<Dual> build_chain<Dual>(const Model&, const BuildOptions&);
+template AbsorbingChain<Interval> build_chain<Interval>(const Model&, const BuildOptions&);
 template std::string describe_state<double>(const Model&, const AbsorbingChain<double>&, int);
 template std::string describe_state<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, int);
 

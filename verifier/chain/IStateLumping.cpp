@@ -3,6 +3,7 @@
 #include "mrsc/verifier/chain/IStateLumping.hpp"
 
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/Interval.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -21,6 +22,9 @@ bool same(const Dual& a, const Dual& b) {
     if ((i < a.d.size() ? a.d[i] : 0.0) != (i < b.d.size() ? b.d[i] : 0.0)) return false;
   return true;
 }
+// Two enclosures merge only when both are the same single number: equal intervals may still be
+// different functions of the parameters, and lumping must hold at every point of the box.
+bool same(const Interval& a, const Interval& b) { return a.point() && b.point() && a.lo == b.lo; }
 
 template <class Scalar>
 struct Entry {
@@ -151,5 +155,6 @@ IStateLumping lump_istates(const Model& model, RobotOutcomes<Scalar>& outcomes, 
 template IStateLumping lump_istates<double>(const Model&, RobotOutcomes<double>&, EffectTable<double>&);
 template IStateLumping lump_istates<mpq_class>(const Model&, RobotOutcomes<mpq_class>&, EffectTable<mpq_class>&);
 template IStateLumping lump_istates<Dual>(const Model&, RobotOutcomes<Dual>&, EffectTable<Dual>&);
+template IStateLumping lump_istates<Interval>(const Model&, RobotOutcomes<Interval>&, EffectTable<Interval>&);
 
 }  // namespace mrsc

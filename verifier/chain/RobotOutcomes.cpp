@@ -4,6 +4,7 @@
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/Interval.hpp"
 
 #include <algorithm>
 
@@ -44,7 +45,7 @@ const TaskStateRules& RobotOutcomes<Scalar>::rules(StateId s) {
       for (int i : on.act)
         for (MessageId m : c.act[static_cast<std::size_t>(i)].needs) needed[static_cast<std::size_t>(m)] = 1;
       for (int i : on.comm)
-        if (!c.comm[static_cast<std::size_t>(i)].p.is_zero() || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
+        if (!is_zero(prob<Scalar>(c.comm[static_cast<std::size_t>(i)].p)) || parameters_) sendable[static_cast<std::size_t>(c.comm[static_cast<std::size_t>(i)].send)] = 1;
     }
   }
   for (MessageId m : tracked_) needed[static_cast<std::size_t>(m)] = 1;
@@ -221,5 +222,6 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(int ctx
 template class RobotOutcomes<double>;
 template class RobotOutcomes<mpq_class>;
 template class RobotOutcomes<Dual>;
+template class RobotOutcomes<Interval>;
 
 }  // namespace mrsc

@@ -16,5 +16,6 @@ add_library(mrsc_solver STATIC
   IterativeSolver.cpp
   RationalSolver.cpp
   RationalDoubleSolver.cpp
-  SolverFactory.cpp)
+  SolverFactory.cpp
+  ImcReach.cpp)
 target_link_libraries(mrsc_solver PUBLIC mrsc_headers mrsc_model mrsc_gmp PRIVATE Eigen3::Eigen mrsc_suitesparse)

@@ -14,4 +14,5 @@ mrsc_add_test(test_solver
     RationalSolverTest.cpp
     SolverEdgeCasesTest.cpp
     ComponentSweepTest.cpp
+    ImcReachTest.cpp
   LIBS mrsc_solver Eigen3::Eigen ${MRSC_TEST_BOOST})
