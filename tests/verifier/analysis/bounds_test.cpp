@@ -1,0 +1,74 @@
+// Guaranteed bounds (verifier/analysis/Bounds.hpp): the interval chain's IMC bounds enclose the exact
+// value on random models, and branch and bound finds the extremes of functions whose extremes are known.
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Bounds.hpp"
+#include "support/RandomModel.hpp"
+#include "support/TestScale.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace mrsc;
+
+TEST_CASE("the interval chain of a model without parameters encloses its exact P(success) and P(failure) tightly", "[analysis][bounds]") {
+  const int n = test::random_cases(60);
+  int with_loops = 0;
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
+    Model m = test::random_model(seed);
+    INFO("seed " << seed << ", " << m.robots << " robots");
+    AnalysisOptions o;
+    o.solver.kind = solver::SolverKind::Rational;
+    const AnalysisResult exact = analyze(m, o);
+    const ChainBounds b = interval_chain_bounds(m, ParameterBox{}, BuildOptions{});
+    const double s = exact.p_success.exact->get_d(), f = exact.p_failure.exact->get_d();
+    CHECK(b.success.low <= s);
+    CHECK(s <= b.success.high);
+    CHECK(b.failure.low <= f);
+    CHECK(f <= b.failure.high);
+    // Intervals of width an ulp or so around every probability: the relaxation is nearly exact.
+    CHECK(b.success.high - b.success.low <= 1e-9);
+    CHECK(b.failure.high - b.failure.low <= 1e-9);
+    if (exact.states > 1) ++with_loops;
+  }
+  CHECK(with_loops > test::scaled_threshold(20, n));
+}
+
+TEST_CASE("branch and bound brackets the extremes of a function over a box", "[analysis][bounds]") {
+  // f(x, y) = 0.5 + 0.3 sin(3x) cos(2y) on [0, 1] x [-1, 1]; |df/dx| <= 0.9, |df/dy| <= 0.6, so
+  // f(c) +- (0.9 rx + 0.6 ry) encloses f on a box of half-widths rx, ry. Its min and max on the box
+  // are at interior or edge points found by a fine grid (with the Lipschitz margin).
+  auto f = [](const std::vector<double>& p) { return 0.5 + 0.3 * std::sin(3 * p[0]) * std::cos(2 * p[1]); };
+  BoxProblem problem;
+  problem.exact = [&](const std::vector<double>& p) { return std::make_pair(f(p), 1 - f(p)); };
+  problem.enclose = [&](const ParameterBox& b) {
+    const std::vector<double> c = {0.5 * (b.low[0] + b.high[0]), 0.5 * (b.low[1] + b.high[1])};
+    const double r = 0.9 * 0.5 * (b.high[0] - b.low[0]) + 0.6 * 0.5 * (b.high[1] - b.low[1]) + 1e-12;
+    ChainBounds out;
+    out.success = {f(c) - r, f(c) + r};
+    out.failure = {1 - f(c) - r, 1 - f(c) + r};
+    return out;
+  };
+  ParameterBox box{{0.0, -1.0}, {1.0, 1.0}};
+  BoxBoundsOptions o;
+  o.gap = 1e-3;
+  const BoxBoundsResult r = bound_over_box(problem, box, o);
+  REQUIRE(r.reached);
+  double lo = 1, hi = 0;
+  const int grid = 400;
+  for (int i = 0; i <= grid; ++i)
+    for (int j = 0; j <= grid; ++j) {
+      const double v = f({double(i) / grid, -1.0 + 2.0 * j / grid});
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  const double margin = 0.9 * 0.5 / grid + 0.6 * 1.0 / grid;  // the grid misses the extremes by at most this
+  CHECK(r.success.low <= lo);
+  CHECK(r.success.high >= hi);
+  CHECK(r.success.low >= lo - margin - o.gap);
+  CHECK(r.worst.p_success - r.success.low <= o.gap);
+  CHECK(r.success.high - r.best.p_success <= o.gap);
+  CHECK(r.worst.p_success == f(r.worst.point));
+  CHECK(r.success.low <= r.success.high);
+  CHECK(r.boxes > 1);
+}

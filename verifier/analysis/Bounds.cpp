@@ -1,0 +1,142 @@
+// The interval chain's IMC bounds and the branch and bound over a parameter box (Bounds.hpp).
+#include "mrsc/verifier/analysis/Bounds.hpp"
+
+#include "mrsc/verifier/solver/ImcReach.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace mrsc {
+namespace {
+
+// The interval chain as an interval Markov chain with the goal `success` (else failure); the other
+// absorbing state is the rest.
+solver::IntervalChain imc_of(const AbsorbingChain<Interval>& c, bool success) {
+  solver::IntervalChain m;
+  m.n = c.size();
+  m.begin = c.transitions.begin;
+  m.to = c.transitions.index;
+  m.lo.reserve(c.transitions.value.size());
+  m.hi.reserve(c.transitions.value.size());
+  for (const Interval& x : c.transitions.value) {
+    m.lo.push_back(x.lo);
+    m.hi.push_back(x.hi);
+  }
+  for (int i = 0; i < m.n; ++i) {
+    const Interval& s = c.to_success[static_cast<std::size_t>(i)];
+    const Interval& f = c.to_failure[static_cast<std::size_t>(i)];
+    const Interval& g = success ? s : f;
+    const Interval& r = success ? f : s;
+    m.goal_lo.push_back(g.lo);
+    m.goal_hi.push_back(g.hi);
+    m.rest_lo.push_back(r.lo);
+    m.rest_hi.push_back(r.hi);
+  }
+  return m;
+}
+
+struct Leaf {
+  ParameterBox box;
+  ChainBounds bounds;
+};
+
+std::vector<double> centre(const ParameterBox& b) {
+  std::vector<double> c(b.low.size());
+  for (std::size_t k = 0; k < c.size(); ++k) c[k] = 0.5 * (b.low[k] + b.high[k]);
+  return c;
+}
+
+}  // namespace
+
+ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, BuildOptions build) {
+  BoxScope scope(&box);
+  build.parameters = nullptr;
+  const AbsorbingChain<Interval> chain = build_chain<Interval>(model, build);
+  ChainBounds out;
+  out.states = chain.size();
+  for (bool success : {true, false}) {
+    const solver::ImcBounds b = solver::imc_reach_bounds(imc_of(chain, success));
+    ProbabilityBounds& p = success ? out.success : out.failure;
+    p.low = b.low[static_cast<std::size_t>(chain.initial)];
+    p.high = b.high[static_cast<std::size_t>(chain.initial)];
+    out.converged = out.converged && b.converged;
+  }
+  return out;
+}
+
+BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& box, const BoxBoundsOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t dims = box.low.size();
+  BoxBoundsResult out;
+  bool any = false;
+  auto evaluate = [&](const std::vector<double>& point) {
+    const auto [s, f] = problem.exact(point);
+    ++out.evaluations;
+    if (!any || s < out.worst.p_success) out.worst = BoxPoint{point, s, f};
+    if (!any || s > out.best.p_success) out.best = BoxPoint{point, s, f};
+    any = true;
+  };
+  // The corners (at most 2^4 of them) and the centre.
+  if (dims <= 4)
+    for (std::uint32_t mask = 0; mask < (1u << dims); ++mask) {
+      std::vector<double> p(dims);
+      for (std::size_t k = 0; k < dims; ++k) p[k] = (mask >> k & 1u) ? box.high[k] : box.low[k];
+      evaluate(p);
+    }
+  evaluate(centre(box));
+
+  std::vector<Leaf> leaves{Leaf{box, problem.enclose(box)}};
+  auto update = [&] {
+    out.success = {1.0, 0.0};
+    out.failure = {1.0, 0.0};
+    out.converged = true;
+    for (const Leaf& l : leaves) {
+      out.success.low = std::min(out.success.low, l.bounds.success.low);
+      out.success.high = std::max(out.success.high, l.bounds.success.high);
+      out.failure.low = std::min(out.failure.low, l.bounds.failure.low);
+      out.failure.high = std::max(out.failure.high, l.bounds.failure.high);
+      out.converged = out.converged && l.bounds.converged;
+    }
+    out.gap_low = std::max(0.0, out.worst.p_success - out.success.low);
+    out.gap_high = std::max(0.0, out.success.high - out.best.p_success);
+  };
+  update();
+  while (!(out.gap_low <= options.gap && out.gap_high <= options.gap)) {
+    if ((options.stop && options.stop->stop_requested()) || static_cast<int>(leaves.size()) >= options.max_boxes) break;
+    // The leaf that holds the side with the larger gap back.
+    const bool low_side = out.gap_low >= out.gap_high;
+    std::size_t pick = 0;
+    for (std::size_t i = 1; i < leaves.size(); ++i)
+      if (low_side ? leaves[i].bounds.success.low < leaves[pick].bounds.success.low
+                   : leaves[i].bounds.success.high > leaves[pick].bounds.success.high)
+        pick = i;
+    const ParameterBox b = leaves[pick].box;
+    std::size_t dim = 0;
+    double widest = -1.0;
+    for (std::size_t k = 0; k < dims; ++k) {
+      const double whole = box.high[k] - box.low[k];
+      const double w = whole > 0.0 ? (b.high[k] - b.low[k]) / whole : 0.0;
+      if (w > widest) {
+        widest = w;
+        dim = k;
+      }
+    }
+    const double mid = 0.5 * (b.low[dim] + b.high[dim]);
+    if (!(widest > 0.0) || !(mid > b.low[dim] && mid < b.high[dim])) break;  // cannot split further
+    ParameterBox lower = b, upper = b;
+    lower.high[dim] = mid;
+    upper.low[dim] = mid;
+    leaves[pick] = Leaf{lower, problem.enclose(lower)};
+    leaves.push_back(Leaf{upper, problem.enclose(upper)});
+    evaluate(centre(lower));
+    evaluate(centre(upper));
+    update();
+  }
+  out.boxes = static_cast<int>(leaves.size());
+  out.reached = out.gap_low <= options.gap && out.gap_high <= options.gap;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace mrsc

@@ -1,0 +1,69 @@
+// Guaranteed bounds of P(success) and P(failure) over a box of parameter values: the interval chain
+// relaxed to an interval Markov chain, refined by branch and bound (docs/exact-analysis.md, bounds).
+#pragma once
+
+#include "mrsc/model/Model.hpp"
+#include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/chain/Interval.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mrsc {
+
+struct ProbabilityBounds {
+  double low = 0.0, high = 1.0;
+};
+
+// Bounds valid at every point of one box: P(success) and P(failure) of the interval chain's initial
+// state over every interval Markov chain in its intervals (a relaxation of the parametric chain).
+struct ChainBounds {
+  ProbabilityBounds success, failure;
+  int states = 0;
+  bool converged = true;  // every component iteration met its tolerance (else sound but looser)
+};
+
+// Builds build_chain<Interval> over `box` (the model's probabilities enclosed over it) and bounds
+// the initial state's reach of success and of failure with imc_reach_bounds.
+ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, BuildOptions build);
+
+// What branch and bound needs from a model: the exact P(success), P(failure) at a point, and sound
+// bounds over a box. The model wiring (set the parameters, analyze; interval_chain_bounds) is the
+// caller's, so the search is tested on functions whose extremes are known.
+struct BoxProblem {
+  std::function<std::pair<double, double>(const std::vector<double>& point)> exact;
+  std::function<ChainBounds(const ParameterBox& box)> enclose;
+};
+
+struct BoxPoint {
+  std::vector<double> point;
+  double p_success = 0.0, p_failure = 0.0;
+};
+
+struct BoxBoundsOptions {
+  double gap = 1e-3;               // --bound-gap
+  const StopCondition* stop = nullptr;  // --time-limit, signals
+  int max_boxes = 200000;
+};
+
+struct BoxBoundsResult {
+  ProbabilityBounds success, failure;  // valid at every point of the box
+  BoxPoint worst, best;  // the evaluated points with the lowest and the highest exact P(success)
+  double gap_low = 1.0, gap_high = 1.0;  // worst - success.low, success.high - best
+  int boxes = 0;         // leaf boxes at the end
+  int evaluations = 0;   // exact point evaluations
+  bool reached = false;  // both gaps <= options.gap
+  bool converged = true; // every interval chain's iteration met its tolerance
+  double seconds = 0.0;
+};
+
+// Branch and bound: the box's corners and centre evaluated exactly; repeatedly the leaf box with the
+// lowest lower bound (or the highest upper bound, whichever side's gap is larger) split in two along
+// its widest dimension (relative to the whole box), each half bounded and its centre evaluated;
+// until both gaps are <= options.gap, the time limit, or max_boxes. The bounds are the min (max) over
+// the leaves, which cover the box: sound at every stop.
+BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& box, const BoxBoundsOptions& options);
+
+}  // namespace mrsc
