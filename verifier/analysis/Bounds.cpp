@@ -1,11 +1,13 @@
 // The interval chain's IMC bounds and the branch and bound over a parameter box (Bounds.hpp).
 #include "mrsc/verifier/analysis/Bounds.hpp"
 
+#include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/solver/ImcReach.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace mrsc {
 namespace {
@@ -51,7 +53,6 @@ std::vector<double> centre(const ParameterBox& b) {
 
 ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, BuildOptions build) {
   BoxScope scope(&box);
-  build.parameters = nullptr;
   const AbsorbingChain<Interval> chain = build_chain<Interval>(model, build);
   ChainBounds out;
   out.states = chain.size();
@@ -63,6 +64,41 @@ ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, B
     out.converged = out.converged && b.converged;
   }
   return out;
+}
+
+BoxProblem rule_box_problem(const Model& model, const std::vector<RuleRef>& rules, const AnalysisOptions& options) {
+  const Controller& c = *model.controller;
+  auto rp = std::make_shared<RuleParameters>();
+  rp->istate.assign(c.istate.size(), -1);
+  rp->comm.assign(c.comm.size(), -1);
+  rp->act.assign(c.act.size(), -1);
+  rp->count = static_cast<int>(rules.size());
+  for (std::size_t k = 0; k < rules.size(); ++k) {
+    const RuleRef& r = rules[k];
+    std::vector<int>& list = r.kind == RuleRef::Kind::Act ? rp->act : r.kind == RuleRef::Kind::IState ? rp->istate : rp->comm;
+    if (r.index < 0 || static_cast<std::size_t>(r.index) >= list.size()) throw InputError("a bound parameter names a rule that does not exist");
+    list[static_cast<std::size_t>(r.index)] = static_cast<int>(k);
+  }
+  auto copy = std::make_shared<Model>(model);
+  BoxProblem p;
+  p.exact = [copy, rules, options](const std::vector<double>& point) {
+    Controller& cc = *copy->controller;
+    for (std::size_t k = 0; k < rules.size(); ++k) {
+      const RuleRef& r = rules[k];
+      const Probability v{mpq_class(point[k])};
+      if (r.kind == RuleRef::Kind::Act) cc.act[static_cast<std::size_t>(r.index)].p = v;
+      else if (r.kind == RuleRef::Kind::IState) cc.istate[static_cast<std::size_t>(r.index)].p = v;
+      else cc.comm[static_cast<std::size_t>(r.index)].p = v;
+    }
+    const AnalysisResult a = analyze(*copy, options);
+    return std::make_pair(a.p_success.value, a.p_failure.value);
+  };
+  p.enclose = [copy, rp, options](const ParameterBox& box) {
+    BuildOptions build = options.build;
+    build.parameters = rp.get();
+    return interval_chain_bounds(*copy, box, build);
+  };
+  return p;
 }
 
 BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& box, const BoxBoundsOptions& options) {

@@ -4,6 +4,8 @@
 
 #include "mrsc/model/Model.hpp"
 #include "mrsc/model/StopCondition.hpp"
+#include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Gradient.hpp"
 #include "mrsc/verifier/chain/AbsorbingChain.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
 
@@ -36,6 +38,11 @@ struct BoxProblem {
   std::function<std::pair<double, double>(const std::vector<double>& point)> exact;
   std::function<ChainBounds(const ParameterBox& box)> enclose;
 };
+
+// The problem whose parameters are rule probabilities (the gradient's RuleRef): the exact value by
+// analyze (options' double solver) on a copy of the model with those rules set to the point, the
+// bounds by the interval chain with those rules ranging over the box.
+BoxProblem rule_box_problem(const Model& model, const std::vector<RuleRef>& rules, const AnalysisOptions& options);
 
 struct BoxPoint {
   std::vector<double> point;

@@ -89,8 +89,11 @@ inline Interval enclose(const mpq_class& q) {
   return Interval(down(d), up(d));
 }
 
-// The parameter box the interval chain is built over: one interval per named parameter, in the
-// model's order. Set by a BoxScope around build_chain<Interval> (the kernel is single-threaded).
+// The parameter box the interval chain is built over: one interval per parameter. Set by a BoxScope
+// around build_chain<Interval> (the kernel is single-threaded). The parameters are either the model's
+// named ones (expressions, in the model's order) or, when BuildOptions::parameters is set, the rule
+// probabilities it lists (as for gradients, RobotOutcomes.hpp): the rule's probability ranges over
+// [low[k], high[k]] for its parameter k.
 struct ParameterBox {
   std::vector<double> low, high;
 };
@@ -116,6 +119,12 @@ Interval prob_interval(const Probability& p);
 template <>
 inline Interval prob<Interval>(const Probability& p) {
   return prob_interval(p);
+}
+template <>
+inline Interval seeded<Interval>(const Probability& p, int parameter, int /*parameters*/) {
+  const ParameterBox* box = current_parameter_box();
+  if (parameter < 0 || !box || static_cast<std::size_t>(parameter) >= box->low.size()) return prob_interval(p);
+  return Interval(box->low[static_cast<std::size_t>(parameter)], box->high[static_cast<std::size_t>(parameter)]);
 }
 template <>
 inline Interval binomial<Interval>(unsigned n, unsigned k) {

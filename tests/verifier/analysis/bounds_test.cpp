@@ -7,7 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace mrsc;
 
@@ -71,4 +73,67 @@ TEST_CASE("branch and bound brackets the extremes of a function over a box", "[a
   CHECK(r.worst.p_success == f(r.worst.point));
   CHECK(r.success.low <= r.success.high);
   CHECK(r.boxes > 1);
+}
+
+namespace {
+
+// Up to two rules with 0 < p < 1 (or any rule, when there are none) of a random model.
+std::vector<RuleRef> pick_rules(const Model& m, std::mt19937& g) {
+  std::vector<RuleRef> all;
+  const Controller& c = *m.controller;
+  for (int i = 0; i < static_cast<int>(c.act.size()); ++i) all.push_back({RuleRef::Kind::Act, i});
+  for (int i = 0; i < static_cast<int>(c.istate.size()); ++i) all.push_back({RuleRef::Kind::IState, i});
+  for (int i = 0; i < static_cast<int>(c.comm.size()); ++i) all.push_back({RuleRef::Kind::Comm, i});
+  std::shuffle(all.begin(), all.end(), g);
+  if (all.size() > 2) all.resize(std::uniform_int_distribution<std::size_t>(1, 2)(g));
+  return all;
+}
+
+double rule_p(const Model& m, const RuleRef& r) {
+  const Controller& c = *m.controller;
+  const auto i = static_cast<std::size_t>(r.index);
+  return r.kind == RuleRef::Kind::Act ? c.act[i].p.value() : r.kind == RuleRef::Kind::IState ? c.istate[i].p.value() : c.comm[i].p.value();
+}
+
+}  // namespace
+
+TEST_CASE("bounds over a box of rule probabilities contain the exact value at random points of the box", "[analysis][bounds]") {
+  const int n = test::random_cases(40);
+  std::mt19937 g(11);
+  int proper = 0;
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
+    Model m = test::random_model(1000 + seed);
+    const std::vector<RuleRef> rules = pick_rules(m, g);
+    if (rules.empty()) continue;
+    INFO("seed " << 1000 + seed << ", " << m.robots << " robots, " << rules.size() << " parameters");
+    ParameterBox box;
+    for (const RuleRef& r : rules) {
+      const double p = rule_p(m, r), w = std::uniform_real_distribution<double>(0.02, 0.3)(g);
+      box.low.push_back(std::max(0.0, p - w));
+      box.high.push_back(std::min(1.0, p + w));
+    }
+    AnalysisOptions o;
+    const BoxProblem problem = rule_box_problem(m, rules, o);
+    BoxBoundsOptions bo;
+    bo.gap = 1e-3;
+    bo.max_boxes = 400;
+    const BoxBoundsResult r = bound_over_box(problem, box, bo);
+    CHECK(r.success.low <= r.success.high);
+    CHECK(r.success.low <= r.worst.p_success);
+    CHECK(r.best.p_success <= r.success.high);
+    if (r.reached) {
+      CHECK(r.worst.p_success - r.success.low <= bo.gap);
+      ++proper;
+    }
+    for (int k = 0; k < 20; ++k) {
+      std::vector<double> point;
+      for (std::size_t d = 0; d < rules.size(); ++d) point.push_back(std::uniform_real_distribution<double>(box.low[d], box.high[d])(g));
+      const auto [s, f] = problem.exact(point);
+      CHECK(r.success.low <= s + 1e-12);
+      CHECK(s <= r.success.high + 1e-12);
+      CHECK(r.failure.low <= f + 1e-12);
+      CHECK(f <= r.failure.high + 1e-12);
+    }
+  }
+  CHECK(proper > test::scaled_threshold(20, n));
 }
