@@ -1,5 +1,7 @@
 add_library(mrsc_model STATIC
   Probability.cpp
+  Expression.cpp
+  Parameters.cpp
   ControllerClass.cpp
   Model.cpp
   StopCondition.cpp

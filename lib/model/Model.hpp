@@ -8,6 +8,8 @@
 #include "mrsc/model/SourceLoc.hpp"
 #include "mrsc/model/SymbolTable.hpp"
 
+#include <gmpxx.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -149,6 +151,19 @@ struct Controller {
   SourceLoc loc;
 };
 
+// ---- Named parameters (docs/model-format.md, "Parameters") ------------------------------------
+
+// A named parameter of the model file: `misread: 0.115` or `misread: {value: 0.115, range: [0.1, 0.13]}`.
+// Probabilities written as expressions over parameters (Probability::expression) hold their value at
+// `value`, the current point (Parameters.hpp: set_parameter_values); `nominal` is what the file says.
+struct Parameter {
+  std::string name;
+  mpq_class nominal;
+  std::optional<mpq_class> low, high;  // the declared range, both or neither
+  SourceLoc loc;
+  mpq_class value;  // the current value: nominal unless --param / set_parameter_values changed it
+};
+
 // ---- The whole model file ----------------------------------------------------------------------
 
 struct Model {
@@ -164,6 +179,7 @@ struct Model {
   std::optional<long> horizon;  // task.horizon: rounds for "done within K rounds", when the file gives one
   SourceLoc horizon_loc;
   std::optional<Controller> controller;
+  std::vector<Parameter> parameters;  // in declaration order; a parameter's index is its id in Expression
 
   int state_count() const { return world.states.size(); }
   const std::string& state_name(StateId s) const { return world.states.name(s); }

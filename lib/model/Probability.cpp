@@ -2,6 +2,8 @@
 // Decimals are read digit by digit into a rational so that 0.1 means exactly 1/10.
 #include "mrsc/model/Probability.hpp"
 
+#include "mrsc/model/Expression.hpp"
+
 #include <cctype>
 
 namespace mrsc {
@@ -124,5 +126,7 @@ std::string exact_text(const mpq_class& q_in) {
 }
 
 std::string Probability::text() const { return exact_text(exact_); }
+
+std::string Probability::source_text() const { return expression_ ? expression_->text() : text(); }
 
 }  // namespace mrsc
