@@ -5,6 +5,8 @@
 #include "mrsc/construction/Layout.hpp"
 #include "mrsc/construction/ModelFile.hpp"
 #include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Expression.hpp"
+#include "mrsc/model/Parameters.hpp"
 #include "mrsc/model/Underflow.hpp"
 #include "mrsc/parse/ModelValidate.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
@@ -13,7 +15,10 @@
 #include "mrsc/verifier/checks/PopulationChecks.hpp"
 #include "mrsc/verifier/solver/SolverOptions.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
+#include <stdexcept>
 
 namespace mrsc {
 namespace {
@@ -207,6 +212,89 @@ int AnalyzeReport::exit_code() const {
   return 0;
 }
 
+ParamRange parse_param_range(std::string_view text) {
+  const std::string t(text);
+  const auto eq = t.find('=');
+  const auto colon = eq == std::string::npos ? std::string::npos : t.find(':', eq);
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos)
+    throw InputError("--param '" + t + "': expected NAME=LOW:HIGH (a declared parameter and its interval)");
+  ParamRange r;
+  r.name = t.substr(0, eq);
+  auto number = [&](const std::string& s, const char* what) {
+    std::string why;
+    const auto p = Probability::parse(s, &why);  // decimals and fractions, read exactly
+    if (!p) throw InputError("--param '" + t + "': the " + std::string(what) + " '" + s + "' is not a number (" + why + ")");
+    return p->exact();
+  };
+  const mpq_class lo = number(t.substr(eq + 1, colon - eq - 1), "low end"), hi = number(t.substr(colon + 1), "high end");
+  if (lo > hi) throw InputError("--param '" + t + "': the low end is above the high end");
+  // The box is of doubles: widened outward to the nearest doubles when an end is not one.
+  const Interval l = enclose(lo), h = enclose(hi);
+  r.low = l.lo;
+  r.high = h.hi;
+  return r;
+}
+
+namespace {
+
+// The bounds of --param NAME=LOW:HIGH: the names resolved, the box checked against the declared
+// ranges and every expression's range over it against [0, 1], then branch and bound.
+void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& request, AnalysisOptions a) {
+  ParameterBox box;
+  std::vector<int> ids;
+  for (const std::string& text : request.param_ranges) {
+    const ParamRange r = parse_param_range(text);
+    const auto id = find_parameter(m, r.name);
+    if (!id) {
+      std::string known;
+      for (const std::string& n : parameter_names(m)) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("--param " + r.name + ": " + m.file + " declares no parameter of that name (" +
+                       (known.empty() ? "it has no parameters section" : "it declares " + known) + ")");
+    }
+    if (std::find(ids.begin(), ids.end(), *id) != ids.end()) throw InputError("--param " + r.name + " is given twice");
+    const Parameter& p = m.parameters[static_cast<std::size_t>(*id)];
+    if (p.low && p.high && (mpq_class(r.low) < *p.low || mpq_class(r.high) > *p.high))
+      throw InputError("--param " + text + ": outside the range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "] that " +
+                       m.file + ":" + std::to_string(p.loc.line) + " declares for " + r.name + " (the model is valid only there)");
+    ids.push_back(*id);
+    box.low.push_back(r.low);
+    box.high.push_back(r.high);
+    rep.bound_names.push_back(r.name);
+  }
+  // Every probability must stay a probability over the whole box (the enclosure may be a little wider).
+  ParameterBox all;
+  for (const mpq_class& v : current_point(m)) {
+    const Interval x = enclose(v);
+    all.named.push_back(ParamInterval{x.lo, x.hi});
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) all.named[static_cast<std::size_t>(ids[k])] = ParamInterval{box.low[k], box.high[k]};
+  for_each_probability(m, [&](const Probability& p) {
+    if (!p.expression()) return;
+    ParamInterval r{0, 1};
+    try {
+      r = p.expression()->range(all.named);
+    } catch (const std::domain_error&) {
+      throw InputError("--param: the probability '" + p.expression()->text() + "' may divide by zero over the box");
+    }
+    if (r.low < -1e-12 || r.high > 1 + 1e-12) {
+      std::ostringstream o;
+      o << "--param: over the box, the probability '" << p.expression()->text() << "' of " << m.file << " ranges over [" << r.low
+        << ", " << r.high << "], outside [0, 1]; narrow the box";
+      throw InputError(o.str());
+    }
+  });
+  // The inner analyses run whole; the search polls the time limit between its steps.
+  a.solver.stop = nullptr;
+  a.build.stop = nullptr;
+  if (a.solver.kind == solver::SolverKind::Rational) a.solver.kind = solver::SolverKind::Topological;
+  BoxBoundsOptions bo;
+  bo.gap = request.bound_gap;
+  bo.stop = request.stop;
+  rep.bounds = bound_over_box(named_box_problem(m, ids, a), box, bo);
+}
+
+}  // namespace
+
 AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   AnalyzeReport rep;
   if (request.robots) set_robots(model, *request.robots);
@@ -221,6 +309,7 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   if (request.horizon) a.horizon = *request.horizon;
   if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis
   rep.result = analyze(m, a);
+  if (!request.param_ranges.empty()) bound_parameters(rep, m, request, a);
   if (!rep.properties.empty()) {
     QueryOptions q;
     q.solver = a.solver;

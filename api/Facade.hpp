@@ -8,6 +8,7 @@
 #include "mrsc/montecarlo/Simulate.hpp"
 #include "mrsc/parse/ModelReader.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Bounds.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
 #include "mrsc/verifier/analysis/PropertyCheck.hpp"
 #include "mrsc/verifier/checks/ControllerChecks.hpp"
@@ -110,7 +111,18 @@ struct AnalyzeRequest {
   std::vector<std::string> properties;  // --property, as by mrsc query
   bool picture = false;  // compute the numbers of the task DAG picture (explain's, without paths)
   const StopCondition* stop = nullptr;
+  // --param NAME=LOW:HIGH (repeatable, parse_param_range): also bound P(success) and P(failure) over
+  // that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to bound_gap.
+  std::vector<std::string> param_ranges;
+  double bound_gap = 1e-3;
 };
+
+// One --param NAME=LOW:HIGH: a declared parameter's interval. InputError names what is wrong.
+struct ParamRange {
+  std::string name;
+  double low = 0.0, high = 0.0;
+};
+ParamRange parse_param_range(std::string_view text);
 
 struct AnalyzeReport {
   LoadedModel model;  // with the robots applied
@@ -119,6 +131,9 @@ struct AnalyzeReport {
   bool explain = false;                    // the explanation is part of the report (--explain)
   std::vector<Property> properties;
   std::optional<QueryResult> query;
+  // With param_ranges: the bounds over the box, its parameters' names (one per box dimension).
+  std::optional<BoxBoundsResult> bounds;
+  std::vector<std::string> bound_names;
   // 1 when a property bound does not hold, else 0 (the command's exit code).
   int exit_code() const;
 };

@@ -4,6 +4,7 @@
 
 #include "mrsc/parse/ModelWriter.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace mrsc {
@@ -182,6 +183,27 @@ nlohmann::json analyze_json(const AnalyzeReport& rep) {
                     {"p_failure", res.horizon->p_failure.value},
                     {"iterated_rounds", res.horizon->iterated},
                     {"error_bound", res.horizon->bound}};
+  if (rep.bounds) {
+    const BoxBoundsResult& b = *rep.bounds;
+    auto point = [&](const BoxPoint& p) {
+      nlohmann::json o = nlohmann::json::object();
+      for (std::size_t k = 0; k < rep.bound_names.size(); ++k) o[rep.bound_names[k]] = p.point[k];
+      return o;
+    };
+    j["p_success_bounds"] = {{"low", b.success.low},
+                             {"high", b.success.high},
+                             {"worst", point(b.worst)},
+                             {"worst_p_success", b.worst.p_success},
+                             {"best", point(b.best)},
+                             {"best_p_success", b.best.p_success},
+                             {"gap", std::max(b.gap_low, b.gap_high)},
+                             {"gap_reached", b.reached},
+                             {"boxes", b.boxes},
+                             {"evaluations", b.evaluations},
+                             {"seconds", b.seconds},
+                             {"method", "interval-chain IMC relaxation, branch and bound"}};
+    j["p_failure_bounds"] = {{"low", b.failure.low}, {"high", b.failure.high}};
+  }
   j["states"] = res.states;
   j["transitions"] = res.transitions;
   j["stuck_states"] = res.stuck_states;

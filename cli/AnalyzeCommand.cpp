@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -34,6 +35,8 @@ struct AnalyzeArgs {
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, checked as by mrsc query
   std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
+  std::vector<std::string> param_ranges; // --param NAME=LOW:HIGH: bounds over that box
+  double bound_gap = 1e-3;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -68,6 +71,27 @@ void print_explanation(const Model& m, const Explanation& e) {
     for (const auto& p : e.paths) std::printf("  %-14s %s\n", g(p.p).c_str(), path_text(m, p).c_str());
     if (!e.paths_complete) std::printf("  (search stopped: path prefixes with probability %s were not explored; the paths above are lower bounds)\n", g(e.unexplored).c_str());
   }
+}
+
+void print_bounds(const AnalyzeReport& rep) {
+  const BoxBoundsResult& b = *rep.bounds;
+  auto at = [&](const BoxPoint& p) {
+    std::string s;
+    for (std::size_t k = 0; k < rep.bound_names.size(); ++k) s += (k ? ", " : "") + rep.bound_names[k] + " = " + g(p.point[k]);
+    return s;
+  };
+  std::string names;
+  for (const std::string& n : rep.bound_names) names += (names.empty() ? "" : ", ") + n;
+  std::printf("\n  bounds valid at every point of the box of %s (interval chain, IMC relaxation, branch and bound)\n", names.c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(success)", g(b.success.low).c_str(), g(b.success.high).c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(failure)", g(b.failure.low).c_str(), g(b.failure.high).c_str());
+  std::printf("  %-22s %s at %s\n", "lowest P(success) found", g(b.worst.p_success).c_str(), at(b.worst).c_str());
+  std::printf("  %-22s %s at %s\n", "highest found", g(b.best.p_success).c_str(), at(b.best).c_str());
+  const double gap = std::max(b.gap_low, b.gap_high);
+  if (b.reached)
+    std::printf("  %-22s %.3g after %d boxes, %d exact evaluations, %.2f s\n", "gap", gap, b.boxes, b.evaluations, b.seconds);
+  else
+    std::printf("  %-22s gap not reached: %.3g after %.3g s (%d boxes, %d exact evaluations)\n", "gap", gap, b.seconds, b.boxes, b.evaluations);
 }
 
 // The --dot and --svg files, opened before the analysis so that a directory that does not exist or a
@@ -117,6 +141,8 @@ int run_analyze(const AnalyzeArgs& opt) {
   request.properties = opt.properties;
   request.picture = pictures.wanted();
   request.stop = ctx.stop();
+  request.param_ranges = opt.param_ranges;
+  request.bound_gap = opt.bound_gap;
   const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
   const Model& m = rep.model.model;
   const AnalysisResult& res = rep.result;
@@ -184,6 +210,7 @@ int run_analyze(const AnalyzeArgs& opt) {
   for (const auto& f : files)
     std::printf("wrote %s (the task DAG: %d states, %zu edges)\n", f["path"].get<std::string>().c_str(), m.state_count(),
                 m.task.edges.size());
+  if (rep.bounds) print_bounds(rep);
   if (query_result) {
     std::printf("\n  properties (mrsc query: a chain of %d moments)\n", query_result->moments);
     print_properties(props, *query_result);
@@ -214,6 +241,14 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->type_name("FILE");
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
+  cmd->add_option("--param", opt->param_ranges,
+                  "NAME=LOW:HIGH (repeatable): also bound P(success) and P(failure) at every point of that box of named "
+                  "parameters, with the point where P(success) is lowest")
+      ->allow_extra_args(false)
+      ->type_name("NAME=LOW:HIGH");
+  cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
+      ->check(CLI::Range(1e-12, 1.0))
+      ->capture_default_str();
   add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }

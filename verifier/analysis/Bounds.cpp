@@ -2,12 +2,15 @@
 #include "mrsc/verifier/analysis/Bounds.hpp"
 
 #include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Expression.hpp"
+#include "mrsc/model/Parameters.hpp"
 #include "mrsc/verifier/solver/ImcReach.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 namespace mrsc {
 namespace {
@@ -99,6 +102,56 @@ BoxProblem rule_box_problem(const Model& model, const std::vector<RuleRef>& rule
     return interval_chain_bounds(*copy, box, build);
   };
   return p;
+}
+
+BoxProblem named_box_problem(const Model& model, const std::vector<int>& parameters, const AnalysisOptions& options) {
+  if (model.population && uses_parameters(model))
+    throw InputError("bounds over a parameter box: the population world turns its probabilities into numbers before the "
+                     "chain sees them, so parameters there are not supported yet");
+  auto copy = std::make_shared<Model>(model);
+  const std::vector<mpq_class> base = current_point(model);
+  auto move_to = [copy, base, parameters](const std::vector<double>& point) {
+    std::vector<mpq_class> p = base;
+    for (std::size_t k = 0; k < parameters.size(); ++k) p[static_cast<std::size_t>(parameters[k])] = mpq_class(point[k]);
+    set_parameter_values(*copy, p);
+  };
+  BoxProblem out;
+  out.exact = [copy, move_to, options](const std::vector<double>& point) {
+    move_to(point);
+    const AnalysisResult a = analyze(*copy, options);
+    return std::make_pair(a.p_success.value, a.p_failure.value);
+  };
+  out.enclose = [copy, move_to, base, parameters, options](const ParameterBox& b) {
+    // The world layer leaves out probabilities that are 0 (and treats some that are 1 specially) at
+    // the model's current point: built at the box's centre, the chain's structure is right for the
+    // whole box only when no expression is 0 or 1 there without being so over the whole box.
+    std::vector<double> mid(parameters.size());
+    for (std::size_t k = 0; k < mid.size(); ++k) mid[k] = 0.5 * (b.low[k] + b.high[k]);
+    move_to(mid);
+    ParameterBox box = b;
+    for (const mpq_class& v : current_point(*copy)) {
+      const Interval x = enclose(v);
+      box.named.push_back(ParamInterval{x.lo, x.hi});
+    }
+    for (std::size_t k = 0; k < parameters.size(); ++k) box.named[static_cast<std::size_t>(parameters[k])] = ParamInterval{b.low[k], b.high[k]};
+    bool structure_holds = true;
+    for_each_probability(*copy, [&](const Probability& p) {
+      if (!p.expression() || !structure_holds) return;
+      ParamInterval r{0.0, 1.0};
+      try {
+        r = p.expression()->range(box.named);
+      } catch (const std::domain_error&) {
+        structure_holds = false;  // a divisor may be 0 somewhere in this box
+        return;
+      }
+      if ((p.is_zero() && !(r.low == 0 && r.high == 0)) || (p.is_one() && !(r.low == 1 && r.high == 1))) structure_holds = false;
+    });
+    if (!structure_holds) return ChainBounds{};  // [0, 1] both: sound, and the halves are tried again
+    BuildOptions build = options.build;
+    build.parameters = nullptr;
+    return interval_chain_bounds(*copy, box, build);
+  };
+  return out;
 }
 
 BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& box, const BoxBoundsOptions& options) {

@@ -44,6 +44,12 @@ struct BoxProblem {
 // bounds by the interval chain with those rules ranging over the box.
 BoxProblem rule_box_problem(const Model& model, const std::vector<RuleRef>& rules, const AnalysisOptions& options);
 
+// The problem whose parameters are the model's named ones (ids into model.parameters, one per box
+// dimension; the others stay at their current values): the exact value by set_parameter_values and
+// analyze, the bounds by the interval chain with every expression enclosed over the box. Throws
+// InputError for a population world with parameters (not supported).
+BoxProblem named_box_problem(const Model& model, const std::vector<int>& parameters, const AnalysisOptions& options);
+
 struct BoxPoint {
   std::vector<double> point;
   double p_success = 0.0, p_failure = 0.0;

@@ -2,6 +2,7 @@
 // transition encloses its value at every point of a parameter box (docs/exact-analysis.md, bounds).
 #pragma once
 
+#include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Probability.hpp"
 #include "mrsc/verifier/chain/Scalar.hpp"
 
@@ -96,6 +97,9 @@ inline Interval enclose(const mpq_class& q) {
 // [low[k], high[k]] for its parameter k.
 struct ParameterBox {
   std::vector<double> low, high;
+  // The named parameters' intervals (all of the model's, in its order; a fixed one as a point), for
+  // expressions. Empty: an expression is taken at the model's current point.
+  std::vector<ParamInterval> named;
 };
 inline const ParameterBox*& current_parameter_box() {
   static thread_local const ParameterBox* box = nullptr;

@@ -2,6 +2,8 @@
 // value on random models, and branch and bound finds the extremes of functions whose extremes are known.
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Bounds.hpp"
+#include "mrsc/model/Expression.hpp"
+#include "mrsc/model/Parameters.hpp"
 #include "support/RandomModel.hpp"
 #include "support/TestScale.hpp"
 
@@ -136,4 +138,80 @@ TEST_CASE("bounds over a box of rule probabilities contain the exact value at ra
     }
   }
   CHECK(proper > test::scaled_threshold(20, n));
+}
+
+namespace {
+
+Probability expr(const std::string& text, const std::vector<std::string>& names) {
+  std::string why;
+  auto e = Expression::parse(text, names, &why);
+  REQUIRE(e);
+  return Probability::from_expression(std::make_shared<const Expression>(*e), mpq_class(0));
+}
+
+// A random model with two named parameters: a rule's probability is `a`, and the shift `d` moves
+// probability between two observations of a task state and between two outcomes of an action (so
+// every distribution still sums to 1 at every point). Returns false when the model has no room.
+bool add_parameters(Model& m, double a0, std::mt19937& g) {
+  const std::vector<std::string> names = {"a", "d"};
+  Controller& c = *m.controller;
+  if (c.act.empty()) return false;
+  c.act[std::uniform_int_distribution<std::size_t>(0, c.act.size() - 1)(g)].p = expr("a", names);
+  int shifted = 0;
+  auto shift = [&](Probability& x, Probability& y) {
+    if (x.value() < 0.06 || y.value() < 0.06) return;
+    x = expr(exact_text(x.exact()) + " + d", names);
+    y = expr(exact_text(y.exact()) + " - d", names);
+    ++shifted;
+  };
+  for (auto& weights : m.world.O.by_state)
+    if (weights.size() >= 2 && shifted == 0) shift(weights[0].p, weights[1].p);
+  for (auto& effects : m.world.P.by_state)
+    for (auto& e : effects)
+      if (e.outcomes.size() >= 2 && shifted < 2) shift(e.outcomes[0].p, e.outcomes[1].p);
+  m.parameters.push_back(Parameter{"a", mpq_class(a0), {}, {}, {}, mpq_class(a0)});
+  m.parameters.push_back(Parameter{"d", mpq_class(0), {}, {}, {}, mpq_class(0)});
+  set_parameter_values(m, nominal_point(m));
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("bounds over a box of named parameters contain the exact value at random points of the box", "[analysis][bounds]") {
+  const int n = test::random_cases(40);
+  std::mt19937 g(5);
+  int proper = 0, used = 0;
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
+    Model m = test::random_model(2000 + seed);
+    const double a0 = std::uniform_real_distribution<double>(0.15, 0.85)(g);
+    if (!add_parameters(m, a0, g)) continue;
+    ++used;
+    INFO("seed " << 2000 + seed << ", " << m.robots << " robots");
+    const double wa = std::uniform_real_distribution<double>(0.01, 0.15)(g), wd = std::uniform_real_distribution<double>(0.0, 0.05)(g);
+    ParameterBox box{{a0 - wa, -wd}, {a0 + wa, wd}};
+    AnalysisOptions o;
+    const BoxProblem problem = named_box_problem(m, {0, 1}, o);
+    BoxBoundsOptions bo;
+    bo.gap = 1e-3;
+    bo.max_boxes = 400;
+    const BoxBoundsResult r = bound_over_box(problem, box, bo);
+    CHECK(r.success.low <= r.success.high);
+    CHECK(r.success.low <= r.worst.p_success);
+    CHECK(r.best.p_success <= r.success.high);
+    if (r.reached) {
+      CHECK(r.worst.p_success - r.success.low <= bo.gap);
+      ++proper;
+    }
+    for (int k = 0; k < 20; ++k) {
+      const std::vector<double> point = {std::uniform_real_distribution<double>(box.low[0], box.high[0])(g),
+                                         std::uniform_real_distribution<double>(box.low[1], box.high[1])(g)};
+      const auto [s, f] = problem.exact(point);
+      CHECK(r.success.low <= s + 1e-12);
+      CHECK(s <= r.success.high + 1e-12);
+      CHECK(r.failure.low <= f + 1e-12);
+      CHECK(f <= r.failure.high + 1e-12);
+    }
+  }
+  CHECK(used > n / 2);
+  CHECK(proper > test::scaled_threshold(15, n));
 }
