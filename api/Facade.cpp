@@ -5,6 +5,7 @@
 #include "mrsc/construction/Layout.hpp"
 #include "mrsc/construction/ModelFile.hpp"
 #include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/model/Parameters.hpp"
 #include "mrsc/model/Underflow.hpp"
 #include "mrsc/parse/ModelValidate.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
@@ -115,7 +116,7 @@ void set_robots(LoadedModel& model, long long n) {
 
 std::vector<std::string> parameter_names(const LoadedModel& lm) {
   const Model& m = lm.model;
-  std::vector<std::string> out;
+  std::vector<std::string> out = mrsc::parameter_names(m);  // the declared parameters first
   for (StateId s = 0; s < m.state_count(); ++s)
     for (const auto& w : m.world.O.by_state[static_cast<std::size_t>(s)]) out.push_back("O(" + m.state_name(s) + ", " + m.obs_name(w.obs) + ")");
   if (m.controller) {
@@ -126,8 +127,14 @@ std::vector<std::string> parameter_names(const LoadedModel& lm) {
   return out;
 }
 
+void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settings) { apply_parameter_settings(lm.model, settings); }
+
 void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
   Model& m = lm.model;
+  if (find_parameter(m, name)) {  // a declared parameter (docs/model-format.md, "Parameters") comes first
+    set_parameters(lm, {parse_parameter_setting(name + "=" + value)});
+    return;
+  }
   const Probability p = parse_value(name, value);
   bool done = false;
   if (auto o = observation_name(name)) {

@@ -6,6 +6,7 @@
 #include "mrsc/model/Files.hpp"
 #include "mrsc/model/Model.hpp"
 #include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/parse/ModelReader.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
@@ -59,6 +60,8 @@ inline constexpr long long kMaxRobots = 1000000;
 void set_robots(LoadedModel& model, long long n);
 
 // The probabilities that can be changed by name (set_parameter):
+//   NAME                       a parameter the file declares (`parameters:`): every expression over it
+//                              is re-evaluated; it takes precedence over the names below;
 //   "O(S, x)"                  the probability that task state S gives observation x (listed in S);
 //   "Act(x, m, {c...}, a)"     an Act rule by its text without " = p", as `mrsc check` prints it;
 //   "IState(m, x, m')", "Comm(x, c)"   the same for IState and Comm rules;
@@ -67,6 +70,9 @@ std::vector<std::string> parameter_names(const LoadedModel& model);
 // Sets one to `value` (a probability literal: "0.115", "23/200"), then validates the model again as
 // the reader does (sums, ranges). Throws InputError naming the parameter.
 void set_parameter(LoadedModel& model, const std::string& name, const std::string& value);
+// Sets declared parameters (--param NAME=VALUE), re-evaluates and re-validates; InputError naming an
+// unknown name (with the declared ones) or a value outside the declared range.
+void set_parameters(LoadedModel& model, const std::vector<ParameterSetting>& settings);
 
 // A model given to simulate/analyze must have a controller; throws InputError naming the file.
 const Controller& require_controller(const Model& model);

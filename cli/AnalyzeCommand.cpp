@@ -117,7 +117,7 @@ int run_analyze(const AnalyzeArgs& opt) {
   request.properties = opt.properties;
   request.picture = pictures.wanted();
   request.stop = ctx.stop();
-  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   const Model& m = rep.model.model;
   const AnalysisResult& res = rep.result;
   const std::vector<Property>& props = rep.properties;
@@ -215,6 +215,7 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }
 

@@ -62,7 +62,7 @@ int run_check(const CheckArgs& opt) {
   request.max_states = static_cast<std::uint64_t>(opt.max_states);
   request.no_chain = opt.no_chain;
   request.stop = ctx.stop();
-  const CheckReport rep = check(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const CheckReport rep = check(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   const LoadedModel& r = rep.model;
   const Model& m = r.model;
   int nonterminal = 0;
@@ -156,6 +156,7 @@ void register_check(CLI::App& app, Runner& run) {
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Skip the chain-based checks beyond this many chain states");
   cmd->add_flag("--no-chain", opt->no_chain, "Do not build the exact chain (static checks only)");
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_check(*opt); }; });
 }
 

@@ -110,7 +110,7 @@ void write_dot(const std::string& path, const Model& m, const InterferenceGraph&
 
 int run_color(const ColorOptions& opt) {
   if (!std::isfinite(opt.time_limit) || opt.time_limit < 0) throw InputError("--time-limit must be a number of seconds >= 0");
-  LoadedModel r = load_model(opt.model, opt.json, max_input_bytes(*opt.run));
+  LoadedModel r = load_model(opt.model, opt.json, max_input_bytes(*opt.run), parameter_settings(*opt.run));
   const Model& m = r.model;
   bool from_controller = false;
   const std::vector<ActRule> rules = action_rules_for_coloring(m, &from_controller);
@@ -227,6 +227,7 @@ void register_color(CLI::App& app, Runner& run) {
   cmd->add_option("--dot", opt->dot, "Write the interference graph in Graphviz format to this file");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   add_run_options(cmd, opt->run, false);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_color(*opt); }; });
 }
 

@@ -52,7 +52,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
   // Under mpirun the ranks share the Monte Carlo trials (each also does the exact side: it is the same).
   dist::JobDistribution job;
   if (dist::size() > 1) request.simulation.distribution = &job;
-  const CrosscheckReport report = crosscheck(load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes()), request);
+  const CrosscheckReport report = crosscheck(load_model(args.model, ctx.quiet() || args.json, ctx.max_input_bytes(), ctx.parameters()), request);
   const CrosscheckResult& r = report.result;
   const Model& m = report.model.model;
   ctx.computed();
@@ -112,6 +112,7 @@ void register_crosscheck(CLI::App& app, Runner& run) {
   add_integer(cmd, "--max-states", args->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
   cmd->add_flag("--no-lumping", args->no_lumping, "Exact side: count robots per internal state even where several act alike");
   add_run_options(cmd, args->run, true);
+  add_param_option(cmd, args->run);
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_crosscheck(*args); }; });
 }

@@ -45,7 +45,7 @@ int run_curves(const CurvesOptions& opt) {
     if (m != "exact" && m != "mc" && m != "meanfield" && m != "all")
       throw InputError("--method must be exact, mc, meanfield or all, got '" + m + "'");
   RunContext ctx(*opt.run, "curves", opt.json);
-  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
@@ -215,6 +215,7 @@ void register_curves(CLI::App& app, Runner& run) {
   cmd->add_option("--csv", opt->csv, "Also write every curve to this CSV file (long format)");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_curves(*opt); }; });
 }
 

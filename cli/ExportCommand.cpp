@@ -44,7 +44,7 @@ int run_export(const ExportOptions& opt) {
   RunContext ctx(*opt.run, "export", opt.json);
   request.built = [&ctx] { ctx.computed(); };
   request.stop = ctx.stop();
-  const ExportReport report = export_model(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const ExportReport report = export_model(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   if (opt.json) std::cout << to_json(report) << "\n";
   else std::cout << report.text;
   return 0;
@@ -69,6 +69,7 @@ void register_export(CLI::App& app, Runner& run) {
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
   cmd->add_flag("--json", opt->json, "Print what was written (paths, kinds, bytes) and the chain's size as one JSON object");
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_export(*opt); }; });
 }
 

@@ -27,8 +27,9 @@ std::string range_text(long long min, long long max) {
 
 }  // namespace
 
-LoadedModel load_model(const std::string& path, bool quiet, std::uint64_t max_bytes) {
+LoadedModel load_model(const std::string& path, bool quiet, std::uint64_t max_bytes, const std::vector<ParameterSetting>& params) {
   LoadedModel r = mrsc::load_model(path, max_bytes);
+  set_parameters(r, params);
   if (!quiet)
     for (const auto& w : r.warnings) std::cerr << w.str() << "\n";
   return r;

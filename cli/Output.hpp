@@ -13,12 +13,15 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mrsc::cli {
 
 // Reads and validates the model (at most max_bytes, --max-input-bytes) with the facade's load_model;
 // prints its warnings to stderr unless quiet. Throws InputError.
-LoadedModel load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes);
+// Then sets the --param values (set_parameters), validating the model again.
+LoadedModel load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes,
+                       const std::vector<ParameterSetting>& params = {});
 
 // The largest --robots (and `robots:` of a model file).
 inline constexpr long long kMaxRobots = 1000000;

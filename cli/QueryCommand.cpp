@@ -28,7 +28,7 @@ struct QueryCommandOptions {
 
 int run_query(const QueryCommandOptions& opt) {
   RunContext ctx(*opt.run, "query", opt.json);
-  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel r = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters());
   Model& m = r.model;
   apply_robots(m, opt.robots);
   require_controller(m);
@@ -79,6 +79,7 @@ void register_query(CLI::App& app, Runner& run) {
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (always so when a property counts robots)");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run);
   cmd->callback([&run, opt] { run = [opt] { return run_query(*opt); }; });
 }
 

@@ -29,6 +29,21 @@ void write_all(int fd, const std::string& text) {
 
 }  // namespace
 
+void add_param_option(CLI::App* cmd, const std::shared_ptr<RunArgs>& args) {
+  cmd->add_option(
+         "--param", args->params,
+         "Set a parameter the model declares (parameters:) to an exact value, e.g. --param misread_flush=0.2; "
+         "repeatable; every probability written over it is re-evaluated and the model validated again")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);  // one value per --param, so a model path after it stays positional
+}
+
+std::vector<ParameterSetting> parameter_settings(const RunArgs& args) {
+  std::vector<ParameterSetting> out;
+  for (const auto& text : args.params) out.push_back(parse_parameter_setting(text));
+  return out;
+}
+
 void add_run_options(CLI::App* cmd, const std::shared_ptr<RunArgs>& args, bool long_running, bool quiet) {
   cmd->add_option_function<std::string>(
          "--max-input-bytes", [args](const std::string& v) { args->max_input_bytes = v; },
@@ -70,6 +85,7 @@ RunContext::RunContext(const RunArgs& args, const char* command, bool json)
       json_(json),
       quiet_(args.quiet || !dist::root()) {
   max_input_ = cli::max_input_bytes(args);
+  parameters_ = parameter_settings(args);
   if (args.time_limit) {
     const double t = parse_real("--time-limit", *args.time_limit, "a positive number of seconds");
     if (!(t > 0) || t > 1e9) throw InputError("--time-limit must be a positive number of seconds, got '" + *args.time_limit + "'");

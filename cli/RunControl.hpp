@@ -2,6 +2,7 @@
 // --quiet, the StopCondition the engines poll, the progress line on stderr and the hard stop behind it.
 #pragma once
 
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/model/StopCondition.hpp"
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace mrsc::cli {
 
@@ -19,11 +21,18 @@ struct RunArgs {
   std::optional<std::string> time_limit, max_input_bytes;  // text, checked when the run starts
   bool progress = false;
   bool quiet = false;
+  std::vector<std::string> params;  // --param NAME=VALUE, in order (add_param_option)
 };
 
 // Adds --max-input-bytes to any command that reads a file; with `long_running`, also --time-limit,
 // --progress and (when `quiet` is true) --quiet.
 void add_run_options(CLI::App* cmd, const std::shared_ptr<RunArgs>& args, bool long_running, bool quiet = true);
+
+// Adds --param NAME=VALUE (repeatable) to a command that reads a model: the value of a parameter the
+// model declares (docs/model-format.md, "Parameters"). The one place that defines the option.
+void add_param_option(CLI::App* cmd, const std::shared_ptr<RunArgs>& args);
+// The --param settings, parsed exactly (InputError when malformed).
+std::vector<ParameterSetting> parameter_settings(const RunArgs& args);
 
 // --max-input-bytes, checked (the default when not given).
 std::uint64_t max_input_bytes(const RunArgs& args);
@@ -60,6 +69,7 @@ public:
   ProgressLine& progress() { return line_; }
   bool quiet() const { return quiet_; }
   std::uint64_t max_input_bytes() const { return max_input_; }
+  const std::vector<ParameterSetting>& parameters() const { return parameters_; }
 
 private:
   void supervise();
@@ -70,6 +80,7 @@ private:
   bool json_ = false;
   bool quiet_ = false;
   std::uint64_t max_input_ = 0;
+  std::vector<ParameterSetting> parameters_;
   std::atomic<bool> done_{false};
   std::thread supervisor_;
 };

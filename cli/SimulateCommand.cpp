@@ -61,7 +61,7 @@ int run_simulate(const SimulateArgs& args) {
   if (args.out && !shard) throw InputError("--out needs --shard (it names the part file of the shard)");
   RunContext ctx(*args.run, "simulate", args.json);
   // With --json the model's warnings go into the object, as with `mrsc check --json`.
-  LoadedModel read = load_model(args.model, ctx.quiet() || args.json || shard, ctx.max_input_bytes());
+  LoadedModel read = load_model(args.model, ctx.quiet() || args.json || shard, ctx.max_input_bytes(), ctx.parameters());
   Model& model = read.model;
   apply_robots(model, robots_option(*args.options));
   require_controller(model);
@@ -109,6 +109,7 @@ void register_simulate(CLI::App& app, Runner& run) {
   cmd->add_option("model", args->model, "Model file (mrsc/1 YAML)")->required();
   add_simulation_options(cmd, args->options);
   add_run_options(cmd, args->run, true);
+  add_param_option(cmd, args->run);
   cmd->add_flag("--json", args->json, "Print the results as one JSON object (model warnings included in it)");
   cmd->add_option_function<std::string>(
          "--shard", [args](const std::string& v) { args->shard = v; },

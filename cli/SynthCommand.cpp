@@ -172,7 +172,7 @@ std::string noise_floor_line(const synth::SynthesisResult& r) {
 int run_synth(const SynthArgs& a) {
   synth::SynthOptions opts = options_of(a);
   RunContext ctx(*a.run, "synth", a.json);
-  LoadedModel input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes());
+  LoadedModel input = load_model(a.model, a.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters());
   const int file_robots = input.model.robots;  // the facade applies --robots; the file keeps these
   opts.evaluator.stop = ctx.stop();
   // Under mpirun the ranks share each Monte Carlo evaluation's trials and run the same synthesis in
@@ -317,6 +317,7 @@ void register_synth(CLI::App& app, Runner& run) {
   add_integer(cmd, "--threads", a->threads, 0, 1024, "mc: threads (0 = all; more than 4 per hardware thread are clamped)");
   add_integer(cmd, "--max-states", a->max_states, 1, 4'000'000'000LL, "exact: chain states at most");
   add_run_options(cmd, a->run, true);
+  add_param_option(cmd, a->run);
   cmd->callback([&run, a, cmd] {
     // Every option that was given (but not where the result goes), so the header says how to rerun it.
     a->given.clear();

@@ -3,11 +3,13 @@
 #include "mrsc/construction/ModelBuilder.hpp"
 
 #include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Expression.hpp"
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace mrsc::construction {
@@ -19,6 +21,39 @@ mpq_class read_as(const Site& site, const Observation& as, const Noise& noise) {
   if (site.observation == as) return 1 - miss;
   if (site.observation.misread() == as) return miss;
   return 0;
+}
+
+// The model's named parameters (docs/construction.md, "Parameters"), in this order.
+const std::vector<std::string>& parameter_order() {
+  static const std::vector<std::string> names{"misread_flush", "misread_corner", "place_flush", "place_corner", "perceive"};
+  return names;
+}
+
+// The parameter name of a site kind's misread probability and of a placement's success.
+const char* miss_name(SiteKind k) { return k == SiteKind::Flush ? "misread_flush" : "misread_corner"; }
+const char* success_name(PlacementKind k) { return k == PlacementKind::Corner ? "place_corner" : "place_flush"; }
+
+// A sum of symbolic terms with integer counts: "2 * (1 - misread_flush) + misread_corner".
+using TermCounts = std::map<std::string, long>;
+
+std::string sum_text(const TermCounts& terms) {
+  std::string out;
+  for (const auto& [term, count] : terms) {
+    if (count == 0) continue;
+    if (!out.empty()) out += " + ";
+    out += count == 1 ? term : std::to_string(count) + " * " + term;
+  }
+  return out.empty() ? "0" : out;
+}
+
+// The probability `value` as the expression `text`, checked: the expression must give the value the
+// exact construction computed at the nominal point (a bug in the text would change every number).
+Probability as_expression(const std::string& text, const mpq_class& value, const std::vector<mpq_class>& point) {
+  std::string why;
+  auto e = Expression::parse(text, parameter_order(), &why);
+  if (!e) throw std::logic_error("construction: bad generated expression '" + text + "': " + why);
+  if (e->evaluate(point) != value) throw std::logic_error("construction: expression '" + text + "' differs from " + value.get_str());
+  return Probability::from_expression(std::make_shared<const Expression>(std::move(*e)), value);
 }
 
 struct OutcomeKey {
@@ -86,7 +121,8 @@ SiteIndex index_sites(const std::vector<Site>& ss) {
 // places the brick (success -> the resulting configuration), a misread follows the misread policy.
 // Returns no outcomes when no site can be perceived as the trigger.
 std::vector<Outcome> action_outcomes(const Grid& grid, std::uint64_t grid_hash, const SiteIndex& index,
-                                     const Placement& a, const Noise& noise, const ConfigIndex& states) {
+                                     const Placement& a, const Noise& noise, const ConfigIndex& states,
+                                     const std::vector<mpq_class>& point) {
   const Observation trigger = a.trigger();
   std::vector<const Site*> candidates;
   for (const Observation& x : {trigger, trigger.misread()})
@@ -96,27 +132,48 @@ std::vector<Outcome> action_outcomes(const Grid& grid, std::uint64_t grid_hash, 
   if (total == 0) return {};
   const mpq_class& success = a.kind == PlacementKind::Corner ? noise.corner_success : noise.flush_success;
   std::map<OutcomeKey, mpq_class> sum;
+  // The same sums as text: the weight of a site is "(1 - misread_K)" when it truly is the trigger and
+  // "misread_K" when it is the twin; the outcome is numerator / total.
+  const std::string S = success_name(a.kind);
+  auto weight_text = [&](const Site& s) {
+    const std::string m = miss_name(s.observation.kind);
+    return s.observation == trigger ? "(1 - " + m + ")" : m;
+  };
+  TermCounts total_terms;
+  std::map<OutcomeKey, TermCounts> numerator;
+  for (const Site* s : candidates)
+    if (read_as(*s, trigger, noise) != 0) ++total_terms[weight_text(*s)];
+  // One kind of weight only: every share is count / n, a number (no division by a parameter).
+  const bool uniform = total_terms.size() == 1;
   for (const Site* s : candidates) {
     const mpq_class w = read_as(*s, trigger, noise);
     if (w == 0) continue;
     const mpq_class share = w / total;
+    const std::string wt = uniform ? std::string("1") : weight_text(*s);
     if (auto cell = placement_cell(*s, a)) {
       OutcomeKey placed{Outcome::Kind::Fail, -1};
       if (auto t = states.find_with(grid, grid_hash, *cell, a.brick)) placed = {Outcome::Kind::Task, *t};
       sum[placed] += share * success;
       sum[{Outcome::Kind::Fail, -1}] += share * (1 - success);
+      ++numerator[placed][wt + " * " + S];
+      ++numerator[{Outcome::Kind::Fail, -1}][wt + " * (1 - " + S + ")"];
     } else {
       const OutcomeKey misread{noise.misread == MisreadPolicy::Fail ? Outcome::Kind::Fail : Outcome::Kind::Stay, -1};
       sum[misread] += share;
+      ++numerator[misread][wt];
     }
   }
+  long n_sites = 0;
+  for (const auto& [t, c] : total_terms) n_sites += c;
+  const std::string denominator = uniform ? std::to_string(n_sites) : "(" + sum_text(total_terms) + ")";
   std::vector<Outcome> out;
   for (const auto& [k, p] : sum) {
     if (p == 0) continue;
     Outcome o;
     o.kind = k.kind;
     o.target = k.target;
-    o.p = Probability(p);
+    const std::string num = sum_text(numerator[k]);
+    o.p = as_expression(denominator == "1" ? num : "(" + num + ") / " + denominator, p, point);
     out.push_back(o);
   }
   return out;
@@ -171,6 +228,19 @@ Model build_model(const Layout& layout, const BuildOptions& options) {
   m.robots_loc = layout.robots_loc;
   World& w = m.world;
 
+  // The noise as named parameters (docs/construction.md): every probability below is an expression
+  // over them, so --param misread_flush=... moves the whole model.
+  const mpq_class values[] = {noise.flush_as_corner, noise.corner_as_flush, noise.flush_success, noise.corner_success, noise.perceive};
+  std::vector<mpq_class> point;
+  for (std::size_t i = 0; i < parameter_order().size(); ++i) {
+    Parameter p;
+    p.name = parameter_order()[i];
+    p.nominal = p.value = values[i];
+    p.loc = layout.noise_loc;
+    m.parameters.push_back(p);
+    point.push_back(values[i]);
+  }
+
   // States: the non-terminal ones in file order, then the terminals in `terminal` order, as the
   // model file lists them (world.states, then task.terminal).
   std::vector<StateId> id_of(layout.states.size(), -1);
@@ -202,10 +272,17 @@ Model build_model(const Layout& layout, const BuildOptions& options) {
   w.O.by_state.assign(static_cast<std::size_t>(n), {});
   for (StateId s = 0; s < n; ++s) {
     if (m.task.is_terminal(s)) continue;
-    for (const auto& share : observation_distribution(sites(*grid_of[static_cast<std::size_t>(s)]), noise)) {
+    const std::vector<Site> ss = sites(*grid_of[static_cast<std::size_t>(s)]);
+    // O(s, x) = perceive * (sum over the sites of x of (1 - misread) + over its twins of misread) / n.
+    std::map<Observation, TermCounts> terms;
+    for (const auto& site : ss) {
+      ++terms[site.observation]["(1 - " + std::string(miss_name(site.observation.kind)) + ")"];
+      ++terms[site.observation.misread()][miss_name(site.observation.kind)];
+    }
+    for (const auto& share : observation_distribution(ss, noise)) {
       ObservationWeight ow;
       ow.obs = w.observations.intern(share.observation.name());
-      ow.p = Probability(share.p);
+      ow.p = as_expression("perceive * (" + sum_text(terms[share.observation]) + ") / " + std::to_string(ss.size()), share.p, point);
       w.O.by_state[static_cast<std::size_t>(s)].push_back(ow);
     }
   }
@@ -249,7 +326,7 @@ Model build_model(const Layout& layout, const BuildOptions& options) {
     const SiteIndex index = index_sites(ss);
     const std::uint64_t grid_hash = ConfigIndex::hash(grid);
     for (const auto& a : actions) {
-      auto outcomes = action_outcomes(grid, grid_hash, index, a, noise, configs);
+      auto outcomes = action_outcomes(grid, grid_hash, index, a, noise, configs, point);
       if (outcomes.empty()) continue;
       ActionEffect effect;
       effect.action = *w.actions.find(a.name());

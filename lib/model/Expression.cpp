@@ -174,6 +174,20 @@ private:
 double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
 double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 
+// Outward rounding only where the operation was inexact, so that exact results (1 - 1 = 0, 0 * x)
+// stay points and an identity such as 1 - 0.985 * (1 - p) <= 1 at p = 1 can be proved. Exactness is
+// tested with error-free transformations: TwoSum for + and -, an FMA remainder for * and /.
+bool sum_exact(double a, double b, double s) {
+  if (!std::isfinite(s)) return false;
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb) == 0;
+}
+bool product_exact(double a, double b, double p) { return std::isfinite(p) && std::fma(a, b, -p) == 0; }
+bool quotient_exact(double a, double b, double q) { return std::isfinite(q) && std::fma(q, b, -a) == 0; }
+
+double add_down(double a, double b) { const double s = a + b; return sum_exact(a, b, s) ? s : down(s); }
+double add_up(double a, double b) { const double s = a + b; return sum_exact(a, b, s) ? s : up(s); }
+
 // The tightest double interval around a rational: the point itself when the double is exact.
 ParamInterval enclose(const mpq_class& q) {
   const double d = q.get_d();
@@ -182,27 +196,30 @@ ParamInterval enclose(const mpq_class& q) {
 }
 
 // Interval product: the extremes of the four corner products, each rounded outward.
+// Interval product and quotient: the extremes of the four corner results, each widened by an ulp
+// toward its side unless it was exact.
+template <class Op, class Exact>
+ParamInterval corners(ParamInterval x, ParamInterval y, Op op, Exact exact) {
+  const double xs[2] = {x.low, x.high}, ys[2] = {y.low, y.high};
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double a : xs)
+    for (double b : ys) {
+      const double v = op(a, b);
+      if (std::isnan(v)) return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+      const bool ex = exact(a, b, v);
+      lo = std::min(lo, ex ? v : down(v));
+      hi = std::max(hi, ex ? v : up(v));
+    }
+  return {lo, hi};
+}
+
 ParamInterval mul(ParamInterval x, ParamInterval y) {
-  const double c[4] = {x.low * y.low, x.low * y.high, x.high * y.low, x.high * y.high};
-  double lo = c[0], hi = c[0];
-  for (double v : c) {
-    if (std::isnan(v)) return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  return {down(lo), up(hi)};
+  return corners(x, y, [](double a, double b) { return a * b; }, product_exact);
 }
 
 ParamInterval div(ParamInterval x, ParamInterval y) {
   if (y.low <= 0 && y.high >= 0) throw std::domain_error("division by an interval that contains 0");
-  const double c[4] = {x.low / y.low, x.low / y.high, x.high / y.low, x.high / y.high};
-  double lo = c[0], hi = c[0];
-  for (double v : c) {
-    if (std::isnan(v)) return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  return {down(lo), up(hi)};
+  return corners(x, y, [](double a, double b) { return a / b; }, quotient_exact);
 }
 
 }  // namespace
@@ -275,8 +292,8 @@ ParamInterval Expression::range(const std::vector<ParamInterval>& box) const {
     switch (n.kind) {
       case Kind::Number: v[i] = enclose(n.number); break;
       case Kind::Parameter: v[i] = box.at(static_cast<std::size_t>(n.parameter)); break;
-      case Kind::Add: v[i] = {down(a.low + b.low), up(a.high + b.high)}; break;
-      case Kind::Sub: v[i] = {down(a.low - b.high), up(a.high - b.low)}; break;
+      case Kind::Add: v[i] = {add_down(a.low, b.low), add_up(a.high, b.high)}; break;
+      case Kind::Sub: v[i] = {add_down(a.low, -b.high), add_up(a.high, -b.low)}; break;
       case Kind::Mul: v[i] = mul(a, b); break;
       case Kind::Div: v[i] = div(a, b); break;
       case Kind::Neg: v[i] = {-a.high, -a.low}; break;

@@ -4,5 +4,6 @@ add_library(mrsc_parse STATIC
   ModelReader.cpp
   PopulationReader.cpp
   ModelValidate.cpp
+  ParameterValidate.cpp
   ModelWriter.cpp)
 target_link_libraries(mrsc_parse PUBLIC mrsc_model yaml-cpp)

@@ -2,12 +2,15 @@
 // Structure and names are checked here; graph-level checks (DAG, paths, triggers) in ModelValidate.cpp.
 #include "mrsc/parse/ModelReader.hpp"
 
+#include "mrsc/model/Parameters.hpp"
 #include "mrsc/parse/ModelValidate.hpp"
+#include "mrsc/parse/ParameterValidate.hpp"
 #include "mrsc/parse/PopulationReader.hpp"
 #include "mrsc/parse/RuleText.hpp"
 #include "mrsc/parse/YamlNodes.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +36,7 @@ public:
   ReadResult read(const YAML::Node& root) {
     if (!root.IsDefined() || root.IsNull()) throw InputError(SourceLoc{y_.file(), 1, 1}, "the file is empty; expected an mrsc/1 model");
     if (!root.IsMap()) y_.fail(root, "the model file must be a mapping with the keys format, robots, world, task (and controller)");
-    y_.entries(root, "the model", {"format", "name", "robots", "world", "task", "controller"});
+    y_.entries(root, "the model", {"format", "name", "robots", "parameters", "world", "task", "controller"});
     model_.file = y_.file();
 
     YAML::Node format = root["format"];
@@ -46,6 +49,8 @@ public:
     YAML::Node robots = y_.required(root, "robots", "the model");
     model_.robots = static_cast<int>(y_.integer(robots, "robots", 1, 1000000));
     model_.robots_loc = y_.loc(robots);
+
+    if (YAML::Node params = root["parameters"]) read_parameters(params);
 
     YAML::Node world = y_.required(root, "world", "the model");
     YAML::Node task = y_.required(root, "task", "the model");
@@ -72,6 +77,7 @@ public:
     if (YAML::Node controller = root["controller"]) read_controller(controller);
 
     validate_model(model_, result_.warnings);
+    validate_parameter_ranges(model_, result_.warnings);
     result_.model = std::move(model_);
     return std::move(result_);
   }
@@ -110,6 +116,51 @@ private:
     ActionId id = model_.world.actions.intern(a);
     if (static_cast<std::size_t>(id) >= model_.world.action_specs.size()) model_.world.action_specs.resize(static_cast<std::size_t>(id) + 1);
     return id;
+  }
+
+  // ---- parameters -------------------------------------------------------------------------------
+
+  // parameters: {NAME: VALUE} or {NAME: {value: VALUE, range: [LOW, HIGH]}}; values exact.
+  mpq_class number(const YAML::Node& n, const std::string& what) {
+    std::string text = y_.scalar(n, what);
+    std::string why;
+    auto p = Probability::parse(text, &why);
+    if (!p) y_.fail(n, what + " must be a number such as 0.115 or 1/6, got '" + text + "': " + why);
+    return p->exact();
+  }
+
+  void read_parameters(const YAML::Node& node) {
+    if (node.IsNull()) return;
+    std::vector<std::string> names;
+    for (auto& [key, value] : y_.entries(node, "parameters")) {
+      Parameter p;
+      p.name = y_.scalar(key, "a parameter name");
+      p.loc = y_.loc(key);
+      // The names an Expression can spell: a letter or '_', then letters, digits and '_'.
+      if (p.name.empty() || std::isdigit(static_cast<unsigned char>(p.name[0])) ||
+          p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
+        y_.fail(key, "parameter name '" + p.name + "' must be a letter or '_' followed by letters, digits and '_'");
+      const std::string what = "parameters." + p.name;
+      if (value.IsMap()) {
+        y_.entries(value, what, {"value", "range"});
+        p.nominal = number(y_.required(value, "value", what), what + ".value");
+        if (YAML::Node range = value["range"]) {
+          auto ends = y_.items(range, what + ".range");
+          if (ends.size() != 2) y_.fail(range, what + ".range must be a pair [LOW, HIGH], got " + std::to_string(ends.size()) + " items");
+          p.low = number(ends[0], what + ".range low");
+          p.high = number(ends[1], what + ".range high");
+          if (*p.low > *p.high) y_.fail(range, what + ".range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "] is empty: LOW must not exceed HIGH");
+          if (p.nominal < *p.low || p.nominal > *p.high)
+            y_.fail(value["value"], what + ".value " + exact_text(p.nominal) + " lies outside its range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "]");
+        }
+      } else {
+        p.nominal = number(value, what);
+      }
+      p.value = p.nominal;
+      names.push_back(p.name);
+      model_.parameters.push_back(std::move(p));
+    }
+    y_.set_parameters(names, nominal_point(model_));
   }
 
   // ---- world and task ---------------------------------------------------------------------------
@@ -275,9 +326,9 @@ private:
   Probability prob_text(const std::optional<std::string>& text, const YAML::Node& at, const std::string& what) {
     if (!text) return Probability::one();
     std::string why;
-    auto p = Probability::parse(*text, &why);
+    auto p = y_.parse_probability(*text, &why);
     if (!p) y_.fail(at, "the probability of " + what + " must be a number in [0, 1], got '" + *text + "': " + why);
-    if (sgn(p->exact()) < 0 || p->exact() > 1) y_.fail(at, "the probability of " + what + " must be in [0, 1], got " + *text);
+    if (sgn(p->exact()) < 0 || p->exact() > 1) y_.fail(at, "the probability of " + what + " must be in [0, 1], got " + yaml::Context::shown(*text, *p));
     return *p;
   }
 

@@ -34,6 +34,10 @@ std::string quoted(const std::string& s) {
 // A key or value in the YAML file: plain when that reads back as the same text, else quoted.
 std::string y(const std::string& s) { return plain_safe(s) ? s : quoted(s); }
 
+// A probability as the file writes it: a literal plain, an expression quoted (it may start with '-'
+// or hold '*', which YAML would read as a sequence or an alias).
+std::string prob(const Probability& p) { return p.expression() ? quoted(p.source_text()) : p.text(); }
+
 std::string istate_name(const Controller& c, IStateId m) { return m == kAnyIState ? "*" : c.istates.name(m); }
 
 std::string outcome_name(const Model& m, const Outcome& o) {
@@ -49,23 +53,36 @@ std::string outcome_name(const Model& m, const Outcome& o) {
 
 std::string display_name(const std::string& name) { return name; }
 
-std::string rule_text(const Model& model, const IStateRule& r) {
+namespace {
+
+// The rules in table notation with the probability's text given: its value (messages, reports) or
+// the expression as written (the model file).
+std::string istate_text(const Model& model, const IStateRule& r, const std::string& p) {
   const Controller& c = *model.controller;
-  return "IState(" + istate_name(c, r.in) + ", " + model.obs_name(r.on) + ", " + c.istates.name(r.to) + ") = " + r.p.text();
+  return "IState(" + istate_name(c, r.in) + ", " + model.obs_name(r.on) + ", " + c.istates.name(r.to) + ") = " + p;
 }
 
-std::string rule_text(const Model& model, const CommRule& r) {
+std::string comm_text(const Model& model, const CommRule& r, const std::string& p) {
   const Controller& c = *model.controller;
-  return "Comm(" + model.obs_name(r.on) + ", " + c.messages.name(r.send) + ") = " + r.p.text();
+  return "Comm(" + model.obs_name(r.on) + ", " + c.messages.name(r.send) + ") = " + p;
 }
 
-std::string rule_text(const Model& model, const ActRule& r) {
+std::string act_text(const Model& model, const ActRule& r, const std::string& p) {
   const Controller& c = *model.controller;
   std::string needs;
   for (MessageId m : r.needs) needs += (needs.empty() ? "" : ", ") + c.messages.name(m);
-  return "Act(" + model.obs_name(r.on) + ", " + istate_name(c, r.in) + ", {" + needs + "}, " + model.action_name(r.action) +
-         ") = " + r.p.text();
+  return "Act(" + model.obs_name(r.on) + ", " + istate_name(c, r.in) + ", {" + needs + "}, " + model.action_name(r.action) + ") = " + p;
 }
+
+std::string written(const IStateRule& r, const Model& m) { return istate_text(m, r, r.p.source_text()); }
+std::string written(const CommRule& r, const Model& m) { return comm_text(m, r, r.p.source_text()); }
+std::string written(const ActRule& r, const Model& m) { return act_text(m, r, r.p.source_text()); }
+
+}  // namespace
+
+std::string rule_text(const Model& model, const IStateRule& r) { return istate_text(model, r, r.p.text()); }
+std::string rule_text(const Model& model, const CommRule& r) { return comm_text(model, r, r.p.text()); }
+std::string rule_text(const Model& model, const ActRule& r) { return act_text(model, r, r.p.text()); }
 
 std::string write_model_yaml(const Model& m) {
   // Only task-graph worlds are written (mrsc synth and mrsc construction make them); writing a
@@ -75,6 +92,15 @@ std::string write_model_yaml(const Model& m) {
   o << "format: mrsc/1\n";
   if (!m.name.empty()) o << "name: " << quoted(m.name) << "\n";
   o << "robots: " << m.robots << "\n";
+  if (!m.parameters.empty()) {
+    // The current values (after --param) become the written file's values; expressions stay expressions.
+    o << "parameters:\n";
+    for (const auto& p : m.parameters) {
+      o << "  " << p.name << ": ";
+      if (p.low && p.high) o << "{value: " << exact_text(p.value) << ", range: [" << exact_text(*p.low) << ", " << exact_text(*p.high) << "]}\n";
+      else o << exact_text(p.value) << "\n";
+    }
+  }
   o << "world:\n";
   o << "  unlisted: " << (m.world.P.unlisted == UnlistedPolicy::Fail ? "fail" : "stay") << "\n";
   o << "  states:\n";
@@ -86,7 +112,7 @@ std::string write_model_yaml(const Model& m) {
       o << "      observe: {}\n";
     } else {
       o << "      observe:\n";
-      for (const auto& w : obs) o << "        " << y(m.obs_name(w.obs)) << ": " << w.p.text() << "\n";
+      for (const auto& w : obs) o << "        " << y(m.obs_name(w.obs)) << ": " << prob(w.p) << "\n";
     }
     const auto& acts = m.world.P.by_state[static_cast<std::size_t>(s)];
     if (!acts.empty()) {
@@ -94,7 +120,7 @@ std::string write_model_yaml(const Model& m) {
       for (const auto& e : acts) {
         o << "        " << y(m.action_name(e.action)) << ": {";
         for (std::size_t i = 0; i < e.outcomes.size(); ++i)
-          o << (i ? ", " : "") << y(outcome_name(m, e.outcomes[i])) << ": " << e.outcomes[i].p.text();
+          o << (i ? ", " : "") << y(outcome_name(m, e.outcomes[i])) << ": " << prob(e.outcomes[i].p);
         o << "}\n";
       }
     }
@@ -127,7 +153,7 @@ std::string write_model_yaml(const Model& m) {
     auto list = [&](const char* key, const auto& rules) {
       if (rules.empty()) return;
       o << "  " << key << ":\n";
-      for (const auto& r : rules) o << "    - " << quoted(rule_text(m, r)) << "\n";
+      for (const auto& r : rules) o << "    - " << quoted(written(r, m)) << "\n";
     };
     list("istate", c.istate);
     list("comm", c.comm);

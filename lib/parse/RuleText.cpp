@@ -74,16 +74,17 @@ public:
     out = std::string(s_.substr(start, pos_ - start));
     return true;
   }
-  // "= p" at the end, optional; p is kept as text for the reader to parse exactly.
+  // "= p" at the end, optional; p (the rest of the text) is kept for the reader to parse exactly.
   bool probability(std::optional<std::string>& out) {
     if (at_end()) return true;
     if (!accept('=')) return fail("expected \"= p\" or the end of the rule");
     skip_space();
-    std::size_t start = pos_;
-    while (pos_ < s_.size() && !is_space(s_[pos_])) ++pos_;
-    if (pos_ == start) return fail("expected a probability after \"=\"");
-    out = std::string(s_.substr(start, pos_ - start));
-    if (!at_end()) return fail("unexpected text after the probability");
+    // The rest of the rule: a number or an expression over the model's parameters ("1 - misread").
+    std::size_t start = pos_, end = s_.size();
+    while (end > start && is_space(s_[end - 1])) --end;
+    if (end == start) return fail("expected a probability after \"=\"");
+    out = std::string(s_.substr(start, end - start));
+    pos_ = s_.size();
     return true;
   }
   bool fail(std::string message) {

@@ -2,6 +2,7 @@
 // file:line:column, never a yaml-cpp exception escaping or a silent conversion.
 #include "mrsc/parse/YamlNodes.hpp"
 
+#include "mrsc/model/Expression.hpp"
 #include "mrsc/parse/RuleText.hpp"
 
 #include <yaml-cpp/depthguard.h>
@@ -228,13 +229,38 @@ std::vector<YAML::Node> Context::items(const YAML::Node& n, const std::string& w
   return out;
 }
 
+std::optional<Probability> Context::parse_probability(const std::string& text, std::string* why) const {
+  std::string literal_why;
+  if (auto p = Probability::parse(text, &literal_why)) return p;
+  std::string expr_why;
+  auto e = Expression::parse(text, parameter_names_, &expr_why);
+  if (!e) {
+    // Without declared parameters the text was meant as a number: say why it is not one, and what an
+    // expression would need.
+    if (why) *why = parameter_names_.empty() && expr_why.find("is not a declared parameter") == std::string::npos ? literal_why : expr_why;
+    return std::nullopt;
+  }
+  mpq_class value;
+  try {
+    value = e->evaluate(parameter_values_);
+  } catch (const std::domain_error&) {
+    if (why) *why = "it divides by zero at the parameters' values";
+    return std::nullopt;
+  }
+  return Probability::from_expression(std::make_shared<const Expression>(std::move(*e)), value);
+}
+
+std::string Context::shown(const std::string& text, const Probability& p) {
+  return p.expression() ? text + " = " + p.text() : text;
+}
+
 Probability Context::probability(const YAML::Node& n, const std::string& what) const {
   std::string text = scalar(n, what);
   std::string why;
-  auto p = Probability::parse(text, &why);
-  if (!p) fail(n, what + " must be a probability (a number in [0, 1] such as 0.25 or 1/6), got '" + text + "': " + why);
+  auto p = parse_probability(text, &why);
+  if (!p) fail(n, what + " must be a probability (a number in [0, 1] such as 0.25 or 1/6, or an expression over the declared parameters), got '" + text + "': " + why);
   if (sgn(p->exact()) < 0 || p->exact() > 1)
-    fail(n, what + " must be a probability in [0, 1], got " + text);
+    fail(n, what + " must be a probability in [0, 1], got " + shown(text, *p));
   return *p;
 }
 

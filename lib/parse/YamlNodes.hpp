@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -37,8 +38,19 @@ public:
   std::string scalar(const YAML::Node& n, const std::string& what) const;
   // A sequence's items; rejects anything else.
   std::vector<YAML::Node> items(const YAML::Node& n, const std::string& what) const;
-  // A probability in [0, 1], exactly (decimal or fraction).
+  // A probability in [0, 1], exactly (decimal or fraction), or an expression over the declared
+  // parameters (docs/model-format.md, "Parameters") whose value at the current point is in [0, 1].
   Probability probability(const YAML::Node& n, const std::string& what) const;
+
+  // The parameters probabilities may be written over: names in declaration order and their values.
+  void set_parameters(std::vector<std::string> names, std::vector<mpq_class> values) {
+    parameter_names_ = std::move(names);
+    parameter_values_ = std::move(values);
+  }
+  // A literal or an expression over the parameters, not range-checked; nullopt and *why on failure.
+  std::optional<Probability> parse_probability(const std::string& text, std::string* why) const;
+  // "1/2" for a literal, "1 - misread = 0.885" for an expression: how messages show a probability.
+  static std::string shown(const std::string& text, const Probability& p);
   // A whole number in [lo, hi].
   long long integer(const YAML::Node& n, const std::string& what, long long lo, long long hi) const;
 
@@ -47,6 +59,8 @@ public:
 
 private:
   std::string file_;
+  std::vector<std::string> parameter_names_;
+  std::vector<mpq_class> parameter_values_;
 };
 
 }  // namespace mrsc::yaml

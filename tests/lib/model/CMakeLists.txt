@@ -1,1 +1,1 @@
-mrsc_add_test(test_lib_model SOURCES probability_test.cpp controller_class_test.cpp files_test.cpp stop_condition_test.cpp LIBS mrsc_model)
+mrsc_add_test(test_lib_model SOURCES probability_test.cpp controller_class_test.cpp files_test.cpp stop_condition_test.cpp expression_test.cpp LIBS mrsc_model)

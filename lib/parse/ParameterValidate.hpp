@@ -1,0 +1,38 @@
+// The parameter checks of docs/model-format.md ("Parameters"): every probability in [0, 1] and every
+// distribution summing right at the current point and over the whole declared range; --param values.
+#pragma once
+
+#include "mrsc/model/Model.hpp"
+#include "mrsc/parse/ModelReader.hpp"
+
+#include <gmpxx.h>
+
+#include <string>
+#include <vector>
+
+namespace mrsc {
+
+// Every probability of the model lies in [0, 1] at the current parameter point (the reader checks
+// literals as it reads them; after set_parameter_values the expressions need it again).
+void check_probabilities_at_point(const Model& model);
+
+// Over the declared ranges (parameters with a range vary over it, the others stay at their value):
+// every expression-bearing probability stays in [0, 1], every outcome distribution sums to 1 and every
+// observation distribution to at most 1 (within the 1e-9 tolerance). Throws InputError naming a point
+// that breaks it; appends a warning when neither a proof nor a counterexample was found.
+void validate_parameter_ranges(const Model& model, std::vector<Diagnostic>& warnings);
+
+// One --param NAME=VALUE setting.
+struct ParameterSetting {
+  std::string name;
+  mpq_class value;
+};
+
+// Sets the named parameters (unknown name, or a value outside the declared range: InputError naming
+// it), re-evaluates every expression and re-validates the model at the new point.
+void apply_parameter_settings(Model& model, const std::vector<ParameterSetting>& settings);
+
+// "misread=0.3, p_slip=1/50": a parameter point as messages show it (only the ids listed).
+std::string point_text(const Model& model, const std::vector<mpq_class>& point, const std::vector<int>& ids);
+
+}  // namespace mrsc
