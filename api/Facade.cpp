@@ -5,6 +5,7 @@
 #include "mrsc/construction/Layout.hpp"
 #include "mrsc/construction/ModelFile.hpp"
 #include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Parameters.hpp"
 #include "mrsc/model/Underflow.hpp"
@@ -120,7 +121,7 @@ void set_robots(LoadedModel& model, long long n) {
 
 std::vector<std::string> parameter_names(const LoadedModel& lm) {
   const Model& m = lm.model;
-  std::vector<std::string> out;
+  std::vector<std::string> out = mrsc::parameter_names(m);  // the declared parameters first
   for (StateId s = 0; s < m.state_count(); ++s)
     for (const auto& w : m.world.O.by_state[static_cast<std::size_t>(s)]) out.push_back("O(" + m.state_name(s) + ", " + m.obs_name(w.obs) + ")");
   if (m.controller) {
@@ -131,8 +132,14 @@ std::vector<std::string> parameter_names(const LoadedModel& lm) {
   return out;
 }
 
+void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settings) { apply_parameter_settings(lm.model, settings); }
+
 void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
   Model& m = lm.model;
+  if (find_parameter(m, name)) {  // a declared parameter (docs/model-format.md, "Parameters") comes first
+    set_parameters(lm, {parse_parameter_setting(name + "=" + value)});
+    return;
+  }
   const Probability p = parse_value(name, value);
   bool done = false;
   if (auto o = observation_name(name)) {
@@ -212,29 +219,6 @@ int AnalyzeReport::exit_code() const {
   return 0;
 }
 
-ParamRange parse_param_range(std::string_view text) {
-  const std::string t(text);
-  const auto eq = t.find('=');
-  const auto colon = eq == std::string::npos ? std::string::npos : t.find(':', eq);
-  if (eq == std::string::npos || eq == 0 || colon == std::string::npos)
-    throw InputError("--param '" + t + "': expected NAME=LOW:HIGH (a declared parameter and its interval)");
-  ParamRange r;
-  r.name = t.substr(0, eq);
-  auto number = [&](const std::string& s, const char* what) {
-    std::string why;
-    const auto p = Probability::parse(s, &why);  // decimals and fractions, read exactly
-    if (!p) throw InputError("--param '" + t + "': the " + std::string(what) + " '" + s + "' is not a number (" + why + ")");
-    return p->exact();
-  };
-  const mpq_class lo = number(t.substr(eq + 1, colon - eq - 1), "low end"), hi = number(t.substr(colon + 1), "high end");
-  if (lo > hi) throw InputError("--param '" + t + "': the low end is above the high end");
-  // The box is of doubles: widened outward to the nearest doubles when an end is not one.
-  const Interval l = enclose(lo), h = enclose(hi);
-  r.low = l.lo;
-  r.high = h.hi;
-  return r;
-}
-
 namespace {
 
 // The bounds of --param NAME=LOW:HIGH: the names resolved, the box checked against the declared
@@ -243,7 +227,12 @@ void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& 
   ParameterBox box;
   std::vector<int> ids;
   for (const std::string& text : request.param_ranges) {
-    const ParamRange r = parse_param_range(text);
+    const auto iv = parse_parameter_interval(text);
+    if (!iv) throw InputError("--param '" + text + "': expected NAME=LOW:HIGH");
+    struct {
+      std::string name;
+      double low, high;
+    } r{iv->name, enclose(iv->low).lo, enclose(iv->high).hi};  // widened outward to doubles when an end is not one
     const auto id = find_parameter(m, r.name);
     if (!id) {
       std::string known;
@@ -253,7 +242,7 @@ void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& 
     }
     if (std::find(ids.begin(), ids.end(), *id) != ids.end()) throw InputError("--param " + r.name + " is given twice");
     const Parameter& p = m.parameters[static_cast<std::size_t>(*id)];
-    if (p.low && p.high && (mpq_class(r.low) < *p.low || mpq_class(r.high) > *p.high))
+    if (p.low && p.high && (iv->low < *p.low || iv->high > *p.high))
       throw InputError("--param " + text + ": outside the range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "] that " +
                        m.file + ":" + std::to_string(p.loc.line) + " declares for " + r.name + " (the model is valid only there)");
     ids.push_back(*id);

@@ -6,6 +6,7 @@
 #include "mrsc/model/Files.hpp"
 #include "mrsc/model/Model.hpp"
 #include "mrsc/montecarlo/Simulate.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/parse/ModelReader.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Bounds.hpp"
@@ -60,6 +61,8 @@ inline constexpr long long kMaxRobots = 1000000;
 void set_robots(LoadedModel& model, long long n);
 
 // The probabilities that can be changed by name (set_parameter):
+//   NAME                       a parameter the file declares (`parameters:`): every expression over it
+//                              is re-evaluated; it takes precedence over the names below;
 //   "O(S, x)"                  the probability that task state S gives observation x (listed in S);
 //   "Act(x, m, {c...}, a)"     an Act rule by its text without " = p", as `mrsc check` prints it;
 //   "IState(m, x, m')", "Comm(x, c)"   the same for IState and Comm rules;
@@ -68,6 +71,9 @@ std::vector<std::string> parameter_names(const LoadedModel& model);
 // Sets one to `value` (a probability literal: "0.115", "23/200"), then validates the model again as
 // the reader does (sums, ranges). Throws InputError naming the parameter.
 void set_parameter(LoadedModel& model, const std::string& name, const std::string& value);
+// Sets declared parameters (--param NAME=VALUE), re-evaluates and re-validates; InputError naming an
+// unknown name (with the declared ones) or a value outside the declared range.
+void set_parameters(LoadedModel& model, const std::vector<ParameterSetting>& settings);
 
 // A model given to simulate/analyze must have a controller; throws InputError naming the file.
 const Controller& require_controller(const Model& model);
@@ -111,18 +117,12 @@ struct AnalyzeRequest {
   std::vector<std::string> properties;  // --property, as by mrsc query
   bool picture = false;  // compute the numbers of the task DAG picture (explain's, without paths)
   const StopCondition* stop = nullptr;
-  // --param NAME=LOW:HIGH (repeatable, parse_param_range): also bound P(success) and P(failure) over
+  // --param NAME=LOW:HIGH (repeatable, parse_parameter_interval): also bound P(success) and P(failure) over
   // that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to bound_gap.
   std::vector<std::string> param_ranges;
   double bound_gap = 1e-3;
 };
 
-// One --param NAME=LOW:HIGH: a declared parameter's interval. InputError names what is wrong.
-struct ParamRange {
-  std::string name;
-  double low = 0.0, high = 0.0;
-};
-ParamRange parse_param_range(std::string_view text);
 
 struct AnalyzeReport {
   LoadedModel model;  // with the robots applied

@@ -7,6 +7,7 @@
 #include "RunControl.hpp"
 
 #include "mrsc/api/Json.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
@@ -35,7 +36,7 @@ struct AnalyzeArgs {
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, checked as by mrsc query
   std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
-  std::vector<std::string> param_ranges; // --param NAME=LOW:HIGH: bounds over that box
+  std::vector<std::string> param_ranges; // the --param NAME=LOW:HIGH among the run's --param (run_analyze)
   double bound_gap = 1e-3;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
@@ -126,7 +127,16 @@ struct Pictures {
   }
 };
 
-int run_analyze(const AnalyzeArgs& opt) {
+int run_analyze(const AnalyzeArgs& given) {
+  // Here --param takes both forms: NAME=LOW:HIGH asks for bounds over that interval (the facade's),
+  // NAME=VALUE sets a value as on every command (RunContext).
+  AnalyzeArgs opt = given;
+  opt.run = std::make_shared<RunArgs>(*given.run);
+  opt.run->params.clear();
+  for (const std::string& text : given.run->params) {
+    if (parse_parameter_interval(text)) opt.param_ranges.push_back(text);
+    else opt.run->params.push_back(text);
+  }
   RunContext ctx(*opt.run, "analyze", opt.json);
   Pictures pictures(opt);
   // The computation is the facade's (api/Facade.hpp); this prints its report.
@@ -143,7 +153,7 @@ int run_analyze(const AnalyzeArgs& opt) {
   request.stop = ctx.stop();
   request.param_ranges = opt.param_ranges;
   request.bound_gap = opt.bound_gap;
-  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   const Model& m = rep.model.model;
   const AnalysisResult& res = rep.result;
   const std::vector<Property>& props = rep.properties;
@@ -241,15 +251,11 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->type_name("FILE");
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
-  cmd->add_option("--param", opt->param_ranges,
-                  "NAME=LOW:HIGH (repeatable): also bound P(success) and P(failure) at every point of that box of named "
-                  "parameters, with the point where P(success) is lowest")
-      ->allow_extra_args(false)
-      ->type_name("NAME=LOW:HIGH");
   cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
       ->check(CLI::Range(1e-12, 1.0))
       ->capture_default_str();
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }
 
