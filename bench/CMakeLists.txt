@@ -15,3 +15,7 @@ target_compile_definitions(mrsc-bench-chain PRIVATE MRSC_SOURCE_DIR="${PROJECT_S
 add_executable(mrsc-bench-foraging bench_foraging.cpp)
 target_link_libraries(mrsc-bench-foraging PRIVATE mrsc_analysis mrsc_montecarlo mrsc_parse benchmark::benchmark)
 target_compile_definitions(mrsc-bench-foraging PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mrsc-bench-bounds bench_bounds.cpp)
+target_link_libraries(mrsc-bench-bounds PRIVATE mrsc_api benchmark::benchmark)
+target_compile_definitions(mrsc-bench-bounds PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -129,3 +129,58 @@ TEST_CASE("simulate --json estimates the hand-derived P(success) of the stateles
     CHECK(j["p_failure"]["estimate"].get<double>() == Approx(1 - exact).margin(0.015));
   }
 }
+
+TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the worst point's own analysis lies in the bounds", "[cli][bounds]") {
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-cli-bounds-test";
+  std::filesystem::create_directories(dir);
+  const auto model = (dir / "m.yaml").string();
+  {
+    std::FILE* f = std::fopen(model.c_str(), "w");
+    std::fputs("format: mrsc/1\nrobots: 2\nparameters:\n  misread: {value: 0.115, range: [0.05, 0.2]}\n  p_slip: 0.01\n"
+               "world:\n  states:\n    S0:\n      observe: {x: \"1 - misread\", y: misread}\n"
+               "      act: {a: {T: \"0.985 * (1 - p_slip)\", fail: \"1 - 0.985 * (1 - p_slip)\"}}\n"
+               "task: {start: S0, terminal: [T], edges: [[S0, T]]}\n"
+               "controller:\n  act:\n    - \"Act(x, *, {}, a) = 0.5\"\n",
+               f);
+    std::fclose(f);
+  }
+  const auto r = run_mrsc("analyze " + quote(model) + " --param misread=0.08:0.15 --param p_slip=0:0.05 --bound-gap 1e-4 --json");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& b = j.at("p_success_bounds");
+  const double low = b.at("low"), high = b.at("high"), gap = b.at("gap");
+  CHECK(low <= high);
+  CHECK(b.at("gap_reached") == true);
+  CHECK(gap <= 1e-4);
+  CHECK(j.at("p_failure_bounds").at("low").get<double>() <= j.at("p_failure_bounds").at("high").get<double>());
+  // The worst point, analysed on its own with --param NAME=VALUE, gives the value in [low, low + gap].
+  auto at = [&](const nlohmann::json& point) {
+    char args[256];
+    std::snprintf(args, sizeof args, " --param misread=%.17g --param p_slip=%.17g --json", point.at("misread").get<double>(),
+                  point.at("p_slip").get<double>());
+    const auto one = run_mrsc("analyze " + quote(model) + args);
+    REQUIRE(one.code == 0);
+    return nlohmann::json::parse(one.out).at("p_success").get<double>();
+  };
+  const double worst = at(b.at("worst"));
+  CHECK(worst >= low - 1e-12);
+  CHECK(worst <= low + 1e-4 + 1e-12);
+  CHECK(at(b.at("best")) <= high + 1e-12);
+  // Every point of the box lies within the bounds (a few, spread over it).
+  for (const auto& [m, s] : std::vector<std::pair<double, double>>{{0.08, 0}, {0.15, 0.05}, {0.1, 0.02}, {0.13, 0.04}}) {
+    const double v = at(nlohmann::json{{"misread", m}, {"p_slip", s}});
+    CHECK(v >= low - 1e-12);
+    CHECK(v <= high + 1e-12);
+  }
+  // Bad boxes: exit 2 naming the parameter.
+  auto unknown = run_mrsc("analyze " + quote(model) + " --param misreed=0.1:0.2");
+  CHECK(unknown.code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("misreed") && Catch::Contains("misread, p_slip"));
+  auto outside = run_mrsc("analyze " + quote(model) + " --param misread=0.01:0.1");
+  CHECK(outside.code == 2);
+  CHECK_THAT(outside.err, Catch::Contains("outside the range [0.05, 0.2]"));
+  auto help = run_mrsc("analyze --help");
+  CHECK_THAT(help.out, Catch::Contains("NAME=LOW:HIGH") && Catch::Contains("--bound-gap"));
+  std::filesystem::remove_all(dir);
+}

@@ -122,9 +122,10 @@ BoxProblem named_box_problem(const Model& model, const std::vector<int>& paramet
     return std::make_pair(a.p_success.value, a.p_failure.value);
   };
   out.enclose = [copy, move_to, base, parameters, options](const ParameterBox& b) {
-    // The world layer leaves out probabilities that are 0 (and treats some that are 1 specially) at
-    // the model's current point: built at the box's centre, the chain's structure is right for the
-    // whole box only when no expression is 0 or 1 there without being so over the whole box.
+    // The task-graph world leaves out probabilities that are 0 at the model's current point: built at
+    // the box's centre, the chain's structure is right for the whole box only when no expression is 0
+    // there without being 0 over the whole box. (The population world, which also treats 1 specially,
+    // is refused above.)
     std::vector<double> mid(parameters.size());
     for (std::size_t k = 0; k < mid.size(); ++k) mid[k] = 0.5 * (b.low[k] + b.high[k]);
     move_to(mid);
@@ -144,7 +145,7 @@ BoxProblem named_box_problem(const Model& model, const std::vector<int>& paramet
         structure_holds = false;  // a divisor may be 0 somewhere in this box
         return;
       }
-      if ((p.is_zero() && !(r.low == 0 && r.high == 0)) || (p.is_one() && !(r.low == 1 && r.high == 1))) structure_holds = false;
+      if (p.is_zero() && !(r.low == 0 && r.high == 0)) structure_holds = false;
     });
     if (!structure_holds) return ChainBounds{};  // [0, 1] both: sound, and the halves are tried again
     BuildOptions build = options.build;
@@ -195,11 +196,19 @@ BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& bo
     if ((options.stop && options.stop->stop_requested()) || static_cast<int>(leaves.size()) >= options.max_boxes) break;
     // The leaf that holds the side with the larger gap back.
     const bool low_side = out.gap_low >= out.gap_high;
+    // Ties (boxes with trivial bounds, say) go to the larger box.
+    auto size = [&](const ParameterBox& b) {
+      double v = 1.0;
+      for (std::size_t k = 0; k < dims; ++k)
+        if (box.high[k] > box.low[k]) v *= (b.high[k] - b.low[k]) / (box.high[k] - box.low[k]);
+      return v;
+    };
     std::size_t pick = 0;
-    for (std::size_t i = 1; i < leaves.size(); ++i)
-      if (low_side ? leaves[i].bounds.success.low < leaves[pick].bounds.success.low
-                   : leaves[i].bounds.success.high > leaves[pick].bounds.success.high)
-        pick = i;
+    for (std::size_t i = 1; i < leaves.size(); ++i) {
+      const double a = low_side ? -leaves[i].bounds.success.low : leaves[i].bounds.success.high;
+      const double b = low_side ? -leaves[pick].bounds.success.low : leaves[pick].bounds.success.high;
+      if (a > b || (a == b && size(leaves[i].box) > size(leaves[pick].box))) pick = i;
+    }
     const ParameterBox b = leaves[pick].box;
     std::size_t dim = 0;
     double widest = -1.0;

@@ -121,8 +121,8 @@ TEST_CASE("bounds over a box of rule probabilities contain the exact value at ra
     bo.max_boxes = 400;
     const BoxBoundsResult r = bound_over_box(problem, box, bo);
     CHECK(r.success.low <= r.success.high);
-    CHECK(r.success.low <= r.worst.p_success);
-    CHECK(r.best.p_success <= r.success.high);
+    CHECK(r.success.low <= r.worst.p_success + 1e-12);  // a point's value is a double analysis (rounding)
+    CHECK(r.best.p_success <= r.success.high + 1e-12);
     if (r.reached) {
       CHECK(r.worst.p_success - r.success.low <= bo.gap);
       ++proper;
@@ -196,8 +196,8 @@ TEST_CASE("bounds over a box of named parameters contain the exact value at rand
     bo.max_boxes = 400;
     const BoxBoundsResult r = bound_over_box(problem, box, bo);
     CHECK(r.success.low <= r.success.high);
-    CHECK(r.success.low <= r.worst.p_success);
-    CHECK(r.best.p_success <= r.success.high);
+    CHECK(r.success.low <= r.worst.p_success + 1e-12);  // a point's value is a double analysis (rounding)
+    CHECK(r.best.p_success <= r.success.high + 1e-12);
     if (r.reached) {
       CHECK(r.worst.p_success - r.success.low <= bo.gap);
       ++proper;
