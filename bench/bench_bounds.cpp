@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -26,9 +27,12 @@ void BM_BoundsTask1Table52(benchmark::State& state) {
     }
     request.bound_gap = 1e-3;
     rep = mrsc::analyze(std::move(model), request);
-    benchmark::DoNotOptimize(rep.bounds->success.low);
+    const double low = rep.bounds->success.low;  // a copy: DoNotOptimize may move its operand through a register
+    benchmark::DoNotOptimize(low);
   }
   const mrsc::BoxBoundsResult& b = *rep.bounds;
+  std::fprintf(stderr, "P(success) in [%.12g, %.12g], worst %.12g, best %.12g, %d boxes, %d evaluations\n", b.success.low, b.success.high,
+               b.worst.p_success, b.best.p_success, b.boxes, b.evaluations);
   state.counters["low"] = b.success.low;
   state.counters["high"] = b.success.high;
   state.counters["gap"] = std::max(b.gap_low, b.gap_high);
