@@ -38,6 +38,7 @@ struct AnalyzeArgs {
   std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
   std::vector<std::string> param_ranges; // the --param NAME=LOW:HIGH among the run's --param (run_analyze)
   double bound_gap = 1e-3;
+  CLI::Option* bound_gap_option = nullptr;  // to tell a --bound-gap given without an interval
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -137,6 +138,8 @@ int run_analyze(const AnalyzeArgs& given) {
     if (parse_parameter_interval(text)) opt.param_ranges.push_back(text);
     else opt.run->params.push_back(text);
   }
+  if (opt.param_ranges.empty() && opt.bound_gap_option && opt.bound_gap_option->count() > 0)
+    throw InputError("--bound-gap needs a box to bound over: --param NAME=LOW:HIGH");
   RunContext ctx(*opt.run, "analyze", opt.json);
   Pictures pictures(opt);
   // The computation is the facade's (api/Facade.hpp); this prints its report.
@@ -251,7 +254,7 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->type_name("FILE");
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
-  cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
+  opt->bound_gap_option = cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
       ->check(CLI::Range(1e-12, 1.0))
       ->capture_default_str();
   add_run_options(cmd, opt->run, true);

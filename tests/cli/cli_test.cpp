@@ -180,6 +180,11 @@ TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the wor
   auto outside = run_mrsc("analyze " + quote(model) + " --param misread=0.01:0.1");
   CHECK(outside.code == 2);
   CHECK_THAT(outside.err, Catch::Contains("outside the range [0.05, 0.2]"));
+  auto gap_alone = run_mrsc("analyze " + quote(model) + " --bound-gap 0.01");
+  CHECK(gap_alone.code == 2);
+  CHECK_THAT(gap_alone.err, Catch::Contains("--bound-gap needs a box"));
+  auto interval_elsewhere = run_mrsc("simulate " + quote(model) + " --param misread=0.08:0.15");
+  CHECK(interval_elsewhere.code == 2);
   auto help = run_mrsc("analyze --help");
   CHECK_THAT(help.out, Catch::Contains("NAME=LOW:HIGH") && Catch::Contains("--bound-gap"));
   std::filesystem::remove_all(dir);
