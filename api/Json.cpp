@@ -201,6 +201,7 @@ nlohmann::json analyze_json(const AnalyzeReport& rep) {
                              {"boxes", b.boxes},
                              {"evaluations", b.evaluations},
                              {"seconds", b.seconds},
+                             {"iteration_converged", b.converged},
                              {"method", "interval-chain IMC relaxation, branch and bound"}};
     j["p_failure_bounds"] = {{"low", b.failure.low}, {"high", b.failure.high}};
   }

@@ -94,6 +94,8 @@ void print_bounds(const AnalyzeReport& rep) {
     std::printf("  %-22s %.3g after %d boxes, %d exact evaluations, %.2f s\n", "gap", gap, b.boxes, b.evaluations, b.seconds);
   else
     std::printf("  %-22s gap not reached: %.3g after %.3g s (%d boxes, %d exact evaluations)\n", "gap", gap, b.seconds, b.boxes, b.evaluations);
+  if (!b.converged)
+    std::printf("  %-22s some interval-chain iterations stopped before converging: sound, but looser than they could be\n", "note:");
 }
 
 // The --dot and --svg files, opened before the analysis so that a directory that does not exist or a
