@@ -1,4 +1,5 @@
-// The interval chain's IMC bounds and the branch and bound over a parameter box (Bounds.hpp).
+// The interval chain's IMC bounds and the branch and bound over a parameter box (Bounds.hpp), and the
+// two problems it is run on: named parameters (expressions) and rule probabilities.
 #include "mrsc/verifier/analysis/Bounds.hpp"
 
 #include "mrsc/model/Errors.hpp"
