@@ -5,6 +5,9 @@
 #include "mrsc/construction/Layout.hpp"
 #include "mrsc/construction/ModelFile.hpp"
 #include "mrsc/model/ControllerClass.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
+#include "mrsc/model/Expression.hpp"
+#include "mrsc/model/Parameters.hpp"
 #include "mrsc/model/Underflow.hpp"
 #include "mrsc/parse/ModelValidate.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
@@ -13,7 +16,10 @@
 #include "mrsc/verifier/checks/PopulationChecks.hpp"
 #include "mrsc/verifier/solver/SolverOptions.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
+#include <stdexcept>
 
 namespace mrsc {
 namespace {
@@ -115,7 +121,7 @@ void set_robots(LoadedModel& model, long long n) {
 
 std::vector<std::string> parameter_names(const LoadedModel& lm) {
   const Model& m = lm.model;
-  std::vector<std::string> out;
+  std::vector<std::string> out = mrsc::parameter_names(m);  // the declared parameters first
   for (StateId s = 0; s < m.state_count(); ++s)
     for (const auto& w : m.world.O.by_state[static_cast<std::size_t>(s)]) out.push_back("O(" + m.state_name(s) + ", " + m.obs_name(w.obs) + ")");
   if (m.controller) {
@@ -126,8 +132,14 @@ std::vector<std::string> parameter_names(const LoadedModel& lm) {
   return out;
 }
 
+void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settings) { apply_parameter_settings(lm.model, settings); }
+
 void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
   Model& m = lm.model;
+  if (find_parameter(m, name)) {  // a declared parameter (docs/model-format.md, "Parameters") comes first
+    set_parameters(lm, {parse_parameter_setting(name + "=" + value)});
+    return;
+  }
   const Probability p = parse_value(name, value);
   bool done = false;
   if (auto o = observation_name(name)) {
@@ -207,6 +219,71 @@ int AnalyzeReport::exit_code() const {
   return 0;
 }
 
+namespace {
+
+// The bounds of --param NAME=LOW:HIGH: the names resolved, the box checked against the declared
+// ranges and every expression's range over it against [0, 1], then branch and bound.
+void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& request, AnalysisOptions a) {
+  ParameterBox box;
+  std::vector<int> ids;
+  for (const std::string& text : request.param_ranges) {
+    const auto iv = parse_parameter_interval(text);
+    if (!iv) throw InputError("--param '" + text + "': expected NAME=LOW:HIGH");
+    struct {
+      std::string name;
+      double low, high;
+    } r{iv->name, enclose(iv->low).lo, enclose(iv->high).hi};  // widened outward to doubles when an end is not one
+    const auto id = find_parameter(m, r.name);
+    if (!id) {
+      std::string known;
+      for (const std::string& n : parameter_names(m)) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("--param " + r.name + ": " + m.file + " declares no parameter of that name (" +
+                       (known.empty() ? "it has no parameters section" : "it declares " + known) + ")");
+    }
+    if (std::find(ids.begin(), ids.end(), *id) != ids.end()) throw InputError("--param " + r.name + " is given twice");
+    const Parameter& p = m.parameters[static_cast<std::size_t>(*id)];
+    if (p.low && p.high && (iv->low < *p.low || iv->high > *p.high))
+      throw InputError("--param " + text + ": outside the range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "] that " +
+                       m.file + ":" + std::to_string(p.loc.line) + " declares for " + r.name + " (the model is valid only there)");
+    ids.push_back(*id);
+    box.low.push_back(r.low);
+    box.high.push_back(r.high);
+    rep.bound_names.push_back(r.name);
+  }
+  // Every probability must stay a probability over the whole box (the enclosure may be a little wider).
+  ParameterBox all;
+  for (const mpq_class& v : current_point(m)) {
+    const Interval x = enclose(v);
+    all.named.push_back(ParamInterval{x.lo, x.hi});
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) all.named[static_cast<std::size_t>(ids[k])] = ParamInterval{box.low[k], box.high[k]};
+  for_each_probability(m, [&](const Probability& p) {
+    if (!p.expression()) return;
+    ParamInterval r{0, 1};
+    try {
+      r = p.expression()->range(all.named);
+    } catch (const std::domain_error&) {
+      throw InputError("--param: the probability '" + p.expression()->text() + "' may divide by zero over the box");
+    }
+    if (r.low < -1e-12 || r.high > 1 + 1e-12) {
+      std::ostringstream o;
+      o << "--param: over the box, the probability '" << p.expression()->text() << "' of " << m.file << " ranges over [" << r.low
+        << ", " << r.high << "], outside [0, 1]; narrow the box";
+      throw InputError(o.str());
+    }
+  });
+  // The inner analyses run whole; the search polls the time limit between its steps.
+  a.solver.stop = nullptr;
+  a.build.stop = nullptr;
+  if (a.solver.kind == solver::SolverKind::Rational) a.solver.kind = solver::SolverKind::Topological;
+  BoxBoundsOptions bo;
+  bo.gap = request.bound_gap;
+  bo.stop = request.stop;
+  rep.bounds = bound_over_box(named_box_problem(m, ids, a), box, bo);
+}
+
+}  // namespace
+
 AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   AnalyzeReport rep;
   if (request.robots) set_robots(model, *request.robots);
@@ -221,6 +298,7 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   if (request.horizon) a.horizon = *request.horizon;
   if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis
   rep.result = analyze(m, a);
+  if (!request.param_ranges.empty()) bound_parameters(rep, m, request, a);
   if (!rep.properties.empty()) {
     QueryOptions q;
     q.solver = a.solver;

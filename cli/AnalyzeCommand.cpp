@@ -7,6 +7,7 @@
 #include "RunControl.hpp"
 
 #include "mrsc/api/Json.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/parse/ModelWriter.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -34,6 +36,9 @@ struct AnalyzeArgs {
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, checked as by mrsc query
   std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
+  std::vector<std::string> param_ranges; // the --param NAME=LOW:HIGH among the run's --param (run_analyze)
+  double bound_gap = 1e-3;
+  CLI::Option* bound_gap_option = nullptr;  // to tell a --bound-gap given without an interval
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -70,6 +75,29 @@ void print_explanation(const Model& m, const Explanation& e) {
   }
 }
 
+void print_bounds(const AnalyzeReport& rep) {
+  const BoxBoundsResult& b = *rep.bounds;
+  auto at = [&](const BoxPoint& p) {
+    std::string s;
+    for (std::size_t k = 0; k < rep.bound_names.size(); ++k) s += (k ? ", " : "") + rep.bound_names[k] + " = " + g(p.point[k]);
+    return s;
+  };
+  std::string names;
+  for (const std::string& n : rep.bound_names) names += (names.empty() ? "" : ", ") + n;
+  std::printf("\n  bounds valid at every point of the box of %s (interval chain, IMC relaxation, branch and bound)\n", names.c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(success)", g(b.success.low).c_str(), g(b.success.high).c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(failure)", g(b.failure.low).c_str(), g(b.failure.high).c_str());
+  std::printf("  %-22s %s at %s\n", "lowest P(success) found", g(b.worst.p_success).c_str(), at(b.worst).c_str());
+  std::printf("  %-22s %s at %s\n", "highest found", g(b.best.p_success).c_str(), at(b.best).c_str());
+  const double gap = std::max(b.gap_low, b.gap_high);
+  if (b.reached)
+    std::printf("  %-22s %.3g after %d boxes, %d exact evaluations, %.2f s\n", "gap", gap, b.boxes, b.evaluations, b.seconds);
+  else
+    std::printf("  %-22s gap not reached: %.3g after %.3g s (%d boxes, %d exact evaluations)\n", "gap", gap, b.seconds, b.boxes, b.evaluations);
+  if (!b.converged)
+    std::printf("  %-22s some interval-chain iterations stopped before converging: sound, but looser than they could be\n", "note:");
+}
+
 // The --dot and --svg files, opened before the analysis so that a directory that does not exist or a
 // missing Graphviz stops the run at once (exit 2); written after it, whole or not at all.
 struct Pictures {
@@ -102,7 +130,18 @@ struct Pictures {
   }
 };
 
-int run_analyze(const AnalyzeArgs& opt) {
+int run_analyze(const AnalyzeArgs& given) {
+  // Here --param takes both forms: NAME=LOW:HIGH asks for bounds over that interval (the facade's),
+  // NAME=VALUE sets a value as on every command (RunContext).
+  AnalyzeArgs opt = given;
+  opt.run = std::make_shared<RunArgs>(*given.run);
+  opt.run->params.clear();
+  for (const std::string& text : given.run->params) {
+    if (parse_parameter_interval(text)) opt.param_ranges.push_back(text);
+    else opt.run->params.push_back(text);
+  }
+  if (opt.param_ranges.empty() && opt.bound_gap_option && opt.bound_gap_option->count() > 0)
+    throw InputError("--bound-gap needs a box to bound over: --param NAME=LOW:HIGH");
   RunContext ctx(*opt.run, "analyze", opt.json);
   Pictures pictures(opt);
   // The computation is the facade's (api/Facade.hpp); this prints its report.
@@ -117,7 +156,9 @@ int run_analyze(const AnalyzeArgs& opt) {
   request.properties = opt.properties;
   request.picture = pictures.wanted();
   request.stop = ctx.stop();
-  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes()), request);
+  request.param_ranges = opt.param_ranges;
+  request.bound_gap = opt.bound_gap;
+  const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   const Model& m = rep.model.model;
   const AnalysisResult& res = rep.result;
   const std::vector<Property>& props = rep.properties;
@@ -184,6 +225,7 @@ int run_analyze(const AnalyzeArgs& opt) {
   for (const auto& f : files)
     std::printf("wrote %s (the task DAG: %d states, %zu edges)\n", f["path"].get<std::string>().c_str(), m.state_count(),
                 m.task.edges.size());
+  if (rep.bounds) print_bounds(rep);
   if (query_result) {
     std::printf("\n  properties (mrsc query: a chain of %d moments)\n", query_result->moments);
     print_properties(props, *query_result);
@@ -214,7 +256,11 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->type_name("FILE");
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
+  opt->bound_gap_option = cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
+      ->check(CLI::Range(1e-12, 1.0))
+      ->capture_default_str();
   add_run_options(cmd, opt->run, true);
+  add_param_option(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });
 }
 
