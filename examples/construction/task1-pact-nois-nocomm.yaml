@@ -4,201 +4,207 @@
 format: mrsc/1
 name: "Construction Task 1"
 robots: 8
+parameters:
+  misread_flush: 0.115
+  misread_corner: 0.01
+  place_flush: 0.985
+  place_corner: 0.78
+  perceive: 1
 world:
   unlisted: stay
   states:
     S1:
       observe:
-        "<CORNER B R>": 0.0575
-        "<CORNER R B>": 0.0575
-        "<FLUSH B R>": 0.4425
-        "<FLUSH R B>": 0.4425
+        "<CORNER B R>": "perceive * misread_flush / 2"
+        "<CORNER R B>": "perceive * misread_flush / 2"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 2"
+        "<FLUSH R B>": "perceive * (1 - misread_flush) / 2"
       act:
-        "<G RIGHT FLUSH R B>": {S2: 0.985, fail: 0.015}
-        "<R LEFT FLUSH B R>": {fail: 1}
+        "<G RIGHT FLUSH R B>": {S2: "place_flush", fail: "(1 - place_flush)"}
+        "<R LEFT FLUSH B R>": {fail: "(1 - place_flush) + place_flush"}
         "<G CORNER B R>": {fail: 1}
     S2:
       observe:
-        "<CORNER B R>": 23/600
-        "<CORNER G B>": 0.33
-        "<CORNER R G>": 23/600
-        "<FLUSH B R>": 0.295
-        "<FLUSH G B>": 1/300
-        "<FLUSH R G>": 0.295
+        "<CORNER B R>": "perceive * misread_flush / 3"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 3"
+        "<CORNER R G>": "perceive * misread_flush / 3"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 3"
+        "<FLUSH G B>": "perceive * misread_corner / 3"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 3"
       act:
-        "<Y CORNER G B>": {S3: 0.78, fail: 0.22}
-        "<R LEFT FLUSH B R>": {fail: 1}
+        "<Y CORNER G B>": {S3: "place_corner", fail: "(1 - place_corner)"}
+        "<R LEFT FLUSH B R>": {fail: "(1 - place_flush) + place_flush"}
         "<G CORNER B R>": {fail: 1}
-        "<C LEFT FLUSH R G>": {fail: 1}
+        "<C LEFT FLUSH R G>": {fail: "(1 - place_flush) + place_flush"}
         "<Bl CORNER R G>": {fail: 1}
     S3:
       observe:
-        "<CORNER B R>": 0.02875
-        "<CORNER G Y>": 0.02875
-        "<CORNER R G>": 0.02875
-        "<CORNER Y B>": 0.02875
-        "<FLUSH B R>": 0.22125
-        "<FLUSH G Y>": 0.22125
-        "<FLUSH R G>": 0.22125
-        "<FLUSH Y B>": 0.22125
+        "<CORNER B R>": "perceive * misread_flush / 4"
+        "<CORNER G Y>": "perceive * misread_flush / 4"
+        "<CORNER R G>": "perceive * misread_flush / 4"
+        "<CORNER Y B>": "perceive * misread_flush / 4"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 4"
       act:
-        "<R LEFT FLUSH B R>": {S4: 0.985, fail: 0.015}
+        "<R LEFT FLUSH B R>": {S4: "place_flush", fail: "(1 - place_flush)"}
         "<G CORNER B R>": {fail: 1}
-        "<C LEFT FLUSH R G>": {fail: 1}
-        "<B LEFT FLUSH Y B>": {fail: 1}
+        "<C LEFT FLUSH R G>": {fail: "(1 - place_flush) + place_flush"}
+        "<B LEFT FLUSH Y B>": {fail: "(1 - place_flush) + place_flush"}
         "<Bl CORNER R G>": {fail: 1}
         "<C CORNER Y B>": {fail: 1}
     S4:
       observe:
-        "<CORNER B R>": 0.198
-        "<CORNER G Y>": 0.023
-        "<CORNER R G>": 0.023
-        "<CORNER R R>": 0.023
-        "<CORNER Y B>": 0.023
-        "<FLUSH B R>": 0.002
-        "<FLUSH G Y>": 0.177
-        "<FLUSH R G>": 0.177
-        "<FLUSH R R>": 0.177
-        "<FLUSH Y B>": 0.177
+        "<CORNER B R>": "perceive * (1 - misread_corner) / 5"
+        "<CORNER G Y>": "perceive * misread_flush / 5"
+        "<CORNER R G>": "perceive * misread_flush / 5"
+        "<CORNER R R>": "perceive * misread_flush / 5"
+        "<CORNER Y B>": "perceive * misread_flush / 5"
+        "<FLUSH B R>": "perceive * misread_corner / 5"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 5"
       act:
         "<R LEFT FLUSH B R>": {fail: 1}
-        "<G CORNER B R>": {S5: 0.78, fail: 0.22}
-        "<C LEFT FLUSH R G>": {fail: 1}
-        "<B LEFT FLUSH Y B>": {fail: 1}
+        "<G CORNER B R>": {S5: "place_corner", fail: "(1 - place_corner)"}
+        "<C LEFT FLUSH R G>": {fail: "(1 - place_flush) + place_flush"}
+        "<B LEFT FLUSH Y B>": {fail: "(1 - place_flush) + place_flush"}
         "<Bl CORNER R G>": {fail: 1}
         "<C CORNER Y B>": {fail: 1}
     S5:
       observe:
-        "<CORNER B G>": 23/1200
-        "<CORNER G R>": 23/1200
-        "<CORNER G Y>": 23/1200
-        "<CORNER R G>": 23/1200
-        "<CORNER R R>": 23/1200
-        "<CORNER Y B>": 23/1200
-        "<FLUSH B G>": 0.1475
-        "<FLUSH G R>": 0.1475
-        "<FLUSH G Y>": 0.1475
-        "<FLUSH R G>": 0.1475
-        "<FLUSH R R>": 0.1475
-        "<FLUSH Y B>": 0.1475
+        "<CORNER B G>": "perceive * misread_flush / 6"
+        "<CORNER G R>": "perceive * misread_flush / 6"
+        "<CORNER G Y>": "perceive * misread_flush / 6"
+        "<CORNER R G>": "perceive * misread_flush / 6"
+        "<CORNER R R>": "perceive * misread_flush / 6"
+        "<CORNER Y B>": "perceive * misread_flush / 6"
+        "<FLUSH B G>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 6"
       act:
-        "<C LEFT FLUSH R G>": {S6: 0.985, fail: 0.015}
-        "<Y LEFT FLUSH B G>": {fail: 1}
-        "<B LEFT FLUSH Y B>": {fail: 1}
+        "<C LEFT FLUSH R G>": {S6: "place_flush", fail: "(1 - place_flush)"}
+        "<Y LEFT FLUSH B G>": {fail: "(1 - place_flush) + place_flush"}
+        "<B LEFT FLUSH Y B>": {fail: "(1 - place_flush) + place_flush"}
         "<Bl CORNER R G>": {fail: 1}
         "<C CORNER Y B>": {fail: 1}
     S6:
       observe:
-        "<CORNER B G>": 23/1400
-        "<CORNER C G>": 23/1400
-        "<CORNER G R>": 23/1400
-        "<CORNER G Y>": 23/1400
-        "<CORNER R C>": 99/700
-        "<CORNER R R>": 23/1400
-        "<CORNER Y B>": 23/1400
-        "<FLUSH B G>": 177/1400
-        "<FLUSH C G>": 177/1400
-        "<FLUSH G R>": 177/1400
-        "<FLUSH G Y>": 177/1400
-        "<FLUSH R C>": 1/700
-        "<FLUSH R R>": 177/1400
-        "<FLUSH Y B>": 177/1400
+        "<CORNER B G>": "perceive * misread_flush / 7"
+        "<CORNER C G>": "perceive * misread_flush / 7"
+        "<CORNER G R>": "perceive * misread_flush / 7"
+        "<CORNER G Y>": "perceive * misread_flush / 7"
+        "<CORNER R C>": "perceive * (1 - misread_corner) / 7"
+        "<CORNER R R>": "perceive * misread_flush / 7"
+        "<CORNER Y B>": "perceive * misread_flush / 7"
+        "<FLUSH B G>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH C G>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH R C>": "perceive * misread_corner / 7"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 7"
       act:
-        "<Y LEFT FLUSH B G>": {S7: 0.985, fail: 0.015}
-        "<G CORNER R C>": {fail: 1}
-        "<B LEFT FLUSH Y B>": {fail: 1}
+        "<Y LEFT FLUSH B G>": {S7: "place_flush", fail: "(1 - place_flush)"}
+        "<G CORNER R C>": {fail: "(1 - place_corner) + place_corner"}
+        "<B LEFT FLUSH Y B>": {fail: "(1 - place_flush) + place_flush"}
         "<C CORNER Y B>": {fail: 1}
     S7:
       observe:
-        "<CORNER B Y>": 0.12375
-        "<CORNER C G>": 0.014375
-        "<CORNER G R>": 0.014375
-        "<CORNER G Y>": 0.014375
-        "<CORNER R C>": 0.12375
-        "<CORNER R R>": 0.014375
-        "<CORNER Y B>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<FLUSH B Y>": 0.00125
-        "<FLUSH C G>": 0.110625
-        "<FLUSH G R>": 0.110625
-        "<FLUSH G Y>": 0.110625
-        "<FLUSH R C>": 0.00125
-        "<FLUSH R R>": 0.110625
-        "<FLUSH Y B>": 0.110625
-        "<FLUSH Y G>": 0.110625
+        "<CORNER B Y>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER C G>": "perceive * misread_flush / 8"
+        "<CORNER G R>": "perceive * misread_flush / 8"
+        "<CORNER G Y>": "perceive * misread_flush / 8"
+        "<CORNER R C>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER R R>": "perceive * misread_flush / 8"
+        "<CORNER Y B>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<FLUSH B Y>": "perceive * misread_corner / 8"
+        "<FLUSH C G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R C>": "perceive * misread_corner / 8"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
       act:
-        "<G CORNER R C>": {S8: 0.78, fail: 0.22}
-        "<B LEFT FLUSH Y B>": {fail: 1}
+        "<G CORNER R C>": {S8: "place_corner", fail: "(1 - place_corner)"}
+        "<B LEFT FLUSH Y B>": {fail: "(1 - place_flush) + place_flush"}
         "<C CORNER Y B>": {fail: 1}
     S8:
       observe:
-        "<CORNER B Y>": 0.12375
-        "<CORNER C G>": 0.014375
-        "<CORNER G C>": 0.014375
-        "<CORNER G R>": 0.014375
-        "<CORNER G Y>": 0.014375
-        "<CORNER R G>": 0.12375
-        "<CORNER Y B>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<FLUSH B Y>": 0.00125
-        "<FLUSH C G>": 0.110625
-        "<FLUSH G C>": 0.110625
-        "<FLUSH G R>": 0.110625
-        "<FLUSH G Y>": 0.110625
-        "<FLUSH R G>": 0.00125
-        "<FLUSH Y B>": 0.110625
-        "<FLUSH Y G>": 0.110625
+        "<CORNER B Y>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER C G>": "perceive * misread_flush / 8"
+        "<CORNER G C>": "perceive * misread_flush / 8"
+        "<CORNER G R>": "perceive * misread_flush / 8"
+        "<CORNER G Y>": "perceive * misread_flush / 8"
+        "<CORNER R G>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER Y B>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<FLUSH B Y>": "perceive * misread_corner / 8"
+        "<FLUSH C G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G C>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R G>": "perceive * misread_corner / 8"
+        "<FLUSH Y B>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
       act:
         "<C LEFT FLUSH R G>": {fail: 1}
-        "<B LEFT FLUSH Y B>": {S9: 0.985, fail: 0.015}
-        "<Bl CORNER R G>": {fail: 1}
+        "<B LEFT FLUSH Y B>": {S9: "place_flush", fail: "(1 - place_flush)"}
+        "<Bl CORNER R G>": {fail: "(1 - place_corner) + place_corner"}
         "<C CORNER Y B>": {fail: 1}
     S9:
       observe:
-        "<CORNER B Y>": 0.014375
-        "<CORNER C G>": 0.014375
-        "<CORNER G C>": 0.014375
-        "<CORNER G R>": 0.014375
-        "<CORNER G Y>": 0.014375
-        "<CORNER R G>": 0.12375
-        "<CORNER Y B>": 0.12375
-        "<CORNER Y G>": 0.014375
-        "<FLUSH B Y>": 0.110625
-        "<FLUSH C G>": 0.110625
-        "<FLUSH G C>": 0.110625
-        "<FLUSH G R>": 0.110625
-        "<FLUSH G Y>": 0.110625
-        "<FLUSH R G>": 0.00125
-        "<FLUSH Y B>": 0.00125
-        "<FLUSH Y G>": 0.110625
+        "<CORNER B Y>": "perceive * misread_flush / 8"
+        "<CORNER C G>": "perceive * misread_flush / 8"
+        "<CORNER G C>": "perceive * misread_flush / 8"
+        "<CORNER G R>": "perceive * misread_flush / 8"
+        "<CORNER G Y>": "perceive * misread_flush / 8"
+        "<CORNER R G>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER Y B>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<FLUSH B Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH C G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G C>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R G>": "perceive * misread_corner / 8"
+        "<FLUSH Y B>": "perceive * misread_corner / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
       act:
         "<C LEFT FLUSH R G>": {fail: 1}
         "<B LEFT FLUSH Y B>": {fail: 1}
-        "<Bl CORNER R G>": {S10: 0.78, fail: 0.22}
-        "<C CORNER Y B>": {fail: 1}
+        "<Bl CORNER R G>": {S10: "place_corner", fail: "(1 - place_corner)"}
+        "<C CORNER Y B>": {fail: "(1 - place_corner) + place_corner"}
     S10:
       observe:
-        "<CORNER B Y>": 23/1800
-        "<CORNER Bl G>": 23/1800
-        "<CORNER C G>": 23/1800
-        "<CORNER G C>": 23/1800
-        "<CORNER G R>": 23/1800
-        "<CORNER G Y>": 23/1800
-        "<CORNER R Bl>": 23/1800
-        "<CORNER Y B>": 0.11
-        "<CORNER Y G>": 23/1800
-        "<FLUSH B Y>": 59/600
-        "<FLUSH Bl G>": 59/600
-        "<FLUSH C G>": 59/600
-        "<FLUSH G C>": 59/600
-        "<FLUSH G R>": 59/600
-        "<FLUSH G Y>": 59/600
-        "<FLUSH R Bl>": 59/600
-        "<FLUSH Y B>": 1/900
-        "<FLUSH Y G>": 59/600
+        "<CORNER B Y>": "perceive * misread_flush / 9"
+        "<CORNER Bl G>": "perceive * misread_flush / 9"
+        "<CORNER C G>": "perceive * misread_flush / 9"
+        "<CORNER G C>": "perceive * misread_flush / 9"
+        "<CORNER G R>": "perceive * misread_flush / 9"
+        "<CORNER G Y>": "perceive * misread_flush / 9"
+        "<CORNER R Bl>": "perceive * misread_flush / 9"
+        "<CORNER Y B>": "perceive * (1 - misread_corner) / 9"
+        "<CORNER Y G>": "perceive * misread_flush / 9"
+        "<FLUSH B Y>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH Bl G>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH C G>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH G C>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH R Bl>": "perceive * (1 - misread_flush) / 9"
+        "<FLUSH Y B>": "perceive * misread_corner / 9"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 9"
       act:
         "<B LEFT FLUSH Y B>": {fail: 1}
-        "<C CORNER Y B>": {S11: 0.78, fail: 0.22}
+        "<C CORNER Y B>": {S11: "place_corner", fail: "(1 - place_corner)"}
   actions:
     "<G RIGHT FLUSH R B>": {trigger: "<FLUSH R B>"}
     "<Y CORNER G B>": {trigger: "<CORNER G B>"}

@@ -4,223 +4,229 @@
 format: mrsc/1
 name: "Construction Task 2"
 robots: 8
+parameters:
+  misread_flush: 0.115
+  misread_corner: 0.01
+  place_flush: 0.985
+  place_corner: 0.78
+  perceive: 1
 world:
   unlisted: stay
   states:
     S1:
       observe:
-        "<CORNER G R>": 23/600
-        "<CORNER R G>": 0.33
-        "<CORNER R R>": 23/600
-        "<FLUSH G R>": 0.295
-        "<FLUSH R G>": 1/300
-        "<FLUSH R R>": 0.295
+        "<CORNER G R>": "perceive * misread_flush / 3"
+        "<CORNER R G>": "perceive * (1 - misread_corner) / 3"
+        "<CORNER R R>": "perceive * misread_flush / 3"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 3"
+        "<FLUSH R G>": "perceive * misread_corner / 3"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 3"
       act:
-        "<B CORNER R G>": {S2: 0.78, fail: 0.22}
-        "<C LEFT FLUSH G R>": {fail: 1}
+        "<B CORNER R G>": {S2: "place_corner", fail: "(1 - place_corner)"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
     S2:
       observe:
-        "<CORNER B G>": 0.02875
-        "<CORNER G R>": 0.02875
-        "<CORNER R B>": 0.02875
-        "<CORNER R R>": 0.02875
-        "<FLUSH B G>": 0.22125
-        "<FLUSH G R>": 0.22125
-        "<FLUSH R B>": 0.22125
-        "<FLUSH R R>": 0.22125
+        "<CORNER B G>": "perceive * misread_flush / 4"
+        "<CORNER G R>": "perceive * misread_flush / 4"
+        "<CORNER R B>": "perceive * misread_flush / 4"
+        "<CORNER R R>": "perceive * misread_flush / 4"
+        "<FLUSH B G>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH R B>": "perceive * (1 - misread_flush) / 4"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 4"
       act:
-        "<G RIGHT FLUSH R B>": {S3A: 0.985, fail: 0.015}
-        "<Y LEFT FLUSH B G>": {S3B: 0.985, fail: 0.015}
-        "<C LEFT FLUSH G R>": {fail: 1}
+        "<G RIGHT FLUSH R B>": {S3A: "place_flush", fail: "(1 - place_flush)"}
+        "<Y LEFT FLUSH B G>": {S3B: "place_flush", fail: "(1 - place_flush)"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
     S3A:
       observe:
-        "<CORNER B G>": 0.023
-        "<CORNER G B>": 0.198
-        "<CORNER G R>": 0.023
-        "<CORNER R G>": 0.023
-        "<CORNER R R>": 0.023
-        "<FLUSH B G>": 0.177
-        "<FLUSH G B>": 0.002
-        "<FLUSH G R>": 0.177
-        "<FLUSH R G>": 0.177
-        "<FLUSH R R>": 0.177
+        "<CORNER B G>": "perceive * misread_flush / 5"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 5"
+        "<CORNER G R>": "perceive * misread_flush / 5"
+        "<CORNER R G>": "perceive * misread_flush / 5"
+        "<CORNER R R>": "perceive * misread_flush / 5"
+        "<FLUSH B G>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH G B>": "perceive * misread_corner / 5"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 5"
       act:
         "<B CORNER R G>": {fail: 1}
-        "<Y LEFT FLUSH B G>": {S4A: 0.985, fail: 0.015}
-        "<C LEFT FLUSH G R>": {fail: 1}
-        "<Y CORNER G B>": {fail: 1}
+        "<Y LEFT FLUSH B G>": {S4A: "place_flush", fail: "(1 - place_flush)"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y CORNER G B>": {fail: "(1 - place_corner) + place_corner"}
     S3B:
       observe:
-        "<CORNER B Y>": 0.198
-        "<CORNER G R>": 0.023
-        "<CORNER R B>": 0.023
-        "<CORNER R R>": 0.023
-        "<CORNER Y G>": 0.023
-        "<FLUSH B Y>": 0.002
-        "<FLUSH G R>": 0.177
-        "<FLUSH R B>": 0.177
-        "<FLUSH R R>": 0.177
-        "<FLUSH Y G>": 0.177
+        "<CORNER B Y>": "perceive * (1 - misread_corner) / 5"
+        "<CORNER G R>": "perceive * misread_flush / 5"
+        "<CORNER R B>": "perceive * misread_flush / 5"
+        "<CORNER R R>": "perceive * misread_flush / 5"
+        "<CORNER Y G>": "perceive * misread_flush / 5"
+        "<FLUSH B Y>": "perceive * misread_corner / 5"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R B>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 5"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 5"
       act:
-        "<G RIGHT FLUSH R B>": {S4A: 0.985, fail: 0.015}
-        "<R CORNER B Y>": {S4B: 0.78, fail: 0.22}
-        "<C LEFT FLUSH G R>": {fail: 1}
+        "<G RIGHT FLUSH R B>": {S4A: "place_flush", fail: "(1 - place_flush)"}
+        "<R CORNER B Y>": {S4B: "place_corner", fail: "(1 - place_corner)"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
     S4A:
       observe:
-        "<CORNER B Y>": 0.165
-        "<CORNER G B>": 0.165
-        "<CORNER G R>": 23/1200
-        "<CORNER R G>": 23/1200
-        "<CORNER R R>": 23/1200
-        "<CORNER Y G>": 23/1200
-        "<FLUSH B Y>": 1/600
-        "<FLUSH G B>": 1/600
-        "<FLUSH G R>": 0.1475
-        "<FLUSH R G>": 0.1475
-        "<FLUSH R R>": 0.1475
-        "<FLUSH Y G>": 0.1475
+        "<CORNER B Y>": "perceive * (1 - misread_corner) / 6"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 6"
+        "<CORNER G R>": "perceive * misread_flush / 6"
+        "<CORNER R G>": "perceive * misread_flush / 6"
+        "<CORNER R R>": "perceive * misread_flush / 6"
+        "<CORNER Y G>": "perceive * misread_flush / 6"
+        "<FLUSH B Y>": "perceive * misread_corner / 6"
+        "<FLUSH G B>": "perceive * misread_corner / 6"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 6"
       act:
         "<B CORNER R G>": {fail: 1}
-        "<R CORNER B Y>": {S5: 0.78, fail: 0.22}
-        "<C LEFT FLUSH G R>": {fail: 1}
-        "<Y CORNER G B>": {fail: 1}
+        "<R CORNER B Y>": {S5: "place_corner", fail: "(1 - place_corner)"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y CORNER G B>": {fail: "(1 - place_corner) + place_corner"}
     S4B:
       observe:
-        "<CORNER B R>": 23/1200
-        "<CORNER G R>": 23/1200
-        "<CORNER R B>": 23/1200
-        "<CORNER R R>": 23/1200
-        "<CORNER R Y>": 23/1200
-        "<CORNER Y G>": 23/1200
-        "<FLUSH B R>": 0.1475
-        "<FLUSH G R>": 0.1475
-        "<FLUSH R B>": 0.1475
-        "<FLUSH R R>": 0.1475
-        "<FLUSH R Y>": 0.1475
-        "<FLUSH Y G>": 0.1475
+        "<CORNER B R>": "perceive * misread_flush / 6"
+        "<CORNER G R>": "perceive * misread_flush / 6"
+        "<CORNER R B>": "perceive * misread_flush / 6"
+        "<CORNER R R>": "perceive * misread_flush / 6"
+        "<CORNER R Y>": "perceive * misread_flush / 6"
+        "<CORNER Y G>": "perceive * misread_flush / 6"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R B>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH R Y>": "perceive * (1 - misread_flush) / 6"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 6"
       act:
-        "<G RIGHT FLUSH R B>": {S5: 0.985, fail: 0.015}
-        "<B LEFT FLUSH R Y>": {fail: 1}
-        "<C LEFT FLUSH G R>": {fail: 1}
-        "<Y RIGHT FLUSH B R>": {fail: 1}
+        "<G RIGHT FLUSH R B>": {S5: "place_flush", fail: "(1 - place_flush)"}
+        "<B LEFT FLUSH R Y>": {fail: "(1 - place_flush) + place_flush"}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y RIGHT FLUSH B R>": {fail: "(1 - place_flush) + place_flush"}
     S5:
       observe:
-        "<CORNER B R>": 23/1400
-        "<CORNER G B>": 99/700
-        "<CORNER G R>": 23/1400
-        "<CORNER R G>": 23/1400
-        "<CORNER R R>": 23/1400
-        "<CORNER R Y>": 23/1400
-        "<CORNER Y G>": 23/1400
-        "<FLUSH B R>": 177/1400
-        "<FLUSH G B>": 1/700
-        "<FLUSH G R>": 177/1400
-        "<FLUSH R G>": 177/1400
-        "<FLUSH R R>": 177/1400
-        "<FLUSH R Y>": 177/1400
-        "<FLUSH Y G>": 177/1400
+        "<CORNER B R>": "perceive * misread_flush / 7"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 7"
+        "<CORNER G R>": "perceive * misread_flush / 7"
+        "<CORNER R G>": "perceive * misread_flush / 7"
+        "<CORNER R R>": "perceive * misread_flush / 7"
+        "<CORNER R Y>": "perceive * misread_flush / 7"
+        "<CORNER Y G>": "perceive * misread_flush / 7"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH G B>": "perceive * misread_corner / 7"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH R Y>": "perceive * (1 - misread_flush) / 7"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 7"
       act:
         "<B CORNER R G>": {fail: 1}
-        "<B LEFT FLUSH R Y>": {S6a: 0.985, fail: 0.015}
-        "<C LEFT FLUSH G R>": {S6b: 0.985, fail: 0.015}
-        "<Y RIGHT FLUSH B R>": {fail: 1}
-        "<Y CORNER G B>": {fail: 1}
+        "<B LEFT FLUSH R Y>": {S6a: "place_flush", fail: "(1 - place_flush)"}
+        "<C LEFT FLUSH G R>": {S6b: "place_flush", fail: "(1 - place_flush)"}
+        "<Y RIGHT FLUSH B R>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y CORNER G B>": {fail: "(1 - place_corner) + place_corner"}
     S6a:
       observe:
-        "<CORNER B R>": 0.014375
-        "<CORNER B Y>": 0.014375
-        "<CORNER G B>": 0.12375
-        "<CORNER G R>": 0.014375
-        "<CORNER R B>": 0.12375
-        "<CORNER R G>": 0.014375
-        "<CORNER R R>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<FLUSH B R>": 0.110625
-        "<FLUSH B Y>": 0.110625
-        "<FLUSH G B>": 0.00125
-        "<FLUSH G R>": 0.110625
-        "<FLUSH R B>": 0.00125
-        "<FLUSH R G>": 0.110625
-        "<FLUSH R R>": 0.110625
-        "<FLUSH Y G>": 0.110625
+        "<CORNER B R>": "perceive * misread_flush / 8"
+        "<CORNER B Y>": "perceive * misread_flush / 8"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER G R>": "perceive * misread_flush / 8"
+        "<CORNER R B>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER R G>": "perceive * misread_flush / 8"
+        "<CORNER R R>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH B Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G B>": "perceive * misread_corner / 8"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R B>": "perceive * misread_corner / 8"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
       act:
         "<B CORNER R G>": {fail: 1}
         "<G RIGHT FLUSH R B>": {fail: 1}
         "<R CORNER B Y>": {fail: 1}
-        "<C LEFT FLUSH G R>": {fail: 1}
-        "<Y RIGHT FLUSH B R>": {S7a: 0.985, fail: 0.015}
-        "<Y CORNER G B>": {S7a: 0.78, fail: 0.22}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y RIGHT FLUSH B R>": {S7a: "place_flush", fail: "(1 - place_flush)"}
+        "<Y CORNER G B>": {S7a: "place_corner", fail: "(1 - place_corner)"}
     S7a:
       observe:
-        "<CORNER B Y>": 0.014375
-        "<CORNER G R>": 0.014375
-        "<CORNER G Y>": 0.014375
-        "<CORNER R B>": 0.12375
-        "<CORNER R G>": 0.014375
-        "<CORNER R R>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<CORNER Y R>": 0.12375
-        "<FLUSH B Y>": 0.110625
-        "<FLUSH G R>": 0.110625
-        "<FLUSH G Y>": 0.110625
-        "<FLUSH R B>": 0.00125
-        "<FLUSH R G>": 0.110625
-        "<FLUSH R R>": 0.110625
-        "<FLUSH Y G>": 0.110625
-        "<FLUSH Y R>": 0.00125
+        "<CORNER B Y>": "perceive * misread_flush / 8"
+        "<CORNER G R>": "perceive * misread_flush / 8"
+        "<CORNER G Y>": "perceive * misread_flush / 8"
+        "<CORNER R B>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER R G>": "perceive * misread_flush / 8"
+        "<CORNER R R>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<CORNER Y R>": "perceive * (1 - misread_corner) / 8"
+        "<FLUSH B Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R B>": "perceive * misread_corner / 8"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y R>": "perceive * misread_corner / 8"
       act:
         "<B CORNER R G>": {fail: 1}
         "<G RIGHT FLUSH R B>": {fail: 1}
         "<R CORNER B Y>": {fail: 1}
-        "<C LEFT FLUSH G R>": {fail: 1}
-        "<R RIGHT FLUSH G Y>": {Ta: 0.985, fail: 0.015}
+        "<C LEFT FLUSH G R>": {fail: "(1 - place_flush) + place_flush"}
+        "<R RIGHT FLUSH G Y>": {Ta: "place_flush", fail: "(1 - place_flush)"}
     S6b:
       observe:
-        "<CORNER B R>": 0.014375
-        "<CORNER C R>": 0.014375
-        "<CORNER G B>": 0.12375
-        "<CORNER G C>": 0.12375
-        "<CORNER R G>": 0.014375
-        "<CORNER R R>": 0.014375
-        "<CORNER R Y>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<FLUSH B R>": 0.110625
-        "<FLUSH C R>": 0.110625
-        "<FLUSH G B>": 0.00125
-        "<FLUSH G C>": 0.00125
-        "<FLUSH R G>": 0.110625
-        "<FLUSH R R>": 0.110625
-        "<FLUSH R Y>": 0.110625
-        "<FLUSH Y G>": 0.110625
+        "<CORNER B R>": "perceive * misread_flush / 8"
+        "<CORNER C R>": "perceive * misread_flush / 8"
+        "<CORNER G B>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER G C>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER R G>": "perceive * misread_flush / 8"
+        "<CORNER R R>": "perceive * misread_flush / 8"
+        "<CORNER R Y>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<FLUSH B R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH C R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G B>": "perceive * misread_corner / 8"
+        "<FLUSH G C>": "perceive * misread_corner / 8"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
       act:
         "<B CORNER R G>": {fail: 1}
-        "<B LEFT FLUSH R Y>": {fail: 1}
-        "<Y RIGHT FLUSH B R>": {S7b: 0.985, fail: 0.015}
-        "<Y CORNER G B>": {S7b: 0.78, fail: 0.22}
-        "<Bl CORNER G C>": {fail: 1}
+        "<B LEFT FLUSH R Y>": {fail: "(1 - place_flush) + place_flush"}
+        "<Y RIGHT FLUSH B R>": {S7b: "place_flush", fail: "(1 - place_flush)"}
+        "<Y CORNER G B>": {S7b: "place_corner", fail: "(1 - place_corner)"}
+        "<Bl CORNER G C>": {fail: "(1 - place_corner) + place_corner"}
     S7b:
       observe:
-        "<CORNER C R>": 0.014375
-        "<CORNER G C>": 0.12375
-        "<CORNER G Y>": 0.014375
-        "<CORNER R G>": 0.014375
-        "<CORNER R R>": 0.014375
-        "<CORNER R Y>": 0.014375
-        "<CORNER Y G>": 0.014375
-        "<CORNER Y R>": 0.12375
-        "<FLUSH C R>": 0.110625
-        "<FLUSH G C>": 0.00125
-        "<FLUSH G Y>": 0.110625
-        "<FLUSH R G>": 0.110625
-        "<FLUSH R R>": 0.110625
-        "<FLUSH R Y>": 0.110625
-        "<FLUSH Y G>": 0.110625
-        "<FLUSH Y R>": 0.00125
+        "<CORNER C R>": "perceive * misread_flush / 8"
+        "<CORNER G C>": "perceive * (1 - misread_corner) / 8"
+        "<CORNER G Y>": "perceive * misread_flush / 8"
+        "<CORNER R G>": "perceive * misread_flush / 8"
+        "<CORNER R R>": "perceive * misread_flush / 8"
+        "<CORNER R Y>": "perceive * misread_flush / 8"
+        "<CORNER Y G>": "perceive * misread_flush / 8"
+        "<CORNER Y R>": "perceive * (1 - misread_corner) / 8"
+        "<FLUSH C R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH G C>": "perceive * misread_corner / 8"
+        "<FLUSH G Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R R>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH R Y>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y G>": "perceive * (1 - misread_flush) / 8"
+        "<FLUSH Y R>": "perceive * misread_corner / 8"
       act:
         "<B CORNER R G>": {fail: 1}
-        "<B LEFT FLUSH R Y>": {fail: 1}
-        "<R RIGHT FLUSH G Y>": {fail: 1}
-        "<Bl CORNER G C>": {Tb: 0.78, fail: 0.22}
+        "<B LEFT FLUSH R Y>": {fail: "(1 - place_flush) + place_flush"}
+        "<R RIGHT FLUSH G Y>": {fail: "(1 - place_flush) + place_flush"}
+        "<Bl CORNER G C>": {Tb: "place_corner", fail: "(1 - place_corner)"}
   actions:
     "<B CORNER R G>": {trigger: "<CORNER R G>"}
     "<G RIGHT FLUSH R B>": {trigger: "<FLUSH R B>"}

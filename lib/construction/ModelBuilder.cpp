@@ -46,6 +46,9 @@ std::string sum_text(const TermCounts& terms) {
   return out.empty() ? "0" : out;
 }
 
+// A sum as a factor of a product: in parentheses when it has more than one term.
+std::string factor(const std::string& sum) { return sum.find(" + ") == std::string::npos ? sum : "(" + sum + ")"; }
+
 // The probability `value` as the expression `text`, checked: the expression must give the value the
 // exact construction computed at the nominal point (a bug in the text would change every number).
 Probability as_expression(const std::string& text, const mpq_class& value, const std::vector<mpq_class>& point) {
@@ -53,6 +56,7 @@ Probability as_expression(const std::string& text, const mpq_class& value, const
   auto e = Expression::parse(text, parameter_order(), &why);
   if (!e) throw std::logic_error("construction: bad generated expression '" + text + "': " + why);
   if (e->evaluate(point) != value) throw std::logic_error("construction: expression '" + text + "' differs from " + value.get_str());
+  if (e->is_constant()) return Probability(value);  // a plain number, written as one
   return Probability::from_expression(std::make_shared<const Expression>(std::move(*e)), value);
 }
 
@@ -149,18 +153,18 @@ std::vector<Outcome> action_outcomes(const Grid& grid, std::uint64_t grid_hash, 
     const mpq_class w = read_as(*s, trigger, noise);
     if (w == 0) continue;
     const mpq_class share = w / total;
-    const std::string wt = uniform ? std::string("1") : weight_text(*s);
+    const std::string wt = uniform ? std::string() : weight_text(*s) + " * ";
     if (auto cell = placement_cell(*s, a)) {
       OutcomeKey placed{Outcome::Kind::Fail, -1};
       if (auto t = states.find_with(grid, grid_hash, *cell, a.brick)) placed = {Outcome::Kind::Task, *t};
       sum[placed] += share * success;
       sum[{Outcome::Kind::Fail, -1}] += share * (1 - success);
-      ++numerator[placed][wt + " * " + S];
-      ++numerator[{Outcome::Kind::Fail, -1}][wt + " * (1 - " + S + ")"];
+      ++numerator[placed][wt + S];
+      ++numerator[{Outcome::Kind::Fail, -1}][wt + "(1 - " + S + ")"];
     } else {
       const OutcomeKey misread{noise.misread == MisreadPolicy::Fail ? Outcome::Kind::Fail : Outcome::Kind::Stay, -1};
       sum[misread] += share;
-      ++numerator[misread][wt];
+      ++numerator[misread][uniform ? std::string("1") : weight_text(*s)];
     }
   }
   long n_sites = 0;
@@ -173,7 +177,7 @@ std::vector<Outcome> action_outcomes(const Grid& grid, std::uint64_t grid_hash, 
     o.kind = k.kind;
     o.target = k.target;
     const std::string num = sum_text(numerator[k]);
-    o.p = as_expression(denominator == "1" ? num : "(" + num + ") / " + denominator, p, point);
+    o.p = as_expression(denominator == "1" ? num : factor(num) + " / " + denominator, p, point);
     out.push_back(o);
   }
   return out;
@@ -282,7 +286,7 @@ Model build_model(const Layout& layout, const BuildOptions& options) {
     for (const auto& share : observation_distribution(ss, noise)) {
       ObservationWeight ow;
       ow.obs = w.observations.intern(share.observation.name());
-      ow.p = as_expression("perceive * (" + sum_text(terms[share.observation]) + ") / " + std::to_string(ss.size()), share.p, point);
+      ow.p = as_expression("perceive * " + factor(sum_text(terms[share.observation])) + " / " + std::to_string(ss.size()), share.p, point);
       w.O.by_state[static_cast<std::size_t>(s)].push_back(ow);
     }
   }

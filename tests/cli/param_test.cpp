@@ -1,0 +1,92 @@
+// --param NAME=VALUE end to end: the number analyze gives with a parameter set equals the number of a
+// copy of the model with the value substituted by hand; errors are exit 2 with the name.
+#include "support/RunMrsc.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+using mrsc::test::example;
+using mrsc::test::run_mrsc;
+
+namespace {
+
+// The aliasing example over a parameter: O(S0, <y>) = seen, O(S0, <x>) = 1 - seen; <a> succeeds with
+// probability place.
+std::string model(const std::string& seen, const std::string& place, bool literal) {
+  std::string head = "format: mrsc/1\nrobots: 2\n";
+  if (!literal) head += "parameters:\n  seen: {value: 0.5, range: [0.1, 0.9]}\n  place: 1\n";
+  return head + "world:\n  unlisted: fail\n  states:\n    S0:\n      observe: {\"<y>\": " + seen + ", \"<x>\": " +
+         (literal ? "" : "\"1 - ") + (literal ? "" : "seen\"") + (literal ? std::string() : "") + "}\n" +
+         "      act:\n        \"<a>\": {S1: " + place + (literal ? "" : ", fail: \"1 - place\"") + "}\n" +
+         "    S1:\n      observe: {\"<x>\": 0.5, \"<z>\": 0.5}\n      act:\n        \"<b>\": {S2: 1}\n"
+         "  actions:\n    \"<a>\": {trigger: \"<y>\"}\n    \"<b>\": {trigger: \"<x>\"}\n"
+         "task:\n  start: S0\n  terminal: [S2]\n  edges: [[S0, S1], [S1, S2]]\n"
+         "controller:\n  act:\n    - \"Act(<y>, *, {}, <a>) = 1\"\n    - \"Act(<x>, *, {}, <b>) = 1\"\n";
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-param-test";
+  std::filesystem::create_directories(dir);
+  auto path = (dir / name).string();
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+double p_success(const std::string& args) {
+  auto r = run_mrsc("analyze " + args + " --solver rational --json");
+  INFO(args << "\n" << r.err);
+  REQUIRE(r.code == 0);
+  return nlohmann::json::parse(r.out)["p_success"].get<double>();
+}
+
+}  // namespace
+
+TEST_CASE("--param gives the numbers of the model with the value written in", "[cli][param]") {
+  const std::string with = write("with.yaml", model("seen", "place", false));
+  // The literal twin at seen = 0.3, place = 0.8: O(S0, <x>) = 0.7, P(S0, <a>, fail) = 0.2.
+  std::string lit = model("0.3", "0.8", true);
+  lit.replace(lit.find("\"<x>\": }"), 8, "\"<x>\": 0.7}");
+  lit.replace(lit.find("{S1: 0.8}"), 9, "{S1: 0.8, fail: 0.2}");
+  const std::string literal = write("literal.yaml", lit);
+  const double nominal = p_success(with);
+  const double set = p_success(with + " --param seen=0.3 --param place=4/5");
+  CHECK(set == p_success(literal));
+  CHECK(set != nominal);
+  // The nominal point is the file's value.
+  CHECK(p_success(with + " --param seen=1/2") == nominal);
+}
+
+TEST_CASE("--param errors are exit 2 naming the parameter", "[cli][param]") {
+  const std::string with = write("with.yaml", model("seen", "place", false));
+  auto unknown = run_mrsc("analyze " + with + " --param sen=0.3");
+  CHECK(unknown.code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("'sen'") && Catch::Contains("declared: seen, place"));
+  auto outside = run_mrsc("check " + with + " --param seen=0.95");
+  CHECK(outside.code == 2);
+  CHECK_THAT(outside.err, Catch::Contains("seen=0.95 lies outside the range [0.1, 0.9]"));
+  auto interval = run_mrsc("simulate " + with + " --param seen=0.1:0.3");
+  CHECK(interval.code == 2);
+  CHECK_THAT(interval.err, Catch::Contains("intervals are for analyze --param"));
+  auto leaves = run_mrsc("analyze " + with + " --param place=2");
+  CHECK(leaves.code == 2);
+  CHECK_THAT(leaves.err, Catch::Contains("outside [0, 1]") && Catch::Contains("place=2"));
+  auto malformed = run_mrsc("analyze " + with + " --param seen");
+  CHECK(malformed.code == 2);
+}
+
+TEST_CASE("--param is listed by every command that reads a model, and construction models carry the noise", "[cli][param]") {
+  for (const char* c : {"check", "analyze", "simulate", "crosscheck", "export", "query", "synth", "color", "curves"}) {
+    auto h = run_mrsc(std::string(c) + " --help");
+    INFO(c);
+    CHECK_THAT(h.out, Catch::Contains("--param"));
+  }
+  const std::string ex = example("construction/task1-dact-is-nocomm.yaml");
+  const double nominal = p_success(ex + " --robots 1");
+  CHECK(p_success(ex + " --robots 1 --param misread_flush=0.115") == nominal);
+  CHECK(p_success(ex + " --robots 1 --param misread_flush=0.3") < nominal);  // more misreading, less success
+}
