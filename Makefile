@@ -82,8 +82,9 @@ demo: build
 demo-construction: build
 	./examples/construction/demo-task1.sh ./$(BUILD)/bin/mrsc
 
-# The benchmarks of docs/performance.md (minutes; not part of make test).
+# The benchmarks of docs/performance.md (minutes; not part of make test, nor of the default build).
 bench: build
+	$(CMAKE) --build $(BUILD) --target mrsc_bench -j $(JOBS)
 	./$(BUILD)/bin/mrsc-bench-mc
 	./$(BUILD)/bin/mrsc-bench-chain
 	./$(BUILD)/bin/mrsc-bench-solver
