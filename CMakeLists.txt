@@ -15,6 +15,8 @@ endif()
 option(MRSC_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(MRSC_BUILD_SLOW_TESTS "Also build the tests labelled slow (the example sweep, scale and grid tests)" ON)
 option(MRSC_BUILD_CLI_TESTS "Also build the tests that run the mrsc command (off: the command is not built by default either)" ON)
+option(MRSC_BUILD_SYNTH_TESTS "Also build the synthesis tests, tests/synth (off: synth/ is not built by default either)" ON)
+option(MRSC_TEST_PER_CASE "One ctest entry per Catch2 test case (off: one entry per test program)" ON)
 option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
@@ -88,6 +90,10 @@ if(NOT MRSC_BUILD_CLI_TESTS)
   # Nothing runs the command or the facade's tests there (the sanitizer tree of make test), so neither
   # the command nor the facade above the layers is built by default.
   set_target_properties(mrsc mrsc_api PROPERTIES EXCLUDE_FROM_ALL TRUE)
+endif()
+if(NOT MRSC_BUILD_SYNTH_TESTS)
+  # The same for the synthesis layer without its tests (the sanitizer tree): what links it still builds it.
+  set_target_properties(mrsc_synth PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
 
 include(cmake/Install.cmake)

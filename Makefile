@@ -30,9 +30,14 @@ build: deps $(BUILD)/CMakeCache.txt
 # The sanitizer tree is for the unit tests and the fuzz corpus: no benchmarks, no slow tests (ctest -LE
 # slow would skip them), no tests that run the mrsc command (the release tree runs those end to end),
 # and line tables only (-g1: what ASan's reports need; measured 16% less compile time than full -g).
+# Nor the synthesis layer and its tests (MRSC_BUILD_SYNTH_TESTS=OFF: about 230 CPU-s of this tree's
+# compile and 40 s of its tests): synth/ then runs under no sanitizer (the fuzz targets do not reach it
+# either), only in the release tree (docs/testing.md). One ctest entry per test program, not per test
+# case (MRSC_TEST_PER_CASE=OFF): most cases take less than the start of an instrumented process.
 $(ASAN)/CMakeCache.txt: | deps
 	$(CMAKE) -S . -B $(ASAN) -G $(GENERATOR) -DCMAKE_BUILD_TYPE=Debug -DMRSC_SANITIZE=ON -DMRSC_BUILD_BENCH=OFF \
-	  -DMRSC_BUILD_SLOW_TESTS=OFF -DMRSC_BUILD_CLI_TESTS=OFF -DCMAKE_CXX_FLAGS_DEBUG=-g1
+	  -DMRSC_BUILD_SLOW_TESTS=OFF -DMRSC_BUILD_CLI_TESTS=OFF -DMRSC_BUILD_SYNTH_TESTS=OFF -DMRSC_TEST_PER_CASE=OFF \
+	  -DCMAKE_CXX_FLAGS_DEBUG=-g1
 
 build-asan: deps $(ASAN)/CMakeCache.txt
 	$(CMAKE) --build $(ASAN) -j $(JOBS)

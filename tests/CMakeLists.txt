@@ -12,13 +12,18 @@ if(MRSC_SANITIZE)
   set_target_properties(mrsc_catch_main PROPERTIES COMPILE_OPTIONS "")
 endif()
 
-# mrsc_add_test(NAME [RUNS_BINARY] SOURCES... LIBS ...): one executable, one ctest entry per TEST_CASE.
+# mrsc_add_test(NAME [RUNS_BINARY] [COST C] SOURCES... LIBS ...): one executable, one ctest entry per
+# TEST_CASE, or one for the whole program with -DMRSC_TEST_PER_CASE=OFF (the sanitizer tree of make test,
+# where most cases take less than the start of an instrumented process; no test relies on a process of
+# its own: the signal test restores the handlers, scratch files are per process and per name).
 # RUNS_BINARY: the tests run the built mrsc command (MRSC_BINARY), which is then built first.
+# COST: in the one-entry-per-program mode, the program's share of the run, so that ctest starts the long
+# programs first in a fresh tree (it has no timings yet).
 # The sanitizer tree of make test builds neither the tests labelled slow (-DMRSC_BUILD_SLOW_TESTS=OFF;
 # ctest -LE slow would skip them) nor those that run the binary (-DMRSC_BUILD_CLI_TESTS=OFF): it is
 # for the unit tests and the fuzz corpus, the end-to-end runs are the release tree's.
 function(mrsc_add_test name)
-  cmake_parse_arguments(T "RUNS_BINARY" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "RUNS_BINARY" "COST" "SOURCES;LIBS;LABELS" ${ARGN})
   if("slow" IN_LIST T_LABELS AND NOT MRSC_BUILD_SLOW_TESTS)
     return()
   endif()
@@ -43,13 +48,24 @@ function(mrsc_add_test name)
   if("slow" IN_LIST T_LABELS)
     set(_cost 100)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${T_LABELS}" COST ${_cost})
+  if(MRSC_TEST_PER_CASE)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${T_LABELS}" COST ${_cost})
+  else()
+    # One entry per program, named after it (ctest -R test_solver); one case: bin/test_solver "its name".
+    if(T_COST)
+      set(_cost ${T_COST})
+    endif()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" COST ${_cost})
+  endif()
 endfunction()
 
 add_subdirectory(support)
 add_subdirectory(lib)
 add_subdirectory(verifier)
-add_subdirectory(synth)
+if(MRSC_BUILD_SYNTH_TESTS)
+  add_subdirectory(synth)
+endif()
 add_subdirectory(api)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
