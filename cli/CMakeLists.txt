@@ -19,6 +19,7 @@ add_executable(mrsc
   SimulationReport.cpp
   SimulationPart.cpp
   MergeCommand.cpp
+  SweepCommand.cpp
   Distributed.cpp)
 target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The command's own sources parse options and format output; the work is in the libraries, which keep

@@ -21,5 +21,6 @@ void register_synth(CLI::App& app, Runner& run);
 void register_construction(CLI::App& app, Runner& run);
 void register_curves(CLI::App& app, Runner& run);
 void register_merge(CLI::App& app, Runner& run);
+void register_sweep(CLI::App& app, Runner& run);
 
 }  // namespace mrsc::cli

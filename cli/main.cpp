@@ -153,6 +153,7 @@ int run_main(int argc, char** argv) {
   mrsc::cli::register_construction(app, run);
   mrsc::cli::register_curves(app, run);
   mrsc::cli::register_merge(app, run);
+  mrsc::cli::register_sweep(app, run);
   for (CLI::App* sub : app.get_subcommands({})) mrsc::cli::add_exit_codes(sub);
   std::ostream& out = dist::root() ? std::cout : null_stream();
   std::ostream& err = dist::root() ? std::cerr : null_stream();

@@ -1,0 +1,65 @@
+// `mrsc sweep`: the exact P(success), P(failure) and E[rounds] of a model at every point of a grid over
+// one parameter, for each number of robots asked for (issue 11, item 4), as CSV, JSON and an SVG picture.
+#pragma once
+
+#include "mrsc/api/Facade.hpp"
+
+#include <gmpxx.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mrsc {
+
+// NAME=FROM:TO:STEPS: STEPS equal steps from FROM to TO, so STEPS + 1 points, both ends included; the
+// values are exact rationals (0:1:3 gives 0, 1/3, 2/3, 1). NAME is any name set_parameter takes: a
+// declared parameter, or a probability of the model by its name ("O(S, x)", "act[2]", ...).
+struct SweepGrid {
+  std::string parameter;
+  mpq_class from, to;
+  int steps = 10;
+  mpq_class at(int i) const;  // point i, 0 <= i <= steps
+};
+inline constexpr int kMaxSweepSteps = 100000;
+// Parses the text of --param; InputError naming --param and what is expected.
+SweepGrid parse_sweep_grid(const std::string& text);
+
+struct SweepRequest {
+  SweepGrid grid;
+  std::vector<long long> robots;  // empty: the file's number
+  std::string solver = "topological";
+  std::uint64_t max_states = 10'000'000;
+  // --time-limit and Ctrl-C, polled between points and inside each analysis; each point done is
+  // reported to it as progress ("sweep: 3/21 points").
+  const StopCondition* stop = nullptr;
+};
+
+struct SweepPoint {
+  long long robots = 0;
+  mpq_class value;  // the parameter's value
+  Number p_success, p_failure, p_stuck;
+  std::optional<Number> expected_rounds;  // absent when infinite (P(stuck) > 0)
+  int states = 0;
+  double residual = 0.0;
+};
+
+struct SweepReport {
+  std::string source;  // the model as given
+  std::string model_name;
+  SweepGrid grid;
+  std::string solver;
+  std::vector<SweepPoint> points;  // robots outermost, then the grid in order
+};
+
+// Every point is the facade's analyze of a copy of the model with the parameter set there (the model
+// is validated again at each point, so a value that breaks a distribution is an InputError naming it).
+SweepReport sweep(const LoadedModel& model, const SweepRequest& request);
+
+std::string sweep_csv(const SweepReport& report);   // robots,NAME,p_success,p_failure,p_stuck,expected_rounds
+std::string sweep_json(const SweepReport& report);  // `mrsc sweep --json`
+// P(success) against the parameter, one line per number of robots, as a standalone SVG document.
+std::string sweep_svg(const SweepReport& report);
+
+}  // namespace mrsc

@@ -1,0 +1,145 @@
+// `mrsc sweep MODEL --param NAME=FROM:TO:STEPS [--robots LIST]`: the exact P(success) over a grid of one
+// parameter (the facade's sweep, api/Sweep.hpp) as a table, CSV, JSON and an SVG picture.
+#include "Commands.hpp"
+#include "Distributed.hpp"
+#include "Output.hpp"
+#include "RunControl.hpp"
+
+#include "mrsc/api/Sweep.hpp"
+#include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Files.hpp"
+#include "mrsc/verifier/solver/SolverOptions.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace mrsc::cli {
+namespace {
+
+struct SweepArgs {
+  std::string model;
+  std::vector<std::string> params;  // one NAME=FROM:TO:STEPS, any number of NAME=VALUE
+  std::string robots;               // "2", "1,2,5", "2:6"
+  std::string solver = "topological";
+  long long max_states = 10'000'000;
+  std::string csv, svg;
+  bool json = false;
+  std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
+};
+
+// --robots LIST: numbers and ranges A:B, separated by commas ("1,2,5", "2:6", "1,4:6").
+std::vector<long long> parse_robots_list(const std::string& text) {
+  std::vector<long long> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto colon = item.find(':');
+    const std::string expected = "a list of numbers of robots from 1 to " + std::to_string(kMaxRobots) + " and ranges A:B, e.g. 1,2,5 or 2:6";
+    if (colon == std::string::npos) {
+      out.push_back(static_cast<long long>(parse_integer("--robots", item, 1, kMaxRobots, expected)));
+    } else {
+      const auto a = static_cast<long long>(parse_integer("--robots", item.substr(0, colon), 1, kMaxRobots, expected));
+      const auto b = static_cast<long long>(parse_integer("--robots", item.substr(colon + 1), 1, kMaxRobots, expected));
+      if (b < a) throw InputError("--robots " + text + ": the range " + item + " is empty (A:B needs A <= B)");
+      if (b - a > 1000) throw InputError("--robots " + text + ": the range " + item + " has more than 1001 values");
+      for (long long n = a; n <= b; ++n) out.push_back(n);
+    }
+    if (out.size() > 1001) throw InputError("--robots " + text + ": more than 1001 numbers of robots");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+bool is_grid(const std::string& text) {
+  const auto eq = text.find('=');
+  return eq != std::string::npos && text.find(':', eq) != std::string::npos;
+}
+
+int run_sweep(const SweepArgs& opt) {
+  dist::require_single_process("sweep");
+  SweepRequest request;
+  int grids = 0;
+  std::vector<std::pair<std::string, std::string>> held;
+  for (const auto& p : opt.params) {
+    if (is_grid(p)) {
+      request.grid = parse_sweep_grid(p);
+      ++grids;
+      continue;
+    }
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--param " + p + ": expected NAME=FROM:TO:STEPS (the grid) or NAME=VALUE (held fixed)");
+    held.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+  }
+  if (grids != 1)
+    throw InputError(std::string("sweep needs exactly one --param NAME=FROM:TO:STEPS, the parameter to sweep; got ") + std::to_string(grids));
+  request.robots = parse_robots_list(opt.robots);
+  request.solver = opt.solver;
+  request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  std::optional<OutputFile> csv, svg;
+  if (!opt.csv.empty() && opt.csv == opt.svg) throw InputError("--csv and --svg name the same file, " + opt.csv);
+  RunContext ctx(*opt.run, "sweep", opt.json);
+  request.stop = ctx.stop();
+  LoadedModel m = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
+  for (const auto& [name, value] : held) set_parameter(m, name, value);
+  // Opened before the run (a directory that does not exist stops it at once), committed after it.
+  if (!opt.csv.empty() && opt.csv != "-") csv.emplace(opt.csv);
+  if (!opt.svg.empty()) svg.emplace(opt.svg);
+  const SweepReport rep = sweep(m, request);
+  ctx.computed();
+  nlohmann::json files = nlohmann::json::array();
+  if (csv) {
+    csv->write(sweep_csv(rep));
+    files.push_back(written_file<nlohmann::json>(csv->path(), "csv", csv->commit()));
+  }
+  if (svg) {
+    svg->write(sweep_svg(rep));
+    files.push_back(written_file<nlohmann::json>(svg->path(), "svg", svg->commit()));
+  }
+  if (opt.json) {
+    nlohmann::json j = nlohmann::json::parse(sweep_json(rep));
+    j["files"] = files;
+    std::cout << json_text(j) << "\n";
+    return 0;
+  }
+  if (opt.csv == "-") {
+    std::cout << sweep_csv(rep);
+    return 0;
+  }
+  std::printf("%s%s\n", rep.source.c_str(), rep.model_name.empty() ? "" : (" \"" + rep.model_name + "\"").c_str());
+  std::printf("  sweep of %s from %s to %s in %d steps, solver %s\n\n", rep.grid.parameter.c_str(), exact_text(rep.grid.from).c_str(),
+              exact_text(rep.grid.to).c_str(), rep.grid.steps, rep.solver.c_str());
+  std::printf("  %6s  %-14s %-14s %-14s %-14s %s\n", "robots", "value", "P(success)", "P(failure)", "P(stuck)", "E[rounds]");
+  for (const auto& p : rep.points)
+    std::printf("  %6lld  %-14.8g %-14.10g %-14.10g %-14.10g %s\n", p.robots, p.value.get_d(), p.p_success.value, p.p_failure.value,
+                p.p_stuck.value, p.expected_rounds ? fixed(p.expected_rounds->value, 4).c_str() : "infinite");
+  for (const auto& f : files) std::printf("\nwrote %s", f["path"].get<std::string>().c_str());
+  if (!files.empty()) std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app, Runner& run) {
+  auto opt = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Exact P(success) over a grid of one parameter, for one or more numbers of robots");
+  cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
+  cmd->add_option("--param", opt->params,
+                  "NAME=FROM:TO:STEPS: the parameter to sweep, STEPS equal steps (STEPS+1 points, both ends included); "
+                  "NAME=VALUE: a parameter held at VALUE. NAME is a declared parameter or a probability by name (O(S, x), act[K], ...); repeatable")
+      ->required()
+      ->type_name("NAME=...");
+  cmd->add_option("--robots", opt->robots, "Numbers of robots: a list and ranges, e.g. 2 or 1,2,5 or 2:6 (default: the file's)")->type_name("LIST");
+  cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building a chain beyond this many states (exit 3)");
+  cmd->add_option("--csv", opt->csv, "Write the table as CSV (robots,NAME,p_success,p_failure,p_stuck,expected_rounds); - for stdout")
+      ->type_name("FILE");
+  cmd->add_option("--svg", opt->svg, "Write P(success) against the parameter as an SVG picture, one line per number of robots")->type_name("FILE");
+  cmd->add_flag("--json", opt->json, "Print one JSON object: the grid, every point, and the files written");
+  add_run_options(cmd, opt->run, true);
+  cmd->callback([&run, opt] { run = [opt] { return run_sweep(*opt); }; });
+}
+
+}  // namespace mrsc::cli

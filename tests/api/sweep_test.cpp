@@ -1,0 +1,119 @@
+// `mrsc sweep` and the facade's sweep (api/Sweep.hpp): the grid is exact, every point equals the
+// model file rewritten with that value and analysed on its own, and the command's outputs agree.
+#include "support/RunMrsc.hpp"
+
+#include <mrsc/mrsc.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using mrsc::test::example;
+using mrsc::test::run_mrsc;
+
+namespace {
+
+std::string source(const std::string& relative) { return std::string(MRSC_SOURCE_DIR) + "/" + relative; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  REQUIRE(text.find(from, at + 1) == std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("a sweep grid has STEPS+1 exact points, both ends included") {
+  const mrsc::SweepGrid g = mrsc::parse_sweep_grid("O(S0, <y>)=0:1/2:3");
+  CHECK(g.parameter == "O(S0, <y>)");
+  CHECK(g.steps == 3);
+  CHECK(g.at(0) == 0);
+  CHECK(g.at(1) == mpq_class(1, 6));
+  CHECK(g.at(2) == mpq_class(1, 3));
+  CHECK(g.at(3) == mpq_class(1, 2));
+  CHECK(mrsc::parse_sweep_grid("p=0.1:0.3:2").at(1) == mpq_class(1, 5));  // decimals are exact: 0.2, not 0.2000000000000000111
+  for (const char* bad : {"p=0:1", "p=0:1:0", "p=0:1:x", "p=1:0:4", "=0:1:2", "p=a:1:2", "p=0:1:2:3", "p0:1:2"})
+    CHECK_THROWS_AS(mrsc::parse_sweep_grid(bad), mrsc::InputError);
+}
+
+TEST_CASE("each point of a sweep equals the model file rewritten with that value") {
+  const std::string path = source("examples/aliasing/internal-state.yaml");
+  const std::string text = read_text(path);
+  mrsc::SweepRequest r;
+  r.grid = mrsc::parse_sweep_grid("O(S0, <y>)=1/10:1/2:4");
+  r.robots = {1, 3};
+  r.solver = "rational";
+  const mrsc::SweepReport rep = mrsc::sweep(mrsc::load_model(path), r);
+  REQUIRE(rep.points.size() == 10);
+  for (std::size_t k = 0; k < rep.points.size(); ++k) {
+    const auto& p = rep.points[k];
+    CHECK(p.robots == (k < 5 ? 1 : 3));
+    CHECK(p.value == r.grid.at(static_cast<int>(k % 5)));
+    // The same model with the value written into the file, read by the reader: an independent path.
+    const std::string edited = replaced(text, "{\"<y>\": 0.5,", "{\"<y>\": " + mrsc::exact_text(p.value) + ",");
+    mrsc::AnalyzeRequest a;
+    a.robots = p.robots;
+    a.solver = "rational";
+    const auto want = mrsc::analyze(mrsc::load_model_text(edited, "edited"), a).result;
+    REQUIRE(p.p_success.exact);
+    CHECK(*p.p_success.exact == *want.p_success.exact);
+    CHECK(*p.p_failure.exact == *want.p_failure.exact);
+  }
+  // The value changes the answer (a sweep that printed one number everywhere would fail here).
+  CHECK(*rep.points[5].p_success.exact != *rep.points[9].p_success.exact);
+}
+
+TEST_CASE("mrsc sweep: CSV, JSON and the picture agree with the facade; bad grids are exit 2") {
+  const std::string model = example("aliasing/internal-state.yaml");
+  const auto csv = run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.5:4' --robots 1,2:3 --csv -");
+  REQUIRE(csv.code == 0);
+  std::istringstream lines(csv.out);
+  std::string line;
+  int rows = 0;
+  std::getline(lines, line);
+  CHECK(line == "robots,\"O(S0, <y>)\",p_success,p_failure,p_stuck,expected_rounds");
+  while (std::getline(lines, line)) ++rows;
+  CHECK(rows == 15);
+
+  char dir[] = "/tmp/mrsc-sweep-XXXXXX";
+  REQUIRE(mkdtemp(dir) != nullptr);
+  const std::string svg = std::string(dir) + "/p.svg";
+  const auto json = run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.5:4' --robots 2,3 --json --svg " + svg);
+  REQUIRE(json.code == 0);
+  const auto j = nlohmann::json::parse(json.out);
+  REQUIRE(j["points"].size() == 10);
+  mrsc::SweepRequest r;
+  r.grid = mrsc::parse_sweep_grid("O(S0, <y>)=0.1:0.5:4");
+  r.robots = {2, 3};
+  const auto rep = mrsc::sweep(mrsc::load_model(source("examples/aliasing/internal-state.yaml")), r);
+  for (std::size_t k = 0; k < 10; ++k) CHECK(j["points"][k]["p_success"].get<double>() == rep.points[k].p_success.value);
+  CHECK(j["files"][0]["path"] == svg);
+  const std::string picture = read_text(svg);
+  CHECK(picture.find("<svg") != std::string::npos);
+  std::size_t polylines = 0;
+  for (auto at = picture.find("<polyline"); at != std::string::npos; at = picture.find("<polyline", at + 1)) ++polylines;
+  CHECK(polylines == 2);  // one line per number of robots
+  std::filesystem::remove_all(dir);
+
+  CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.5'").code == 2);
+  CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1'").code == 2);  // no grid at all
+  const auto unknown = run_mrsc("sweep " + model + " --param 'O(S7, <y>)=0.1:0.5:4'");
+  CHECK(unknown.code == 2);
+  CHECK(unknown.err.find("S7") != std::string::npos);
+  // A value that breaks a distribution (0.6 + 0.5 > 1 observed in S0) is named, not computed.
+  CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.9:4'").code == 2);
+  CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.5:4' --robots 0").code == 2);
+}
