@@ -74,6 +74,16 @@ else()
 endif()
 mrsc_require(MPFR_OK "MPFR headers (needed by SuiteSparse's SLIP_LU.h)" libmpfr-dev)
 
+# GiNaC (with CLN): the rational functions of analyze/export --parametric (verifier/chain/RatFun.cpp,
+# the only file that includes it). Issue 11 asks for a real computer-algebra library for them rather
+# than hand-written polynomial arithmetic: GiNaC's normal() (multivariate gcd) keeps every function
+# in lowest terms, which is what makes equality and "is this the zero function" exact tests.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GINAC QUIET IMPORTED_TARGET ginac)
+endif()
+mrsc_require(GINAC_FOUND "GiNaC" libginac-dev)
+
 # yaml-cpp: the model file (it keeps line/column marks for error messages).
 find_package(yaml-cpp 0.6 QUIET)
 mrsc_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)

@@ -6,12 +6,13 @@
 # graphviz: only `analyze --svg` runs its `dot`, and the tests of that run where it is installed.
 # The Python module (python/) needs pybind11-dev and python3-pybind11 (without them it is not built);
 # its tests need python3-pytest, the example scripts python3-matplotlib (which brings python3-numpy).
+# libginac-dev (GiNaC, with CLN) computes the rational functions of analyze --parametric.
 # lld only links faster (CMakeLists.txt); without it the default linker is used.
 set -eu
 
 PACKAGES="cmake g++ make ninja-build lld pkg-config libeigen3-dev libsuitesparse-dev libboost-graph-dev catch2 \
 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libnlopt-cxx-dev libbenchmark-dev \
-libopenmpi-dev openmpi-bin graphviz python3-dev pybind11-dev python3-pybind11 python3-pytest python3-matplotlib python3-numpy"
+libginac-dev libopenmpi-dev openmpi-bin graphviz python3-dev pybind11-dev python3-pybind11 python3-pytest python3-matplotlib python3-numpy"
 
 missing=""
 for p in $PACKAGES; do

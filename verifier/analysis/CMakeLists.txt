@@ -14,5 +14,6 @@ add_library(mrsc_analysis STATIC
   MeanField.cpp
   PropertyParser.cpp
   MomentChain.cpp
-  PropertyCheck.cpp)
+  PropertyCheck.cpp
+  Parametric.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo PRIVATE Eigen3::Eigen)

@@ -3,6 +3,7 @@
 #include "mrsc/verifier/chain/ApplyStage.hpp"
 
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 
@@ -233,8 +234,10 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
 template class EffectTable<double>;
 template class EffectTable<mpq_class>;
 template class EffectTable<Dual>;
+template class EffectTable<RatFun>;
 template class ApplyStage<double>;
 template class ApplyStage<mpq_class>;
 template class ApplyStage<Dual>;
+template class ApplyStage<RatFun>;
 
 }  // namespace mrsc

@@ -6,5 +6,8 @@ add_library(mrsc_chain STATIC
   RoundKernel.cpp
   IStateLumping.cpp
   MemoryBudget.cpp
-  ChainBuilder.cpp)
+  ChainBuilder.cpp
+  RatFun.cpp)
 target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world)
+# GiNaC only for RatFun.cpp (analyze --parametric): its headers are seen by no other file.
+target_link_libraries(mrsc_chain PRIVATE PkgConfig::GINAC)

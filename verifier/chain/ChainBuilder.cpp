@@ -3,6 +3,7 @@
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/AbsorbingChain.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
 #include <chrono>
@@ -39,11 +40,19 @@ void check_row_sum(const Model& model, int robots, const Dual& sum, const std::s
       throw AnalysisError("internal check failed: the derivatives of one round from " + where + " do not sum to 0; please report this");
 }
 
+// A parametric round sums to the constant function 1, exactly.
+void check_row_sum(const Model& model, int, const RatFun& sum, const std::string& where) {
+  if (!(sum == RatFun(1)))
+    throw AnalysisError("internal check failed: one round from " + where + " has total probability " + sum.sympy() +
+                        " instead of 1 (model " + model.file + "); please report this");
+}
+
 // Bytes of one probability in the chain, heap included (MemoryBudget.hpp): rationals of a real chain
 // carry a few limbs in numerator and denominator; a Dual its derivative vector.
 std::uint64_t scalar_bytes(const double*, std::size_t) { return sizeof(double); }
 std::uint64_t scalar_bytes(const mpq_class*, std::size_t) { return sizeof(mpq_class) + 4 * sizeof(mp_limb_t); }
 std::uint64_t scalar_bytes(const Dual*, std::size_t parameters) { return sizeof(Dual) + 8 * parameters; }
+std::uint64_t scalar_bytes(const RatFun*, std::size_t) { return sizeof(RatFun) + 4 * sizeof(mp_limb_t) + 256; }  // a guess: GiNaC trees
 
 }  // namespace
 
@@ -238,7 +247,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
 template AbsorbingChain<double> build_chain<double>(const Model&, const BuildOptions&);
 template AbsorbingChain<mpq_class> build_chain<mpq_class>(const Model&, const BuildOptions&);
 template AbsorbingChain<Dual> build_chain<Dual>(const Model&, const BuildOptions&);
+template AbsorbingChain<RatFun> build_chain<RatFun>(const Model&, const BuildOptions&);
 template std::string describe_state<double>(const Model&, const AbsorbingChain<double>&, int);
 template std::string describe_state<mpq_class>(const Model&, const AbsorbingChain<mpq_class>&, int);
+template std::string describe_state<RatFun>(const Model&, const AbsorbingChain<RatFun>&, int);
 
 }  // namespace mrsc

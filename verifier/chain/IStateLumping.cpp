@@ -3,6 +3,7 @@
 #include "mrsc/verifier/chain/IStateLumping.hpp"
 
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -21,6 +22,7 @@ bool same(const Dual& a, const Dual& b) {
     if ((i < a.d.size() ? a.d[i] : 0.0) != (i < b.d.size() ? b.d[i] : 0.0)) return false;
   return true;
 }
+bool same(const RatFun& a, const RatFun& b) { return a == b; }  // the same function
 
 template <class Scalar>
 struct Entry {
@@ -151,5 +153,6 @@ IStateLumping lump_istates(const Model& model, RobotOutcomes<Scalar>& outcomes, 
 template IStateLumping lump_istates<double>(const Model&, RobotOutcomes<double>&, EffectTable<double>&);
 template IStateLumping lump_istates<mpq_class>(const Model&, RobotOutcomes<mpq_class>&, EffectTable<mpq_class>&);
 template IStateLumping lump_istates<Dual>(const Model&, RobotOutcomes<Dual>&, EffectTable<Dual>&);
+template IStateLumping lump_istates<RatFun>(const Model&, RobotOutcomes<RatFun>&, EffectTable<RatFun>&);
 
 }  // namespace mrsc

@@ -4,6 +4,7 @@
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 
@@ -221,5 +222,6 @@ const std::vector<RobotOutcome<Scalar>>& RobotOutcomes<Scalar>::outcomes(int ctx
 template class RobotOutcomes<double>;
 template class RobotOutcomes<mpq_class>;
 template class RobotOutcomes<Dual>;
+template class RobotOutcomes<RatFun>;
 
 }  // namespace mrsc

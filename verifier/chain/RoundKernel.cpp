@@ -10,6 +10,7 @@
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -471,5 +472,6 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
 template class RoundKernel<double>;
 template class RoundKernel<mpq_class>;
 template class RoundKernel<Dual>;
+template class RoundKernel<RatFun>;
 
 }  // namespace mrsc

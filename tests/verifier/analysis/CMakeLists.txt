@@ -1,4 +1,5 @@
 mrsc_add_test(test_verifier_analysis SOURCES hand_values_test.cpp transient_system_test.cpp brute_force_agreement_test.cpp export_test.cpp explain_test.cpp task_flow_test.cpp task_dot_test.cpp gradient_test.cpp crosscheck_test.cpp lumping_test.cpp population_agreement_test.cpp curves_test.cpp
+  parametric_test.cpp
   LIBS mrsc_analysis mrsc_checks mrsc_test_support mrsc_parse)
 
 # The same solvers on every example at the file's own N: heavy (the construction chains), so the
