@@ -4,6 +4,8 @@
 
 #include "mrsc/api/Json.hpp"
 #include "mrsc/verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/Parametric.hpp"
+#include "mrsc/verifier/analysis/ParametricExport.hpp"
 
 #include <algorithm>
 
@@ -67,12 +69,40 @@ ExportReport write(const Model& m, const ExportRequest& opt) {
   return rep;
 }
 
+// --parametric: the chain in rational functions, written as PREFIX.pm.
+ExportReport write_parametric(const Model& m, const ExportRequest& opt) {
+  ParametricOptions p;
+  p.parameters = opt.parametric;
+  p.build.max_states = opt.max_states;
+  p.build.lump = !opt.no_lumping;
+  p.build.stop = opt.stop;
+  RatFunParameters parameters;
+  const AbsorbingChain<RatFun> chain = build_parametric_chain(m, p, parameters);
+  if (opt.built) opt.built();
+  ExportReport rep;
+  const std::string path = opt.prism + ".pm";
+  rep.files.push_back({path, "prism-model", write_prism_parametric(m, chain, parameters, path)});
+  std::string ranges;
+  for (const std::string& name : opt.parametric) ranges += " " + name + "=LOW:HIGH";
+  rep.text = "wrote " + path + " (" + std::to_string(chain.size() + 2) + " states, probabilities as rational functions of the undefined constants" +
+             ranges + ")\ncheck with: prism " + path + " -pf 'P=? [ F \"success\" ]' -param" + ranges + "\n";
+  rep.robots = m.robots;
+  rep.states = static_cast<std::uint64_t>(chain.size());
+  rep.transitions = static_cast<std::uint64_t>(chain.transition_count());
+  rep.lumped = !chain.representative.empty();
+  rep.exact = true;
+  rep.parametric = opt.parametric;
+  return rep;
+}
+
 }  // namespace
 
 void check_export_request(const ExportRequest& opt) {
   if (opt.prism.empty() && opt.dot.empty()) throw InputError("nothing to export: give --prism PREFIX and/or --dot FILE");
   if (opt.prism.empty() && (opt.exact || opt.mid_round)) throw InputError("--exact and --mid-round shape the --prism files: give --prism PREFIX");
   if (!opt.sent.empty() && !opt.mid_round) throw InputError("--sent labels the moments of the moment chain: give --mid-round too");
+  if (!opt.parametric.empty() && (opt.prism.empty() || opt.exact || opt.mid_round || !opt.dot.empty()))
+    throw InputError("--parametric writes PREFIX.pm, a PRISM-language model: give --prism PREFIX, without --exact, --mid-round or --dot");
 }
 
 ExportReport export_model(LoadedModel model, const ExportRequest& request) {
@@ -81,7 +111,9 @@ ExportReport export_model(LoadedModel model, const ExportRequest& request) {
   const Model& m = model.model;
   require_controller(m);
   ExportReport rep;
-  if (!request.exact) {
+  if (!request.parametric.empty()) {
+    rep = write_parametric(m, request);
+  } else if (!request.exact) {
     rep = write<double>(m, request);
   } else {
     require_exact_distributions(m);
@@ -102,6 +134,7 @@ nlohmann::ordered_json export_json(const ExportReport& rep) {
   j["lumped"] = rep.lumped;
   j["exact"] = rep.exact;
   j["mid_round"] = rep.mid_round;
+  if (!rep.parametric.empty()) j["parametric_parameters"] = rep.parametric;
   j["files"] = files;
   return j;
 }

@@ -21,6 +21,9 @@ struct ExportRequest {
   bool exact = false;              // probabilities as fractions (prism -exact)
   bool mid_round = false;          // the moment chain
   std::vector<std::string> sent;   // with mid_round: messages whose sending is labelled
+  // --parametric NAME...: PREFIX.pm, a PRISM-language DTMC whose probabilities are rational functions
+  // of these parameters (undefined constants), instead of the explicit files.
+  std::vector<std::string> parametric;
   // Called once the chain is built, before the files are written (the command ends its hard-stop
   // supervisor there, so that no file is cut short).
   std::function<void()> built;
@@ -33,6 +36,7 @@ struct ExportReport {
     std::uint64_t bytes = 0;
   };
   std::string source;
+  std::vector<std::string> parametric;  // the free parameters of a --parametric export
   int robots = 0;
   std::uint64_t states = 0, transitions = 0;
   bool lumped = false, exact = false, mid_round = false;

@@ -220,6 +220,13 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   a.build.stop = request.stop;
   if (request.horizon) a.horizon = *request.horizon;
   if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis
+  if (!request.parametric.empty()) {  // first: its chain limit is the smaller one
+    ParametricOptions p;
+    p.parameters = request.parametric;
+    p.build = a.build;
+    p.build.max_states = request.parametric_max_states;
+    rep.parametric = parametric_analysis(m, p);
+  }
   rep.result = analyze(m, a);
   if (!rep.properties.empty()) {
     QueryOptions q;

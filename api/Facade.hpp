@@ -9,6 +9,7 @@
 #include "mrsc/parse/ModelReader.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/Parametric.hpp"
 #include "mrsc/verifier/analysis/PropertyCheck.hpp"
 #include "mrsc/verifier/checks/ControllerChecks.hpp"
 #include "mrsc/verifier/checks/Finding.hpp"
@@ -109,6 +110,10 @@ struct AnalyzeRequest {
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, as by mrsc query
   bool picture = false;  // compute the numbers of the task DAG picture (explain's, without paths)
+  // --parametric NAME...: also P(success) and P(failure) as rational functions of these parameters,
+  // on a chain of at most parametric_max_states states (Parametric.hpp).
+  std::vector<std::string> parametric;
+  std::uint64_t parametric_max_states = kParametricMaxStates;
   const StopCondition* stop = nullptr;
 };
 
@@ -119,6 +124,7 @@ struct AnalyzeReport {
   bool explain = false;                    // the explanation is part of the report (--explain)
   std::vector<Property> properties;
   std::optional<QueryResult> query;
+  std::optional<ParametricResult> parametric;  // with request.parametric
   // 1 when a property bound does not hold, else 0 (the command's exit code).
   int exit_code() const;
 };

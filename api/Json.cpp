@@ -182,6 +182,30 @@ nlohmann::json analyze_json(const AnalyzeReport& rep) {
                     {"p_failure", res.horizon->p_failure.value},
                     {"iterated_rounds", res.horizon->iterated},
                     {"error_bound", res.horizon->bound}};
+  if (rep.parametric) {
+    const ParametricResult& p = *rep.parametric;
+    nlohmann::json names = nlohmann::json::array(), point = nlohmann::json::object();
+    for (std::size_t k = 0; k < p.parameters.free.size(); ++k) {
+      const std::string& name = p.parameters.names[static_cast<std::size_t>(p.parameters.free[k])];
+      names.push_back(name);
+      point[name] = p.point[k].get_str();
+    }
+    j["parametric_parameters"] = names;
+    j["p_success_function"] = p.p_success.sympy();
+    j["p_failure_function"] = p.p_failure.sympy();
+    j["parametric"] = {{"point", point},
+                       {"p_success_at_point", p.p_success_at_point.get_str()},
+                       {"p_failure_at_point", p.p_failure_at_point.get_str()},
+                       {"checked_against_rational_solver", p.checked},
+                       {"numerator_degree", p.p_success.numerator_degree()},
+                       {"denominator_degree", p.p_success.denominator_degree()},
+                       {"states", p.states},
+                       {"components", p.components},
+                       {"largest_component", p.largest_component},
+                       {"build_seconds", p.build_seconds},
+                       {"solve_seconds", p.solve_seconds},
+                       {"check_seconds", p.check_seconds}};
+  }
   j["states"] = res.states;
   j["transitions"] = res.transitions;
   j["stuck_states"] = res.stuck_states;

@@ -11,6 +11,7 @@
 #include "mrsc/parse/ModelWriter.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/Parametric.hpp"
 #include "mrsc/verifier/analysis/TaskDot.hpp"
 #include "mrsc/verifier/solver/SolverOptions.hpp"
 
@@ -26,7 +27,8 @@ struct AnalyzeArgs {
   std::string model;
   std::optional<long long> robots;
   std::string solver = "topological";
-  long long max_states = 10'000'000;
+  std::optional<long long> max_states;  // default 10 000 000, with --parametric kParametricMaxStates
+  std::vector<std::string> parametric;
   std::optional<long long> horizon;
   bool explain = false;
   long long paths = 5;
@@ -70,6 +72,25 @@ void print_explanation(const Model& m, const Explanation& e) {
   }
 }
 
+// --parametric: the functions, and their value at the current point (checked against the rational solver).
+void print_parametric(const ParametricResult& p) {
+  std::string names, at;
+  for (std::size_t k = 0; k < p.parameters.free.size(); ++k) {
+    const std::string& name = p.parameters.names[static_cast<std::size_t>(p.parameters.free[k])];
+    names += (k ? ", " : "") + name;
+    at += (k ? ", " : "") + name + " = " + exact_text(p.point[k]);
+  }
+  std::printf("\n  P(success) as a function of %s (degree %d/%d; sympy syntax):\n    %s\n", names.c_str(), p.p_success.numerator_degree(),
+              p.p_success.denominator_degree(), p.p_success.sympy().c_str());
+  std::printf("  P(failure) as a function of %s:\n    %s\n", names.c_str(), p.p_failure.sympy().c_str());
+  std::string v = p.p_success_at_point.get_str();
+  if (v.size() > 60) v = "a fraction of " + std::to_string(v.size() - 1) + " digits";
+  std::printf("  at %s: P(success) = %s = %s, %s\n", at.c_str(), v.c_str(), g(p.p_success_at_point.get_d()).c_str(),
+              p.checked ? "equal to the rational solver's (checked)" : "not checked");
+  std::printf("  (a chain of %d states and %d components, built in %.3f s, eliminated in %.3f s)\n\n", p.states, p.components, p.build_seconds,
+              p.solve_seconds);
+}
+
 // The --dot and --svg files, opened before the analysis so that a directory that does not exist or a
 // missing Graphviz stops the run at once (exit 2); written after it, whole or not at all.
 struct Pictures {
@@ -109,7 +130,9 @@ int run_analyze(const AnalyzeArgs& opt) {
   AnalyzeRequest request;
   request.robots = opt.robots;
   request.solver = opt.solver;
-  request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  request.max_states = static_cast<std::uint64_t>(opt.max_states.value_or(10'000'000));
+  request.parametric = opt.parametric;
+  request.parametric_max_states = opt.max_states ? static_cast<std::uint64_t>(*opt.max_states) : kParametricMaxStates;
   if (opt.horizon) request.horizon = static_cast<long>(*opt.horizon);
   request.explain = opt.explain;
   request.paths = static_cast<int>(opt.paths);
@@ -159,6 +182,7 @@ int run_analyze(const AnalyzeArgs& opt) {
   line("P(success)", res.p_success);
   line("P(failure)", res.p_failure);
   line("P(stuck)", res.p_stuck);
+  if (rep.parametric) print_parametric(*rep.parametric);
   if (res.stuck_states > 0)
     std::printf("  %-22s %d chain states cannot end (see mrsc check)\n", "", res.stuck_states);
   if (res.underflow)
@@ -200,7 +224,8 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
-  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL,
+              "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
   add_integer(cmd, "--horizon", opt->horizon, 0, 100'000'000, "Also report P(success/failure within K rounds)");
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
   add_integer(cmd, "--paths", opt->paths, 0, 100000, "With --explain: how many failure paths to list");
@@ -212,6 +237,11 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->type_name("FILE");
   cmd->add_option("--svg", opt->svg, std::string("Also write that picture drawn as SVG by Graphviz's dot (Debian package ") + kGraphvizPackage + ")")
       ->type_name("FILE");
+  cmd->add_option("--parametric", opt->parametric,
+                  "Also give P(success) and P(failure) as exact rational functions of these model parameters (the others at their "
+                  "values), checked at the current point against the rational solver")
+      ->type_name("NAME...")
+      ->expected(1, -1);
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   add_run_options(cmd, opt->run, true);

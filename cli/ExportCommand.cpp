@@ -6,6 +6,7 @@
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
+#include "mrsc/verifier/analysis/Parametric.hpp"
 #include "mrsc/api/Export.hpp"
 
 #include <nlohmann/json.hpp>
@@ -20,10 +21,11 @@ struct ExportOptions {
   std::string model;
   std::optional<long long> robots;
   std::string prism, dot;
-  long long max_states = 10'000'000;
+  std::optional<long long> max_states;  // default 10 000 000, with --parametric kParametricMaxStates
   bool no_lumping = false;
   bool exact = false;
   bool mid_round = false;
+  std::vector<std::string> parametric;  // --parametric NAME...
   std::vector<std::string> sent;  // --sent: messages whose sending the moment chain labels
   bool json = false;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
@@ -35,11 +37,12 @@ int run_export(const ExportOptions& opt) {
   request.robots = opt.robots;
   request.prism = opt.prism;
   request.dot = opt.dot;
-  request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  request.max_states = opt.max_states ? static_cast<std::uint64_t>(*opt.max_states) : opt.parametric.empty() ? 10'000'000 : kParametricMaxStates;
   request.no_lumping = opt.no_lumping;
   request.exact = opt.exact;
   request.mid_round = opt.mid_round;
   request.sent = opt.sent;
+  request.parametric = opt.parametric;
   check_export_request(request);
   RunContext ctx(*opt.run, "export", opt.json);
   request.built = [&ctx] { ctx.computed(); };
@@ -64,8 +67,14 @@ void register_export(CLI::App& app, Runner& run) {
   cmd->add_option("--sent", opt->sent,
                   "With --mid-round: label the moments where message C was sent in the latest round (label and variable sent_C), as query's sent(C); repeatable")
       ->type_name("C");
+  cmd->add_option("--parametric", opt->parametric,
+                  "With --prism: write PREFIX.pm, a PRISM-language DTMC whose probabilities are rational functions of these model "
+                  "parameters (undefined constants, for prism -param)")
+      ->type_name("NAME...")
+      ->expected(1, -1);
   cmd->add_option("--dot", opt->dot, "Write a Graphviz picture of a small chain");
-  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
+  add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL,
+              "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
   cmd->add_flag("--json", opt->json, "Print what was written (paths, kinds, bytes) and the chain's size as one JSON object");
   add_run_options(cmd, opt->run, true);

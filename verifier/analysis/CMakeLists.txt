@@ -15,5 +15,6 @@ add_library(mrsc_analysis STATIC
   PropertyParser.cpp
   MomentChain.cpp
   PropertyCheck.cpp
-  Parametric.cpp)
+  Parametric.cpp
+  ParametricExport.cpp)
 target_link_libraries(mrsc_analysis PUBLIC mrsc_chain mrsc_solver mrsc_montecarlo PRIVATE Eigen3::Eigen)
