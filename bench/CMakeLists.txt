@@ -15,3 +15,8 @@ target_compile_definitions(mrsc-bench-chain PRIVATE MRSC_SOURCE_DIR="${PROJECT_S
 add_executable(mrsc-bench-foraging bench_foraging.cpp)
 target_link_libraries(mrsc-bench-foraging PRIVATE mrsc_analysis mrsc_montecarlo mrsc_parse benchmark::benchmark)
 target_compile_definitions(mrsc-bench-foraging PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# analyze --parametric on Task 1 + Table 5.1 at 2 robots (issue 11's <= 5 s target).
+add_executable(mrsc-bench-parametric bench_parametric.cpp)
+target_link_libraries(mrsc-bench-parametric PRIVATE mrsc_analysis mrsc_parse benchmark::benchmark)
+target_compile_definitions(mrsc-bench-parametric PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,10 +5,8 @@
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/solver/Components.hpp"
-#if __has_include("mrsc/model/Parameters.hpp")
+#include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Parameters.hpp"
-#define MRSC_HAVE_PARAMETERS 1
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -108,10 +106,8 @@ void solve_component(const AbsorbingChain<RatFun>& chain, const solver::SccResul
 
 RatFunParameters parametric_parameters(const Model& model, const std::vector<std::string>& names) {
   RatFunParameters out;
-#ifdef MRSC_HAVE_PARAMETERS
   for (const Parameter& p : model.parameters) out.names.push_back(p.name);
   out.point = current_point(model);
-#endif
   for (const std::string& name : names) {
     auto it = std::find(out.names.begin(), out.names.end(), name);
     if (it == out.names.end()) {
@@ -126,8 +122,7 @@ RatFunParameters parametric_parameters(const Model& model, const std::vector<std
     out.free.push_back(k);
   }
   if (out.free.empty()) throw InputError(SourceLoc{model.file, 0, 0}, "--parametric needs at least one parameter name");
-#ifdef MRSC_HAVE_PARAMETERS
-  for_each_probability(const_cast<Model&>(model), [&](Probability& p, const SourceLoc& loc) {
+  for_each_probability(model, [&](const Probability& p) {
     const Expression* e = p.expression();
     if (!e) return;
     const std::vector<int> used = e->parameters_used();
@@ -135,11 +130,10 @@ RatFunParameters parametric_parameters(const Model& model, const std::vector<std
     for (int k : out.free)
       if (std::find(used.begin(), used.end(), k) != used.end()) named = out.names[static_cast<std::size_t>(k)];
     if (named.empty() || !(p.is_zero() || p.is_one())) return;
-    throw InputError(loc, "the probability '" + e->text() + "' depends on " + named + " and is " + (p.is_zero() ? "0" : "1") +
+    throw InputError(SourceLoc{model.file, 0, 0}, "the probability '" + e->text() + "' depends on " + named + " and is " + (p.is_zero() ? "0" : "1") +
                               " at the current point: there the chain has fewer transitions than at the points next to it, so "
                               "no one rational function describes P(success) around it; give the parameters other values (--param)");
   });
-#endif
   return out;
 }
 

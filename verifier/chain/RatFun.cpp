@@ -3,9 +3,11 @@
 #include "mrsc/verifier/chain/RatFun.hpp"
 
 #include "mrsc/model/Errors.hpp"
+#include "mrsc/model/Expression.hpp"
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -261,8 +263,46 @@ double to_double(const RatFun& x) {
 }
 
 RatFun ratfun_of(const Probability& p) {
-  // Literals (and, until expressions arrive, every probability) are their exact rational.
-  return RatFun(p.exact());
+  const Expression* e = p.expression();
+  if (!e || !current || !expression_cache) return RatFun(p.exact());
+  auto cached = expression_cache->find(e);
+  if (cached != expression_cache->end()) return cached->second;
+  // Children come before their parents in nodes(): one pass in index order, each node's GiNaC value.
+  const std::vector<Expression::Node>& nodes = e->nodes();
+  std::vector<GiNaC::ex> value(nodes.size());
+  bool symbolic = false;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Expression::Node& n = nodes[i];
+    const auto a = static_cast<std::size_t>(n.a), b = static_cast<std::size_t>(n.b);
+    switch (n.kind) {
+      case Expression::Kind::Number: value[i] = to_numeric(n.number); break;
+      case Expression::Kind::Parameter: {
+        const std::size_t k = static_cast<std::size_t>(n.parameter);
+        if (std::find(current->free.begin(), current->free.end(), n.parameter) != current->free.end()) {
+          value[i] = symbol_named(current->names[k]);
+          symbolic = true;
+        } else {
+          value[i] = to_numeric(current->point[k]);  // not free: its current value
+        }
+        break;
+      }
+      case Expression::Kind::Add: value[i] = value[a] + value[b]; break;
+      case Expression::Kind::Sub: value[i] = value[a] - value[b]; break;
+      case Expression::Kind::Mul: value[i] = value[a] * value[b]; break;
+      case Expression::Kind::Div: value[i] = value[a] / value[b]; break;
+      case Expression::Kind::Neg: value[i] = -value[a]; break;
+    }
+  }
+  RatFun r = RatFun(p.exact());
+  if (symbolic) r = RatFun(std::make_shared<const RatFun::Impl>(RatFun::Impl{value[static_cast<std::size_t>(e->root())].normal()}));
+  // The function at the current point must be the probability's own value there (the reader's).
+  std::vector<mpq_class> at;
+  for (int k : current->free) at.push_back(current->point[static_cast<std::size_t>(k)]);
+  if (r.evaluate(*current, at) != p.exact())
+    throw AnalysisError("internal check failed: the rational function of '" + e->text() + "' is " + r.sympy() + ", which is not " +
+                        p.exact().get_str() + " at the current point; please report this");
+  expression_cache->emplace(e, r);
+  return r;
 }
 
 }  // namespace mrsc

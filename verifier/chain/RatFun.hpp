@@ -25,6 +25,9 @@ struct RatFunParameters {
 // (numerator and denominator coprime, GiNaC's normal()), so that equality and "is it the zero
 // function" are exact structural tests. Constants never touch GiNaC: most of the kernel's arithmetic
 // is on numbers even when some probabilities carry a parameter.
+class RatFun;
+RatFun ratfun_of(const Probability& p);
+
 class RatFun {
 public:
   struct Impl;  // a GiNaC::ex in normal form (RatFun.cpp, the one file that includes ginac.h)
@@ -67,6 +70,7 @@ private:
   mpq_class c_{0};
   std::shared_ptr<const Impl> f_;  // null: the constant c_
   explicit RatFun(std::shared_ptr<const Impl> f);
+  friend RatFun ratfun_of(const Probability& p);
   void set(std::shared_ptr<const Impl> f);  // normalises: a constant result becomes c_
 };
 
