@@ -1,7 +1,8 @@
 # tests/cli: the mrsc command end to end, as a user runs it. The sweep over every example file is the
 # expensive part: it is labelled slow, so the sanitizer run (make test, ctest -LE slow) leaves it to the
 # release build.
-mrsc_add_test(test_cli RUNS_BINARY SOURCES cli_test.cpp long_runs_test.cpp query_test.cpp picture_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json)
+mrsc_add_test(test_cli RUNS_BINARY SOURCES cli_test.cpp long_runs_test.cpp query_test.cpp picture_test.cpp parametric_cli_test.cpp
+  LIBS mrsc_test_support mrsc_model nlohmann_json::nlohmann_json)
 mrsc_add_test(test_cli_examples RUNS_BINARY SOURCES examples_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 mrsc_add_test(test_cli_slow RUNS_BINARY SOURCES scale_test.cpp LIBS mrsc_test_support nlohmann_json::nlohmann_json LABELS slow)
 
