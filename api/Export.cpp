@@ -82,10 +82,10 @@ ExportReport write_parametric(const Model& m, const ExportRequest& opt) {
   ExportReport rep;
   const std::string path = opt.prism + ".pm";
   rep.files.push_back({path, "prism-model", write_prism_parametric(m, chain, parameters, path)});
-  std::string ranges;
-  for (const std::string& name : opt.parametric) ranges += " " + name + "=LOW:HIGH";
-  rep.text = "wrote " + path + " (" + std::to_string(chain.size() + 2) + " states, probabilities as rational functions of the undefined constants" +
-             ranges + ")\ncheck with: prism " + path + " -pf 'P=? [ F \"success\" ]' -param" + ranges + "\n";
+  std::string ranges;  // prism -param takes them comma-separated
+  for (const std::string& name : opt.parametric) ranges += (ranges.empty() ? "" : ",") + name + "=LOW:HIGH";
+  rep.text = "wrote " + path + " (" + std::to_string(chain.size() + 2) + " states, probabilities as rational functions of the undefined constants " +
+             ranges + ")\ncheck with: prism " + path + " -pf 'P=? [ F \"success\" ]' -param " + ranges + "\n";
   rep.robots = m.robots;
   rep.states = static_cast<std::uint64_t>(chain.size());
   rep.transitions = static_cast<std::uint64_t>(chain.transition_count());

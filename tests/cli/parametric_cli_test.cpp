@@ -65,9 +65,9 @@ TEST_CASE("analyze --parametric refuses an undeclared name and a chain above --m
   auto r = run_mrsc("analyze " + mrsc::test::quote(kModel) + " --parametric misread");
   CHECK(r.code == 2);
   CHECK(r.err.find("declares no parameter 'misread' (it declares alias, place)") != std::string::npos);
-  auto big = run_mrsc("analyze " + mrsc::test::quote(kModel) + " --parametric alias --max-states 2");
+  auto big = run_mrsc("analyze " + mrsc::test::quote(kModel) + " --robots 1 --parametric alias --max-states 1");
   CHECK(big.code == 3);
-  CHECK(big.err.find("--max-states 2") != std::string::npos);
+  CHECK(big.err.find("--max-states 1") != std::string::npos);
 }
 
 TEST_CASE("export --prism --parametric writes a PRISM-language model with undefined constants", "[cli][parametric]") {
