@@ -95,6 +95,7 @@ bench: build
 	./$(BUILD)/bin/mrsc-bench-solver
 	./$(BUILD)/bin/mrsc-bench-foraging
 	./$(BUILD)/bin/mrsc-bench-bounds
+	./$(BUILD)/bin/mrsc-bench-parametric
 
 clean:
 	rm -rf $(BUILD) $(ASAN) $(FUZZ)

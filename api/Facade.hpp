@@ -11,6 +11,7 @@
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Bounds.hpp"
 #include "mrsc/verifier/analysis/Explain.hpp"
+#include "mrsc/verifier/analysis/Parametric.hpp"
 #include "mrsc/verifier/analysis/PropertyCheck.hpp"
 #include "mrsc/verifier/checks/ControllerChecks.hpp"
 #include "mrsc/verifier/checks/Finding.hpp"
@@ -116,6 +117,10 @@ struct AnalyzeRequest {
   bool no_lumping = false;
   std::vector<std::string> properties;  // --property, as by mrsc query
   bool picture = false;  // compute the numbers of the task DAG picture (explain's, without paths)
+  // --parametric NAME...: also P(success) and P(failure) as rational functions of these parameters,
+  // on a chain of at most parametric_max_states states (Parametric.hpp).
+  std::vector<std::string> parametric;
+  std::uint64_t parametric_max_states = kParametricMaxStates;
   const StopCondition* stop = nullptr;
   // --param NAME=LOW:HIGH (repeatable, parse_parameter_interval): also bound P(success) and P(failure) over
   // that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to bound_gap.
@@ -134,6 +139,7 @@ struct AnalyzeReport {
   // With param_ranges: the bounds over the box, its parameters' names (one per box dimension).
   std::optional<BoxBoundsResult> bounds;
   std::vector<std::string> bound_names;
+  std::optional<ParametricResult> parametric;  // with request.parametric
   // 1 when a property bound does not hold, else 0 (the command's exit code).
   int exit_code() const;
 };

@@ -22,5 +22,11 @@ add_executable(mrsc-bench-bounds EXCLUDE_FROM_ALL bench_bounds.cpp)
 target_link_libraries(mrsc-bench-bounds PRIVATE mrsc_api benchmark::benchmark)
 target_compile_definitions(mrsc-bench-bounds PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+
+# analyze --parametric on Task 1 + Table 5.1 at 2 robots (issue 11's <= 5 s target).
+add_executable(mrsc-bench-parametric EXCLUDE_FROM_ALL bench_parametric.cpp)
+target_link_libraries(mrsc-bench-parametric PRIVATE mrsc_analysis mrsc_parse benchmark::benchmark)
+target_compile_definitions(mrsc-bench-parametric PRIVATE MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_custom_target(mrsc_bench)
-add_dependencies(mrsc_bench mrsc-bench-mc mrsc-bench-solver mrsc-bench-chain mrsc-bench-foraging mrsc-bench-bounds)
+add_dependencies(mrsc_bench mrsc-bench-mc mrsc-bench-solver mrsc-bench-chain mrsc-bench-foraging mrsc-bench-bounds mrsc-bench-parametric)

@@ -4,6 +4,7 @@
 
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 
@@ -235,9 +236,11 @@ template class EffectTable<double>;
 template class EffectTable<mpq_class>;
 template class EffectTable<Dual>;
 template class EffectTable<Interval>;
+template class EffectTable<RatFun>;
 template class ApplyStage<double>;
 template class ApplyStage<mpq_class>;
 template class ApplyStage<Dual>;
 template class ApplyStage<Interval>;
+template class ApplyStage<RatFun>;
 
 }  // namespace mrsc

@@ -4,6 +4,7 @@
 
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 #include <tuple>
@@ -25,6 +26,7 @@ bool same(const Dual& a, const Dual& b) {
 // Two enclosures merge only when both are the same single number: equal intervals may still be
 // different functions of the parameters, and lumping must hold at every point of the box.
 bool same(const Interval& a, const Interval& b) { return a.point() && b.point() && a.lo == b.lo; }
+bool same(const RatFun& a, const RatFun& b) { return a == b; }  // the same function
 
 template <class Scalar>
 struct Entry {
@@ -156,5 +158,6 @@ template IStateLumping lump_istates<double>(const Model&, RobotOutcomes<double>&
 template IStateLumping lump_istates<mpq_class>(const Model&, RobotOutcomes<mpq_class>&, EffectTable<mpq_class>&);
 template IStateLumping lump_istates<Dual>(const Model&, RobotOutcomes<Dual>&, EffectTable<Dual>&);
 template IStateLumping lump_istates<Interval>(const Model&, RobotOutcomes<Interval>&, EffectTable<Interval>&);
+template IStateLumping lump_istates<RatFun>(const Model&, RobotOutcomes<RatFun>&, EffectTable<RatFun>&);
 
 }  // namespace mrsc

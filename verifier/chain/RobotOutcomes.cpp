@@ -5,6 +5,7 @@
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 
@@ -223,5 +224,6 @@ template class RobotOutcomes<double>;
 template class RobotOutcomes<mpq_class>;
 template class RobotOutcomes<Dual>;
 template class RobotOutcomes<Interval>;
+template class RobotOutcomes<RatFun>;
 
 }  // namespace mrsc

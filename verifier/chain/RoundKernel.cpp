@@ -11,6 +11,7 @@
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
+#include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -473,5 +474,6 @@ template class RoundKernel<double>;
 template class RoundKernel<mpq_class>;
 template class RoundKernel<Dual>;
 template class RoundKernel<Interval>;
+template class RoundKernel<RatFun>;
 
 }  // namespace mrsc
