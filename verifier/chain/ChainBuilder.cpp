@@ -52,6 +52,8 @@ void check_row_sum(const Model& model, int robots, const Interval& sum, const st
       << "], which does not contain 1 (model " << model.file << "); please report this";
     throw AnalysisError(o.str());
   }
+}
+
 // A parametric round sums to the constant function 1, exactly.
 void check_row_sum(const Model& model, int, const RatFun& sum, const std::string& where) {
   if (!(sum == RatFun(1)))
