@@ -101,6 +101,22 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
       p.residual = r.result.residual;
       rep.solver = r.result.solver;
       rep.points.push_back(std::move(p));
+      if (request.cell_bounds && i < request.grid.steps) {
+        // The cell to the right of this point, bounded over its whole width.
+        LoadedModel cell_model = model;
+        AnalyzeRequest b = a;
+        b.param_ranges = {request.grid.parameter + "=" + exact_text(v) + ":" + exact_text(request.grid.at(i + 1))};
+        b.bound_gap = request.bound_gap;
+        const AnalyzeReport cr = analyze(std::move(cell_model), b);
+        SweepCell c;
+        c.robots = cr.result.robots;
+        c.from = v;
+        c.to = request.grid.at(i + 1);
+        c.low = cr.bounds->success.low;
+        c.high = cr.bounds->success.high;
+        c.reached = cr.bounds->reached;
+        rep.cells.push_back(c);
+      }
       if (request.stop) {
         Progress pr;
         pr.stage = "sweep";
@@ -157,6 +173,13 @@ std::string sweep_json(const SweepReport& rep) {
     pts.push_back(std::move(e));
   }
   j["points"] = std::move(pts);
+  if (!rep.cells.empty()) {
+    nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+    for (const auto& c : rep.cells)
+      cells.push_back({{"robots", c.robots}, {"from", c.from.get_d()}, {"to", c.to.get_d()}, {"p_success_low", c.low},
+                       {"p_success_high", c.high}, {"gap_reached", c.reached}});
+    j["cells"] = std::move(cells);
+  }
   return json_text(j);
 }
 

@@ -31,6 +31,10 @@ struct SweepRequest {
   std::vector<long long> robots;  // empty: the file's number
   std::string solver = "topological";
   std::uint64_t max_states = 10'000'000;
+  // --bounds: also bound P(success) soundly over each cell [point i, point i+1] of the grid (analyze
+  // --param NAME=LOW:HIGH, verifier/analysis/Bounds.hpp), refined to bound_gap; a declared parameter only.
+  bool cell_bounds = false;
+  double bound_gap = 1e-3;
   // --time-limit and Ctrl-C, polled between points and inside each analysis; each point done is
   // reported to it as progress ("sweep: 3/21 points").
   const StopCondition* stop = nullptr;
@@ -45,12 +49,21 @@ struct SweepPoint {
   double residual = 0.0;
 };
 
+// The guaranteed range of P(success) between two neighbouring points of the grid.
+struct SweepCell {
+  long long robots = 0;
+  mpq_class from, to;
+  double low = 0.0, high = 1.0;  // P(success) lies in [low, high] at every value in [from, to]
+  bool reached = false;          // the gap of the refinement was reached (else the bounds are wider)
+};
+
 struct SweepReport {
   std::string source;  // the model as given
   std::string model_name;
   SweepGrid grid;
   std::string solver;
   std::vector<SweepPoint> points;  // robots outermost, then the grid in order
+  std::vector<SweepCell> cells;    // with cell_bounds: robots outermost, then the cells in order
 };
 
 // Every point is the facade's analyze of a copy of the model with the parameter set there (the model
@@ -59,7 +72,8 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request);
 
 std::string sweep_csv(const SweepReport& report);   // robots,NAME,p_success,p_failure,p_stuck,expected_rounds
 std::string sweep_json(const SweepReport& report);  // `mrsc sweep --json`
-// P(success) against the parameter, one line per number of robots, as a standalone SVG document.
+// P(success) against the parameter, one line per number of robots (with the cells' bounds as a band
+// around it), as a standalone SVG document.
 std::string sweep_svg(const SweepReport& report);
 
 }  // namespace mrsc

@@ -58,6 +58,10 @@ std::string sweep_svg(const SweepReport& rep) {
     y0 = std::min(y0, p.p_success.value);
     y1 = std::max(y1, p.p_success.value);
   }
+  for (const auto& c : rep.cells) {
+    y0 = std::min(y0, c.low);
+    y1 = std::max(y1, c.high);
+  }
   if (rep.points.empty()) y0 = 0, y1 = 1;
   // Some room around the data, kept inside [0, 1] where the data allow; a flat line gets a band.
   const double pad = std::max((y1 - y0) * 0.08, 0.005);
@@ -95,6 +99,12 @@ std::string sweep_svg(const SweepReport& rep) {
   }
   for (std::size_t k = 0; k < order.size(); ++k) {
     const char* c = colours[k % (sizeof colours / sizeof *colours)];
+    // The guaranteed bounds over each cell, under the line: P(success) lies in each box everywhere.
+    for (const auto& cell : rep.cells)
+      if (cell.robots == order[k])
+        s += "<rect x=\"" + num(X(cell.from.get_d()), "%.2f") + "\" y=\"" + num(Y(cell.high), "%.2f") + "\" width=\"" +
+             num(X(cell.to.get_d()) - X(cell.from.get_d()), "%.2f") + "\" height=\"" + num(std::max(0.5, Y(cell.low) - Y(cell.high)), "%.2f") +
+             "\" fill=\"" + c + "\" fill-opacity=\"0.18\"/>";
     std::string pts;
     for (const SweepPoint* p : lines[order[k]]) pts += num(X(p->value.get_d()), "%.2f") + "," + num(Y(p->p_success.value), "%.2f") + " ";
     s += "<polyline fill=\"none\" stroke=\"" + std::string(c) + "\" stroke-width=\"2\" points=\"" + pts + "\"/>\n";
@@ -106,6 +116,10 @@ std::string sweep_svg(const SweepReport& rep) {
          "\" stroke=\"" + c + "\" stroke-width=\"2\"/>";
     s += "<text x=\"" + num(left + pw + 44) + "\" y=\"" + num(ly) + "\">" + std::to_string(order[k]) + (order[k] == 1 ? " robot" : " robots") + "</text>\n";
   }
+  if (!rep.cells.empty())
+    s += "<text x=\"" + num(left + pw + 14) + "\" y=\"" + num(top + 14 + 18 * static_cast<double>(order.size()) + 10) +
+         "\" font-size=\"10\">shaded: guaranteed</text><text x=\"" + num(left + pw + 14) + "\" y=\"" +
+         num(top + 14 + 18 * static_cast<double>(order.size()) + 23) + "\" font-size=\"10\">bounds per cell</text>\n";
   s += "</svg>\n";
   return s;
 }

@@ -24,6 +24,8 @@ struct SweepArgs {
   long long max_states = 10'000'000;
   std::string csv, svg;
   bool json = false;
+  bool bounds = false;
+  std::optional<std::string> bound_gap;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -78,6 +80,13 @@ int run_sweep(const SweepArgs& opt) {
   request.robots = parse_robots_list(opt.robots);
   request.solver = opt.solver;
   request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  request.cell_bounds = opt.bounds;
+  if (opt.bound_gap) {
+    if (!opt.bounds) throw InputError("--bound-gap is for --bounds");
+    request.bound_gap = parse_real("--bound-gap", *opt.bound_gap, "a gap between 1e-12 and 1");
+    if (!(request.bound_gap >= 1e-12 && request.bound_gap <= 1))
+      throw InputError("--bound-gap must be between 1e-12 and 1, got " + *opt.bound_gap);
+  }
   std::optional<OutputFile> csv, svg;
   if (!opt.csv.empty() && opt.csv == opt.svg) throw InputError("--csv and --svg name the same file, " + opt.csv);
   RunContext ctx(*opt.run, "sweep", opt.json);
@@ -115,6 +124,13 @@ int run_sweep(const SweepArgs& opt) {
   for (const auto& p : rep.points)
     std::printf("  %6lld  %-14.8g %-14.10g %-14.10g %-14.10g %s\n", p.robots, p.value.get_d(), p.p_success.value, p.p_failure.value,
                 p.p_stuck.value, p.expected_rounds ? fixed(p.expected_rounds->value, 4).c_str() : "infinite");
+  if (!rep.cells.empty()) {
+    std::printf("\n  guaranteed P(success) over each cell (interval chain, IMC relaxation, branch and bound to gap %g)\n", request.bound_gap);
+    std::printf("  %6s  %-29s %s\n", "robots", "cell", "P(success) in");
+    for (const auto& c : rep.cells)
+      std::printf("  %6lld  [%-12.8g, %-12.8g]  [%.10g, %.10g]%s\n", c.robots, c.from.get_d(), c.to.get_d(), c.low, c.high,
+                  c.reached ? "" : "  (gap not reached)");
+  }
   for (const auto& f : files) std::printf("\nwrote %s", f["path"].get<std::string>().c_str());
   if (!files.empty()) std::printf("\n");
   return 0;
@@ -137,6 +153,9 @@ void register_sweep(CLI::App& app, Runner& run) {
   cmd->add_option("--csv", opt->csv, "Write the table as CSV (robots,NAME,p_success,p_failure,p_stuck,expected_rounds); - for stdout")
       ->type_name("FILE");
   cmd->add_option("--svg", opt->svg, "Write P(success) against the parameter as an SVG picture, one line per number of robots")->type_name("FILE");
+  cmd->add_flag("--bounds", opt->bounds,
+                "Also bound P(success) soundly over each cell between two grid points (as analyze --param NAME=LOW:HIGH; a declared parameter)");
+  cmd->add_option("--bound-gap", opt->bound_gap, "With --bounds: refine each cell until the gap is at most this (default 1e-3)")->type_name("G");
   cmd->add_flag("--json", opt->json, "Print one JSON object: the grid, every point, and the files written");
   add_run_options(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_sweep(*opt); }; });

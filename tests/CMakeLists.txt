@@ -60,6 +60,11 @@ function(mrsc_add_test name)
   endif()
 endfunction()
 
+# A test case whose name starts with "-" is run by ctest as `test_x "--name"`, which Catch2 reads as
+# an option: "--help ..." printed the help and passed without running. Names must not start so.
+add_test(NAME "tests: no TEST_CASE name starts with '-'"
+  COMMAND sh -c "! grep -rn 'TEST_CASE(\"-' '${PROJECT_SOURCE_DIR}/tests'")
+
 add_subdirectory(support)
 add_subdirectory(lib)
 add_subdirectory(verifier)

@@ -117,3 +117,34 @@ TEST_CASE("mrsc sweep: CSV, JSON and the picture agree with the facade; bad grid
   CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.9:4'").code == 2);
   CHECK(run_mrsc("sweep " + model + " --param 'O(S0, <y>)=0.1:0.5:4' --robots 0").code == 2);
 }
+
+TEST_CASE("sweep --bounds: each cell's guaranteed range holds the exact values inside it") {
+  const std::string path = source("examples/parametric/aliasing-noisy.yaml");
+  mrsc::SweepRequest r;
+  r.grid = mrsc::parse_sweep_grid("alias=0.1:0.9:4");
+  r.robots = {2, 3};
+  r.cell_bounds = true;
+  r.bound_gap = 1e-3;
+  const mrsc::SweepReport rep = mrsc::sweep(mrsc::load_model(path), r);
+  REQUIRE(rep.cells.size() == 8);
+  // Independent points inside each cell (not the grid's own), analysed on their own.
+  for (const auto& c : rep.cells) {
+    CHECK(c.low <= c.high);
+    for (int k = 0; k <= 4; ++k) {
+      const mpq_class x = c.from + (c.to - c.from) * mpq_class(k, 4);
+      mrsc::LoadedModel m = mrsc::load_model(path);
+      mrsc::set_parameter(m, "alias", mrsc::exact_text(x));
+      mrsc::AnalyzeRequest a;
+      a.robots = c.robots;
+      const double p = mrsc::analyze(std::move(m), a).result.p_success.value;
+      CHECK(c.low <= p + 1e-12);
+      CHECK(p <= c.high + 1e-12);
+    }
+  }
+  // The command prints the cells and fails cleanly on a name that is not a declared parameter.
+  const auto run = run_mrsc("sweep " + example("parametric/aliasing-noisy.yaml") + " --param alias=0.1:0.9:4 --bounds --json");
+  REQUIRE(run.code == 0);
+  CHECK(nlohmann::json::parse(run.out)["cells"].size() == 4);
+  CHECK(run_mrsc("sweep " + example("aliasing/internal-state.yaml") + " --param 'O(S0, <y>)=0.1:0.5:4' --bounds").code == 2);
+  CHECK(run_mrsc("sweep " + example("parametric/aliasing-noisy.yaml") + " --param alias=0.1:0.9:4 --bound-gap 1e-3").code == 2);
+}

@@ -46,7 +46,7 @@ double p_success(const std::string& args) {
 
 }  // namespace
 
-TEST_CASE("--param gives the numbers of the model with the value written in", "[cli][param]") {
+TEST_CASE("option --param gives the numbers of the model with the value written in", "[cli][param]") {
   const std::string with = write("with.yaml", model("seen", "place", false));
   // The literal twin at seen = 0.3, place = 0.8: O(S0, <x>) = 0.7, P(S0, <a>, fail) = 0.2.
   std::string lit = model("0.3", "0.8", true);
@@ -61,7 +61,7 @@ TEST_CASE("--param gives the numbers of the model with the value written in", "[
   CHECK(p_success(with + " --param seen=1/2") == nominal);
 }
 
-TEST_CASE("--param errors are exit 2 naming the parameter", "[cli][param]") {
+TEST_CASE("option --param: errors are exit 2 naming the parameter", "[cli][param]") {
   const std::string with = write("with.yaml", model("seen", "place", false));
   auto unknown = run_mrsc("analyze " + with + " --param sen=0.3");
   CHECK(unknown.code == 2);
@@ -79,7 +79,7 @@ TEST_CASE("--param errors are exit 2 naming the parameter", "[cli][param]") {
   CHECK(malformed.code == 2);
 }
 
-TEST_CASE("--param is listed by every command that reads a model, and construction models carry the noise", "[cli][param]") {
+TEST_CASE("option --param is listed by every command that reads a model, and construction models carry the noise", "[cli][param]") {
   for (const char* c : {"check", "analyze", "simulate", "crosscheck", "export", "query", "synth", "color", "curves"}) {
     auto h = run_mrsc(std::string(c) + " --help");
     INFO(c);

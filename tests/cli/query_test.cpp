@@ -13,7 +13,7 @@ using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
 
-TEST_CASE("--help lists query, and query --help its options and exit codes", "[cli][query]") {
+TEST_CASE("mrsc --help lists query, and query --help its options and exit codes", "[cli][query]") {
   CHECK_THAT(run_mrsc("--help").out, Catch::Contains("query"));
   auto h = run_mrsc("query --help");
   CHECK(h.code == 0);

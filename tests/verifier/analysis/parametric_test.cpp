@@ -116,7 +116,7 @@ TEST_CASE("one free parameter keeps the other at its current value", "[parametri
   }
 }
 
-TEST_CASE("--parametric refuses unknown names, repeats and a probability at 0 or 1", "[parametric]") {
+TEST_CASE("the parametric analysis refuses unknown names, repeats and a probability at 0 or 1", "[parametric]") {
   Model m = parametrized(3, mpq_class(2, 7), mpq_class(3, 5));
   ParametricOptions o;
   o.parameters = {"c"};
