@@ -156,9 +156,13 @@ void set_parameter(LoadedModel& lm, const std::string& name, const std::string& 
     Controller& c = *m.controller;
     done = set_rule(m, c.istate, "istate", name, p) || set_rule(m, c.comm, "comm", name, p) || set_rule(m, c.act, "act", name, p);
   }
-  if (!done)
-    throw InputError("parameter " + name + ": no such probability; names are O(STATE, OBSERVATION), a rule's text without \" = p\", "
-                     "or act[K], istate[K], comm[K]");
+  if (!done) {
+    std::string declared;
+    for (const Parameter& q : m.parameters) declared += (declared.empty() ? "" : ", ") + q.name;
+    throw InputError("parameter " + name + ": no such parameter or probability; " +
+                     (declared.empty() ? std::string("the model declares no parameters; ") : "the model declares " + declared + "; ") +
+                     "probabilities are named O(STATE, OBSERVATION), a rule's text without \" = p\", or act[K], istate[K], comm[K]");
+  }
   std::vector<Diagnostic> warnings;
   validate_model(m, warnings);  // the sums and the rules, as when the file is read
   lm.warnings = std::move(warnings);

@@ -5,6 +5,8 @@
 #include "mrsc/model/Probability.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <optional>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -284,6 +286,32 @@ double Expression::evaluate(const std::vector<double>& point) const {
 }
 
 ParamInterval Expression::range(const std::vector<ParamInterval>& box) const {
+  // Affine in each parameter and without a parameter in a divisor (every probability the construction
+  // front end writes, e.g. "(1 - place) + place" or "perceive * (1 - misread) / 2"): the extremes over
+  // a box are at its vertices, so evaluating them exactly gives the range itself, where interval
+  // arithmetic would treat the two occurrences of a parameter as unrelated ([0.994, 1.006] for the
+  // first example over place in [0.982, 0.988]).
+  const std::vector<int> used = parameters_used();
+  bool affine = !used.empty() && used.size() <= 10 && !has_parameter_divisor();
+  for (int id : used) {
+    const auto d = degree(id);
+    affine = affine && d && *d <= 1;
+  }
+  if (affine) {
+    std::vector<mpq_class> point(box.size());
+    for (std::size_t k = 0; k < box.size(); ++k) point[k] = mpq_class(box[k].low);
+    std::optional<mpq_class> lo, hi;
+    for (std::uint32_t corner = 0; corner < (1u << used.size()); ++corner) {
+      for (std::size_t j = 0; j < used.size(); ++j) {
+        const ParamInterval& x = box.at(static_cast<std::size_t>(used[j]));
+        point[static_cast<std::size_t>(used[j])] = mpq_class((corner >> j) & 1u ? x.high : x.low);
+      }
+      const mpq_class value = evaluate(point);
+      if (!lo || value < *lo) lo = value;
+      if (!hi || value > *hi) hi = value;
+    }
+    return ParamInterval{enclose(*lo).low, enclose(*hi).high};
+  }
   std::vector<ParamInterval> v(nodes_.size(), ParamInterval{0, 0});
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];

@@ -4,6 +4,7 @@
 #include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Probability.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -117,4 +118,28 @@ TEST_CASE("range() encloses every exact value on random boxes", "[expression][pr
       }
     }
   }
+}
+
+TEST_CASE("range() is the exact range, rounded outward, of an expression affine in each parameter", "[expression]") {
+  // Interval arithmetic alone gives (1 - a) + a over [0.982, 0.988] as [0.994, 1.006]; the vertices give 1.
+  const std::vector<ParamInterval> box{{0.982, 0.988}, {0.25, 0.5}, {0.1, 0.2}};
+  const ParamInterval one = parse("(1 - a) + a").range(box);
+  CHECK(one.low <= 1.0);
+  CHECK(one.high >= 1.0);
+  CHECK(one.high - one.low < 1e-15);
+  // a * (1 - b) is bilinear: its extremes are at corners, not where each factor is extreme alone.
+  const ParamInterval r = parse("a * (1 - b) + b * misread").range(box);
+  double lo = 10, hi = -10;
+  for (double a : {0.982, 0.988})
+    for (double b : {0.25, 0.5})
+      for (double m : {0.1, 0.2}) {
+        lo = std::min(lo, a * (1 - b) + b * m);
+        hi = std::max(hi, a * (1 - b) + b * m);
+      }
+  CHECK(r.low <= lo);
+  CHECK(r.high >= hi);
+  CHECK(r.high - r.low < hi - lo + 1e-12);
+  // Squares and parameters in a divisor keep interval arithmetic: sound, wider than the range.
+  const ParamInterval sq = parse("a * a - a").range(box);
+  CHECK(sq.low <= 0.982 * 0.982 - 0.988);
 }
