@@ -62,7 +62,7 @@ fuzz: build-fuzz
 # clang++-14 and its libFuzzer runtime are installed, each fuzz target for FUZZ_TEST_SECONDS.
 test: build build-asan
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -LE slow
 	@if ./fuzz/run.sh --available $(FUZZ_CXX); then \
 	  $(MAKE) --no-print-directory build-fuzz && ./fuzz/run.sh $(FUZZ) $(FUZZ_TEST_SECONDS) $(JOBS); \

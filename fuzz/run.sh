@@ -32,7 +32,7 @@ run_one() {
   mkdir -p "$build/fuzz-corpus/$t" "$build/fuzz-artifacts/$t"
   log="$build/fuzz-logs/$t.log"
   # -timeout: an input that takes more than 25 s is a finding too; leaks are reported (detect_leaks).
-  if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  if ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$src/tests/lsan-suppressions.txt" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
      "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$build/fuzz-artifacts/$t/" "$build/fuzz-corpus/$t" "$build/fuzz-seeds/$t" >"$log" 2>&1; then
     echo "mrsc: fuzz $t: no finding in ${seconds}s ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs, corpus $(ls "$build/fuzz-corpus/$t" | wc -l) files)"

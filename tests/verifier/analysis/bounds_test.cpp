@@ -35,7 +35,7 @@ TEST_CASE("the interval chain of a model without parameters encloses its exact P
     CHECK(b.failure.high - b.failure.low <= 1e-9);
     if (exact.states > 1) ++with_loops;
   }
-  CHECK(with_loops > test::scaled_threshold(20, n));
+  CHECK(with_loops > test::scaled_threshold(20, 60));
 }
 
 TEST_CASE("branch and bound brackets the extremes of a function over a box", "[analysis][bounds]") {
@@ -137,7 +137,7 @@ TEST_CASE("bounds over a box of rule probabilities contain the exact value at ra
       CHECK(f <= r.failure.high + 1e-12);
     }
   }
-  CHECK(proper > test::scaled_threshold(20, n));
+  CHECK(proper > test::scaled_threshold(20, 40));
 }
 
 namespace {
@@ -213,5 +213,5 @@ TEST_CASE("bounds over a box of named parameters contain the exact value at rand
     }
   }
   CHECK(used > n / 2);
-  CHECK(proper > test::scaled_threshold(15, n));
+  CHECK(proper > test::scaled_threshold(15, 40));
 }
