@@ -1,5 +1,6 @@
 // The facade (mrsc/mrsc.hpp) against the command: to_json of each report equals `mrsc ... --json`
 // apart from the timings, errors are the typed exceptions with file:line, and parameters edit the model.
+#include "ApiTestHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <mrsc/api/Json.hpp>
@@ -15,18 +16,11 @@
 #include <sstream>
 
 using mrsc::test::example;
+using mrsc::test::read_text;
+using mrsc::test::source;
 using mrsc::test::run_mrsc;
 
 namespace {
-
-std::string source(const std::string& relative) { return std::string(MRSC_SOURCE_DIR) + "/" + relative; }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The timings are the only fields that differ between two runs of the same analysis.
 nlohmann::json without_timings(nlohmann::json j) {

@@ -1,5 +1,6 @@
 // `mrsc sweep` and the facade's sweep (api/Sweep.hpp): the grid is exact, every point equals the
 // model file rewritten with that value and analysed on its own, and the command's outputs agree.
+#include "ApiTestHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
 #include <mrsc/mrsc.hpp>
@@ -14,18 +15,11 @@
 #include <sstream>
 
 using mrsc::test::example;
+using mrsc::test::read_text;
+using mrsc::test::source;
 using mrsc::test::run_mrsc;
 
 namespace {
-
-std::string source(const std::string& relative) { return std::string(MRSC_SOURCE_DIR) + "/" + relative; }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
