@@ -20,6 +20,7 @@ option(MRSC_TEST_PER_CASE "One ctest entry per Catch2 test case (off: one entry 
 option(MRSC_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(MRSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRSC_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
+option(MRSC_UNITY_CLI "Compile the mrsc command's sources in a few unity batches (off: one object per source, for quicker rebuilds of one file)" ON)
 # MRSC_MPI (mpirun -np K mrsc simulate) is declared in cmake/Dependencies.cmake: ON when MPI is found.
 # The Python module (python/) needs pybind11 (Debian pybind11-dev, python3-pybind11): ON when it is found.
 # The Debian packages (python3-pybind11, python3-pytest, python3-matplotlib) serve /usr/bin/python3; a

@@ -44,36 +44,30 @@ struct AnalyzeArgs {
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
-std::string g(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", x);
-  return buf;
-}
-
 void print_explanation(const Model& m, const Explanation& e) {
-  std::printf("\nwhere P(failure) = %s comes from (task state where the failing action was applied, Act rule)\n", g(e.p_failure).c_str());
+  std::printf("\nwhere P(failure) = %s comes from (task state where the failing action was applied, Act rule)\n", number_text(e.p_failure).c_str());
   if (e.failures.empty()) std::printf("  (no failures)\n");
   for (const auto& x : e.failures) {
     const ActRule& r = m.controller->act[static_cast<std::size_t>(x.rule)];
     std::string shared;
     for (StateId s : x.shared_with) shared += (shared.empty() ? "" : ", ") + m.state_name(s);
-    std::printf("  %-12s %-14s rule %d  %s\n", m.state_name(x.at).c_str(), g(x.p).c_str(), x.rule + 1, rule_text(m, r).c_str());
+    std::printf("  %-12s %-14s rule %d  %s\n", m.state_name(x.at).c_str(), number_text(x.p).c_str(), x.rule + 1, rule_text(m, r).c_str());
     if (x.p_shared > 0)
-      std::printf("  %-12s %-14s   %s of it through %s, which also occurs in %s (perceptual aliasing)\n", "", "", g(x.p_shared).c_str(),
+      std::printf("  %-12s %-14s   %s of it through %s, which also occurs in %s (perceptual aliasing)\n", "", "", number_text(x.p_shared).c_str(),
                   m.obs_name(r.on).c_str(), shared.c_str());
     if (x.p_after_move > 0)
       std::printf("  %-12s %-14s   %s of it applied after another action of the same round had moved the task\n", "", "",
-                  g(x.p_after_move).c_str());
+                  number_text(x.p_after_move).c_str());
   }
   std::printf("\n  by task state\n");
-  for (const auto& [s, p] : e.failure_by_state) std::printf("  %-12s %s\n", m.state_name(s).c_str(), g(p).c_str());
-  std::printf("\nwhere P(stuck) = %s comes from (task state of the closed classes entered)\n", g(e.p_stuck).c_str());
+  for (const auto& [s, p] : e.failure_by_state) std::printf("  %-12s %s\n", m.state_name(s).c_str(), number_text(p).c_str());
+  std::printf("\nwhere P(stuck) = %s comes from (task state of the closed classes entered)\n", number_text(e.p_stuck).c_str());
   if (e.stuck.empty()) std::printf("  (never stuck)\n");
-  for (const auto& s : e.stuck) std::printf("  %-12s %-14s %d chain states that never end\n", m.state_name(s.state).c_str(), g(s.p).c_str(), s.chain_states);
+  for (const auto& s : e.stuck) std::printf("  %-12s %-14s %d chain states that never end\n", m.state_name(s.state).c_str(), number_text(s.p).c_str(), s.chain_states);
   if (!e.paths.empty() || !e.paths_complete) {
     std::printf("\nmost probable failure paths\n");
-    for (const auto& p : e.paths) std::printf("  %-14s %s\n", g(p.p).c_str(), path_text(m, p).c_str());
-    if (!e.paths_complete) std::printf("  (search stopped: path prefixes with probability %s were not explored; the paths above are lower bounds)\n", g(e.unexplored).c_str());
+    for (const auto& p : e.paths) std::printf("  %-14s %s\n", number_text(p.p).c_str(), path_text(m, p).c_str());
+    if (!e.paths_complete) std::printf("  (search stopped: path prefixes with probability %s were not explored; the paths above are lower bounds)\n", number_text(e.unexplored).c_str());
   }
 }
 
@@ -81,16 +75,16 @@ void print_bounds(const AnalyzeReport& rep) {
   const BoxBoundsResult& b = *rep.bounds;
   auto at = [&](const BoxPoint& p) {
     std::string s;
-    for (std::size_t k = 0; k < rep.bound_names.size(); ++k) s += (k ? ", " : "") + rep.bound_names[k] + " = " + g(p.point[k]);
+    for (std::size_t k = 0; k < rep.bound_names.size(); ++k) s += (k ? ", " : "") + rep.bound_names[k] + " = " + number_text(p.point[k]);
     return s;
   };
   std::string names;
   for (const std::string& n : rep.bound_names) names += (names.empty() ? "" : ", ") + n;
   std::printf("\n  bounds valid at every point of the box of %s (interval chain, IMC relaxation, branch and bound)\n", names.c_str());
-  std::printf("  %-22s [%s, %s]\n", "P(success)", g(b.success.low).c_str(), g(b.success.high).c_str());
-  std::printf("  %-22s [%s, %s]\n", "P(failure)", g(b.failure.low).c_str(), g(b.failure.high).c_str());
-  std::printf("  %-22s %s at %s\n", "lowest P(success) found", g(b.worst.p_success).c_str(), at(b.worst).c_str());
-  std::printf("  %-22s %s at %s\n", "highest found", g(b.best.p_success).c_str(), at(b.best).c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(success)", number_text(b.success.low).c_str(), number_text(b.success.high).c_str());
+  std::printf("  %-22s [%s, %s]\n", "P(failure)", number_text(b.failure.low).c_str(), number_text(b.failure.high).c_str());
+  std::printf("  %-22s %s at %s\n", "lowest P(success) found", number_text(b.worst.p_success).c_str(), at(b.worst).c_str());
+  std::printf("  %-22s %s at %s\n", "highest found", number_text(b.best.p_success).c_str(), at(b.best).c_str());
   const double gap = std::max(b.gap_low, b.gap_high);
   if (b.reached)
     std::printf("  %-22s %.3g after %d boxes, %d exact evaluations, %.2f s\n", "gap", gap, b.boxes, b.evaluations, b.seconds);
@@ -113,7 +107,7 @@ void print_parametric(const ParametricResult& p) {
   std::printf("  P(failure) as a function of %s:\n    %s\n", names.c_str(), p.p_failure.sympy().c_str());
   std::string v = p.p_success_at_point.get_str();
   if (v.size() > 60) v = "a fraction of " + std::to_string(v.size() - 1) + " digits";
-  std::printf("  at %s: P(success) = %s = %s, %s\n", at.c_str(), v.c_str(), g(p.p_success_at_point.get_d()).c_str(),
+  std::printf("  at %s: P(success) = %s = %s, %s\n", at.c_str(), v.c_str(), number_text(p.p_success_at_point.get_d()).c_str(),
               p.checked ? "equal to the rational solver's (checked)" : "not checked");
   std::printf("  (a chain of %d states and %d components, built in %.3f s, eliminated in %.3f s)\n\n", p.states, p.components, p.build_seconds,
               p.solve_seconds);
@@ -204,7 +198,7 @@ int run_analyze(const AnalyzeArgs& given) {
   }
 
   auto line = [](const std::string& label, const Number& n) {
-    std::printf("  %-22s %s", label.c_str(), g(n.value).c_str());
+    std::printf("  %-22s %s", label.c_str(), number_text(n.value).c_str());
     if (n.exact) {
       std::string q = n.exact->get_str();
       if (q.size() <= 60) std::printf("   (exactly %s)", q.c_str());
@@ -240,10 +234,10 @@ int run_analyze(const AnalyzeArgs& given) {
       std::printf("  %-22s iterated %ld rounds; later rounds add at most %.3g\n", "", res.horizon->iterated, res.horizon->bound);
   }
   std::printf("\n  %-22s %s\n", "terminal state", "P(ending there)");
-  for (const auto& [t, p] : res.terminal) std::printf("  %-22s %s\n", m.state_name(t).c_str(), g(p.value).c_str());
+  for (const auto& [t, p] : res.terminal) std::printf("  %-22s %s\n", m.state_name(t).c_str(), number_text(p.value).c_str());
   std::printf("\n  %-22s %s\n", "task state", "P(reached)");
   for (StateId s = 0; s < m.state_count(); ++s)
-    std::printf("  %-22s %s\n", m.state_name(s).c_str(), g(res.reach[static_cast<std::size_t>(s)].value).c_str());
+    std::printf("  %-22s %s\n", m.state_name(s).c_str(), number_text(res.reach[static_cast<std::size_t>(s)].value).c_str());
   if (ex && opt.explain) print_explanation(m, *ex);
   if (!files.empty()) std::printf("\n");
   for (const auto& f : files)

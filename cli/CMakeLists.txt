@@ -26,6 +26,10 @@ target_include_directories(mrsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # -O3. -O1 here costs nothing at run time and saves a third of their compile time, most of it CLI11's
 # and nlohmann/json's templates (measured on AnalyzeCommand.cpp: 17.9 s -> 10.9 s).
 target_compile_options(mrsc PRIVATE $<$<CONFIG:Release>:-O1>)
+# A unity build (sources compiled together in a few batches): each source alone cost 12-17 CPU-s, most
+# of it parsing CLI11 (header-only) and nlohmann/json again, which a batch parses once (docs/testing.md).
+# Helpers shared by several commands live in Output.hpp; file-local ones must have distinct names.
+set_target_properties(mrsc PROPERTIES UNITY_BUILD ${MRSC_UNITY_CLI} UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(mrsc PRIVATE mrsc_api mrsc_synth mrsc_verifier mrsc_analysis mrsc_montecarlo mrsc_construction mrsc_parse
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 

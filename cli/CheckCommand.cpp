@@ -30,16 +30,8 @@ struct CheckArgs {
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
-std::size_t z(int i) { return static_cast<std::size_t>(i); }
-
 // What the text report lists of a long list (states, findings of one code) before it counts the rest.
 constexpr std::size_t kMaxListed = 20;
-
-std::string set_text(const Model& m, const std::vector<ObsId>& xs) {
-  std::string out = "{";
-  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
-  return out + "}";
-}
 
 void print_finding(const Finding& f) {
   std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
@@ -103,8 +95,8 @@ int run_check(const CheckArgs& opt) {
   for (StateId s : listed) width = std::max(width, m.state_name(s).size());
   for (StateId s : listed) {
     std::string name = m.state_name(s);
-    std::cout << "  " << name << std::string(width - name.size() + 2, ' ') << "observes " << set_text(m, obs.observation_set[z(s)])
-              << "\n" << std::string(width + 4, ' ') << "unique   " << set_text(m, obs.unique[z(s)]) << "  (X_c)\n";
+    std::cout << "  " << name << std::string(width - name.size() + 2, ' ') << "observes " << obs_set_text(m, obs.observation_set[z(s)])
+              << "\n" << std::string(width + 4, ' ') << "unique   " << obs_set_text(m, obs.unique[z(s)]) << "  (X_c)\n";
   }
   if (obs.states.size() > listed.size())
     std::cout << "  ... and " << obs.states.size() - listed.size() << " more states (--json lists them all)\n";

@@ -28,14 +28,6 @@ struct ColorOptions {
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
-std::size_t z(int i) { return static_cast<std::size_t>(i); }
-
-std::string set_text(const Model& m, const std::vector<ObsId>& xs) {
-  std::string out = "{";
-  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
-  return out + "}";
-}
-
 nlohmann::json names_of(const Model& m, const std::vector<ObsId>& xs) {
   nlohmann::json a = nlohmann::json::array();
   for (ObsId x : xs) a.push_back(m.obs_name(x));
@@ -182,8 +174,8 @@ int run_color(const ColorOptions& opt) {
   for (StateId s = 0; s < m.state_count(); ++s) {
     if (m.task.is_terminal(s)) continue;
     const StateCommSets& sets = plan.of(s);
-    std::cout << "  " << m.state_name(s) << "\n    X_c " << set_text(m, sets.unique) << "\n    X_a " << set_text(m, sets.action)
-              << "\n    X_m " << set_text(m, sets.message)
+    std::cout << "  " << m.state_name(s) << "\n    X_c " << obs_set_text(m, sets.unique) << "\n    X_a " << obs_set_text(m, sets.action)
+              << "\n    X_m " << obs_set_text(m, sets.message)
               << (sets.message.empty() ? (sets.unique.empty() && !sets.action.empty()
                                               ? "   (no observation unique to it: no message can identify it)"
                                               : "   (no message needed)")

@@ -17,10 +17,6 @@
 namespace mrsc::cli {
 namespace {
 
-[[noreturn]] void bad(const std::string& option, const std::string& expected, const std::string& text) {
-  throw InputError(option + " must be " + expected + ", got '" + text + "'");
-}
-
 std::string range_text(long long min, long long max) {
   return "an integer between " + std::to_string(min) + " and " + std::to_string(max);
 }
@@ -53,29 +49,29 @@ std::uint64_t parse_integer(const std::string& option, const std::string& text, 
     value = value * 10 + digit;
     ++i;
   }
-  if (i == 0) bad(option, expected, text);
+  if (i == 0) bad_option(option, expected, text);
   if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
     std::size_t j = i + 1;
     int exponent = 0;
     while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
-    if (j == i + 1 || j != text.size()) bad(option, expected, text);
+    if (j == i + 1 || j != text.size()) bad_option(option, expected, text);
     for (int e = 0; e < exponent && value != 0; ++e) {
       if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
       value *= 10;
     }
     i = j;
   }
-  if (i != text.size()) bad(option, expected, text);
-  if (overflow || value < min || value > max) bad(option, expected, text);
+  if (i != text.size()) bad_option(option, expected, text);
+  if (overflow || value < min || value > max) bad_option(option, expected, text);
   return value;
 }
 
 double parse_real(const std::string& option, const std::string& text, const std::string& expected) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad(option, expected, text);
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) bad_option(option, expected, text);
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad(option, expected, text);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) bad_option(option, expected, text);
   return v;
 }
 
@@ -138,6 +134,22 @@ std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
   return buf;
+}
+
+void bad_option(const std::string& option, const std::string& expected, const std::string& text) {
+  throw InputError(option + " must be " + expected + ", got '" + text + "'");
+}
+
+std::string number_text(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+std::string obs_set_text(const Model& m, const std::vector<ObsId>& xs) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);
+  return out + "}";
 }
 
 }  // namespace mrsc::cli

@@ -59,5 +59,13 @@ Json written_file(const std::string& path, const std::string& kind, std::uint64_
 
 // Fixed-point text of a probability for tables ("0.250000").
 std::string fixed(double x, int digits = 6);
+// The InputError of an option's value: "OPTION must be EXPECTED, got 'TEXT'".
+[[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& text);
+// A number in 12 significant digits ("%.12g"), the commands' text for values that are not table columns.
+std::string number_text(double x);
+// "{x1, x2}": a set of observations by their names (check's and color's reports).
+std::string obs_set_text(const Model& m, const std::vector<ObsId>& xs);
+// An id (StateId, ObsId, a rule's index, all int) as an index into a vector.
+inline std::size_t z(int i) { return static_cast<std::size_t>(i); }
 
 }  // namespace mrsc::cli

@@ -1,18 +1,14 @@
 // Implementation of cli/PropertyOutput.hpp: the text and JSON shapes of property results.
 #include "PropertyOutput.hpp"
 
+#include "Output.hpp"
+
 #include "mrsc/model/Errors.hpp"
 
 #include <cstdio>
 
 namespace mrsc::cli {
 namespace {
-
-std::string g(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", x);
-  return buf;
-}
 
 }  // namespace
 
@@ -23,7 +19,7 @@ void print_properties(const std::vector<Property>& properties, const QueryResult
   for (std::size_t i = 0; i < properties.size(); ++i) {
     const Property& p = properties[i];
     const PropertyValue& v = result.values[i];
-    std::string value = v.infinite ? "infinity" : g(v.value.value);
+    std::string value = v.infinite ? "infinity" : number_text(v.value.value);
     std::string shown;
     if (v.verdict) shown = std::string(*v.verdict ? "true" : "false") + "   (" + value + ")";
     else {

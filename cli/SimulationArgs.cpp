@@ -11,14 +11,6 @@
 #include <limits>
 
 namespace mrsc::cli {
-namespace {
-
-[[noreturn]] void bad(const std::string& option, const std::string& expected, const std::string& text) {
-  throw InputError(option + " must be " + expected + ", got '" + text + "'");
-}
-
-}  // namespace
-
 mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
   mc::SimulationOptions o;
   if (a.trials && a.precision)
@@ -31,22 +23,22 @@ mc::SimulationOptions to_simulation_options(const SimulationArgs& a) {
   }
   if (a.precision) {
     o.precision = parse_real("--precision", *a.precision, "a number strictly between 0 and 1");
-    if (!(o.precision > 0.0 && o.precision < 1.0)) bad("--precision", "a number strictly between 0 and 1", *a.precision);
+    if (!(o.precision > 0.0 && o.precision < 1.0)) bad_option("--precision", "a number strictly between 0 and 1", *a.precision);
     o.stop = mc::StopRule::Hoeffding;
     if (a.stop) {
       if (*a.stop == "paper")
         o.stop = mc::StopRule::Paper;
       else if (*a.stop != "hoeffding")
-        bad("--stop", "'hoeffding' or 'paper'", *a.stop);
+        bad_option("--stop", "'hoeffding' or 'paper'", *a.stop);
     }
   }
   if (a.confidence) {
     o.confidence = parse_real("--confidence", *a.confidence, "a number strictly between 0 and 1");
-    if (!(o.confidence > 0.0 && o.confidence < 1.0)) bad("--confidence", "a number strictly between 0 and 1", *a.confidence);
+    if (!(o.confidence > 0.0 && o.confidence < 1.0)) bad_option("--confidence", "a number strictly between 0 and 1", *a.confidence);
   }
   if (a.interval) {
     auto method = mc::parse_interval_method(*a.interval);
-    if (!method) bad("--interval", "'wilson' or 'clopper-pearson'", *a.interval);
+    if (!method) bad_option("--interval", "'wilson' or 'clopper-pearson'", *a.interval);
     o.interval = *method;
   }
   if (a.seed)

@@ -55,12 +55,6 @@ struct SynthArgs {
 
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 
-std::string g(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", x);
-  return buf;
-}
-
 std::string short_num(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -143,7 +137,7 @@ synth::SynthOptions options_of(const SynthArgs& a) {
   return o;
 }
 
-void print_finding(const Finding& f) {
+void print_finding_line(const Finding& f) {
   std::cout << "  " << severity_name(f.severity) << " [" << f.code << "] " << f.message << "\n";
 }
 
@@ -224,15 +218,15 @@ int run_synth(const SynthArgs& a) {
   std::vector<std::pair<std::string, std::string>> rows;
   if (report->exact) {
     const AnalysisResult& res = *report->exact;
-    rows = {{"P(success)", g(res.p_success.value)}, {"P(failure)", g(res.p_failure.value)}, {"P(stuck)", g(res.p_stuck.value)},
-            {"E[rounds]", res.expected_rounds ? g(res.expected_rounds->value) : "infinite (P(stuck) > 0)"}};
-    if (res.horizon) rows.push_back({"P(success within " + std::to_string(res.horizon->rounds) + ")", g(res.horizon->p_success.value)});
+    rows = {{"P(success)", number_text(res.p_success.value)}, {"P(failure)", number_text(res.p_failure.value)}, {"P(stuck)", number_text(res.p_stuck.value)},
+            {"E[rounds]", res.expected_rounds ? number_text(res.expected_rounds->value) : "infinite (P(stuck) > 0)"}};
+    if (res.horizon) rows.push_back({"P(success within " + std::to_string(res.horizon->rounds) + ")", number_text(res.horizon->p_success.value)});
   } else {
     const mc::SimulationResult& res = *report->monte_carlo;
-    auto ci = [](const mc::ProportionInterval& p) { return g(p.estimate) + "  [" + short_num(p.low) + ", " + short_num(p.high) + "]"; };
+    auto ci = [](const mc::ProportionInterval& p) { return number_text(p.estimate) + "  [" + short_num(p.low) + ", " + short_num(p.high) + "]"; };
     rows = {{"P(success)", ci(res.p_success)}, {"P(failure)", ci(res.p_failure)},
             {"P(timeout)", ci(res.p_timeout) + " (not ended after " + std::to_string(res.max_rounds) + " rounds)"},
-            {"mean rounds", res.rounds.count ? g(res.rounds.mean) + " (over the trials that ended)" : "-"}};
+            {"mean rounds", res.rounds.count ? number_text(res.rounds.mean) + " (over the trials that ended)" : "-"}};
   }
   ctx.computed();
 
@@ -264,7 +258,7 @@ int run_synth(const SynthArgs& a) {
   std::cout << "\nFindings: " << errors << " error" << (errors == 1 ? "" : "s") << ", " << count_severity(findings, Severity::Warning)
             << " warning" << (count_severity(findings, Severity::Warning) == 1 ? "" : "s") << ", " << count_severity(findings, Severity::Note)
             << " note" << (count_severity(findings, Severity::Note) == 1 ? "" : "s") << "\n";
-  for (const Finding& f : findings) print_finding(f);
+  for (const Finding& f : findings) print_finding_line(f);
   if (!a.out.empty()) std::cout << "\nWrote " << a.out << "\n";
   return errors > 0 ? 1 : 0;
 }
