@@ -128,6 +128,20 @@ Box declared_box(const Model& m) {
   return b;
 }
 
+// Halves box b along its widest varying parameter (ids) and pushes both halves onto work: the
+// bisection step of both proofs below.
+void bisect_widest(const Box& b, const std::vector<int>& ids, std::vector<Box>& work) {
+  std::size_t widest = static_cast<std::size_t>(ids.front());
+  for (int id : ids) {
+    const auto i = static_cast<std::size_t>(id);
+    if (b.high[i] - b.low[i] > b.high[widest] - b.low[widest]) widest = i;
+  }
+  Box left = b, right = b;
+  left.high[widest] = right.low[widest] = (b.low[widest] + b.high[widest]) / 2;
+  work.push_back(std::move(left));
+  work.push_back(std::move(right));
+}
+
 double round_down(const mpq_class& q) {
   const double d = q.get_d();  // truncates toward zero
   return mpq_class(d) <= q ? d : std::nextafter(d, -std::numeric_limits<double>::infinity());
@@ -172,6 +186,16 @@ std::size_t grid_size(const std::vector<int>& steps) {
   std::size_t n = 1;
   for (int s : steps) {
     n *= static_cast<std::size_t>(s) + 1;
+    if (n > kMaxGrid) return kMaxGrid + 1;
+  }
+  return n;
+}
+// The same for `dims` parameters of `per` steps each.
+// (No temporary vector: GCC 12 warned a false -Wfree-nonheap-object on one inlined here.)
+std::size_t grid_size(std::size_t dims, int per) {
+  std::size_t n = 1;
+  for (std::size_t i = 0; i < dims; ++i) {
+    n *= static_cast<std::size_t>(per) + 1;
     if (n > kMaxGrid) return kMaxGrid + 1;
   }
   return n;
@@ -230,15 +254,7 @@ Proof prove_unit(const Expression& e, const Box& whole, const std::vector<int>& 
       unknown = true;
       continue;
     }
-    std::size_t widest = static_cast<std::size_t>(ids.front());
-    for (int id : ids) {
-      const auto i = static_cast<std::size_t>(id);
-      if (b.high[i] - b.low[i] > b.high[widest] - b.low[widest]) widest = i;
-    }
-    Box left = b, right = b;
-    left.high[widest] = right.low[widest] = (b.low[widest] + b.high[widest]) / 2;
-    work.push_back(std::move(left));
-    work.push_back(std::move(right));
+    bisect_widest(b, ids, work);
   }
   return unknown ? Proof::Unknown : Proof::Proved;
 }
@@ -246,7 +262,7 @@ Proof prove_unit(const Expression& e, const Box& whole, const std::vector<int>& 
 // Vertices and a grid of 9 values per varying parameter (within kMaxGrid points), exactly.
 bool search_unit_violation(const Expression& e, const Box& box, const std::vector<int>& ids, std::vector<mpq_class>* witness) {
   int per = 8;
-  while (per > 1 && grid_size(std::vector<int>(ids.size(), per)) > kMaxGrid) --per;
+  while (per > 1 && grid_size(ids.size(), per) > kMaxGrid) --per;
   bool found = false;
   auto test = [&](const std::vector<mpq_class>& x) {
     try {
@@ -381,15 +397,7 @@ void check_sum_over_range(const Model& m, const Distribution& d, const Box& box,
                           d.what + " could not be proved to sum to at most 1 over the declared parameter ranges (no point above was found either)"});
       return;
     }
-    std::size_t widest = static_cast<std::size_t>(ids.front());
-    for (int id : ids) {
-      const auto i = static_cast<std::size_t>(id);
-      if (b.high[i] - b.low[i] > b.high[widest] - b.low[widest]) widest = i;
-    }
-    Box left = b, right = b;
-    left.high[widest] = right.low[widest] = (b.low[widest] + b.high[widest]) / 2;
-    work.push_back(std::move(left));
-    work.push_back(std::move(right));
+    bisect_widest(b, ids, work);
   }
 }
 
