@@ -17,5 +17,6 @@ add_library(mrsc_solver STATIC
   RationalSolver.cpp
   RationalDoubleSolver.cpp
   SolverFactory.cpp
-  ImcReach.cpp)
+  ImcReach.cpp
+  ImcReward.cpp)
 target_link_libraries(mrsc_solver PUBLIC mrsc_headers mrsc_model mrsc_gmp PRIVATE Eigen3::Eigen mrsc_suitesparse)
