@@ -282,6 +282,8 @@ void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& 
   if (a.solver.kind == solver::SolverKind::Rational) a.solver.kind = solver::SolverKind::Topological;
   BoxBoundsOptions bo;
   bo.gap = request.bound_gap;
+  bo.rounds_gap = request.rounds_gap;
+  if (!request.refine_rounds) bo.max_rounds_boxes = 0;
   bo.stop = request.stop;
   rep.bounds = bound_over_box(named_box_problem(m, ids, a), box, bo);
 }

@@ -122,10 +122,13 @@ struct AnalyzeRequest {
   std::vector<std::string> parametric;
   std::uint64_t parametric_max_states = kParametricMaxStates;
   const StopCondition* stop = nullptr;
-  // --param NAME=LOW:HIGH (repeatable, parse_parameter_interval): also bound P(success) and P(failure) over
-  // that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to bound_gap.
+  // --param NAME=LOW:HIGH (repeatable, parse_parameter_interval): also bound P(success), P(failure) and
+  // E[rounds] over that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to
+  // bound_gap (P(success), absolute) and rounds_gap (E[rounds], relative).
   std::vector<std::string> param_ranges;
   double bound_gap = 1e-3;
+  double rounds_gap = 1e-2;
+  bool refine_rounds = true;  // false: no second pass for E[rounds] (sweep's cells report P(success) only)
 };
 
 

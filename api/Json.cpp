@@ -5,6 +5,7 @@
 #include "mrsc/parse/ModelWriter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace mrsc {
@@ -204,6 +205,19 @@ nlohmann::json analyze_json(const AnalyzeReport& rep) {
                              {"iteration_converged", b.converged},
                              {"method", "interval-chain IMC relaxation, branch and bound"}};
     j["p_failure_bounds"] = {{"low", b.failure.low}, {"high", b.failure.high}};
+    // Infinite E[rounds] (P(stuck) > 0, or no finite bound proved) is null: JSON has no infinity.
+    auto finite = [](double x) { return std::isinf(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
+    j["expected_rounds_bounds"] = {{"low", finite(b.rounds.low)},
+                                   {"high", finite(b.rounds.high)},
+                                   {"lowest", point(b.rounds_lowest)},
+                                   {"lowest_expected_rounds", finite(b.rounds_lowest.expected_rounds)},
+                                   {"highest", point(b.rounds_highest)},
+                                   {"highest_expected_rounds", finite(b.rounds_highest.expected_rounds)},
+                                   {"gap", finite(std::max(b.rounds_gap_low, b.rounds_gap_high))},
+                                   {"gap_relative", true},
+                                   {"gap_reached", b.rounds_reached},
+                                   {"boxes_added", b.rounds_boxes},
+                                   {"method", "interval-chain IMC relaxation (value iteration below, checked fixpoint above), branch and bound"}};
   }
   if (rep.parametric) {
     const ParametricResult& p = *rep.parametric;

@@ -107,6 +107,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
         AnalyzeRequest b = a;
         b.param_ranges = {request.grid.parameter + "=" + exact_text(v) + ":" + exact_text(request.grid.at(i + 1))};
         b.bound_gap = request.bound_gap;
+        b.refine_rounds = false;  // a cell reports P(success) only
         const AnalyzeReport cr = analyze(std::move(cell_model), b);
         SweepCell c;
         c.robots = cr.result.robots;

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -41,6 +42,8 @@ struct AnalyzeArgs {
   std::vector<std::string> param_ranges; // the --param NAME=LOW:HIGH among the run's --param (run_analyze)
   double bound_gap = 1e-3;
   CLI::Option* bound_gap_option = nullptr;  // to tell a --bound-gap given without an interval
+  double rounds_gap = 1e-2;
+  CLI::Option* rounds_gap_option = nullptr;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
 };
 
@@ -91,11 +94,19 @@ void print_bounds(const AnalyzeReport& rep) {
   std::printf("  %-22s [%s, %s]\n", "P(failure)", g(b.failure.low).c_str(), g(b.failure.high).c_str());
   std::printf("  %-22s %s at %s\n", "lowest P(success) found", g(b.worst.p_success).c_str(), at(b.worst).c_str());
   std::printf("  %-22s %s at %s\n", "highest found", g(b.best.p_success).c_str(), at(b.best).c_str());
+  auto rounds = [](double x) { return std::isinf(x) ? std::string("infinite") : g(x); };
+  std::printf("  %-22s [%s, %s]%s\n", "E[rounds]", rounds(b.rounds.low).c_str(), rounds(b.rounds.high).c_str(),
+              std::isinf(b.rounds.high) && !std::isinf(b.rounds.low) ? "   (no finite upper bound: P(stuck) may be > 0 in the box)" : "");
+  std::printf("  %-22s %s at %s; highest %s at %s\n", "E[rounds] found", rounds(b.rounds_lowest.expected_rounds).c_str(),
+              at(b.rounds_lowest).c_str(), rounds(b.rounds_highest.expected_rounds).c_str(), at(b.rounds_highest).c_str());
   const double gap = std::max(b.gap_low, b.gap_high);
   if (b.reached)
     std::printf("  %-22s %.3g after %d boxes, %d exact evaluations, %.2f s\n", "gap", gap, b.boxes, b.evaluations, b.seconds);
   else
     std::printf("  %-22s gap not reached: %.3g after %.3g s (%d boxes, %d exact evaluations)\n", "gap", gap, b.seconds, b.boxes, b.evaluations);
+  const double rgap = std::max(b.rounds_gap_low, b.rounds_gap_high);
+  std::printf("  %-22s %s relative%s (%d more boxes)\n", "E[rounds] gap", std::isinf(rgap) ? "infinite" : g(rgap).c_str(),
+              b.rounds_reached ? "" : ", gap not reached", b.rounds_boxes);
   if (!b.converged)
     std::printf("  %-22s some interval-chain iterations stopped before converging: sound, but looser than they could be\n", "note:");
 }
@@ -163,6 +174,8 @@ int run_analyze(const AnalyzeArgs& given) {
   }
   if (opt.param_ranges.empty() && opt.bound_gap_option && opt.bound_gap_option->count() > 0)
     throw InputError("--bound-gap needs a box to bound over: --param NAME=LOW:HIGH");
+  if (opt.param_ranges.empty() && opt.rounds_gap_option && opt.rounds_gap_option->count() > 0)
+    throw InputError("--rounds-gap needs a box to bound over: --param NAME=LOW:HIGH");
   RunContext ctx(*opt.run, "analyze", opt.json);
   Pictures pictures(opt);
   // The computation is the facade's (api/Facade.hpp); this prints its report.
@@ -181,6 +194,7 @@ int run_analyze(const AnalyzeArgs& given) {
   request.stop = ctx.stop();
   request.param_ranges = opt.param_ranges;
   request.bound_gap = opt.bound_gap;
+  request.rounds_gap = opt.rounds_gap;
   const AnalyzeReport rep = analyze(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
   const Model& m = rep.model.model;
   const AnalysisResult& res = rep.result;
@@ -286,9 +300,14 @@ void register_analyze(CLI::App& app, Runner& run) {
       ->expected(1, -1);
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
-  opt->bound_gap_option = cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the bounds until each is within this of a point's exact value")
+  opt->bound_gap_option = cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the P(success) bounds until each is within this of a point's exact value")
       ->check(CLI::Range(1e-12, 1.0))
       ->capture_default_str();
+  opt->rounds_gap_option =
+      cmd->add_option("--rounds-gap", opt->rounds_gap,
+                      "With --param: then refine the E[rounds] bounds until each is within this fraction of a point's exact E[rounds]")
+          ->check(CLI::Range(1e-12, 1.0))
+          ->capture_default_str();
   add_run_options(cmd, opt->run, true);
   add_param_option(cmd, opt->run, true);
   cmd->callback([&run, opt] { run = [opt] { return run_analyze(*opt); }; });

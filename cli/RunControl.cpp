@@ -34,8 +34,9 @@ void add_param_option(CLI::App* cmd, const std::shared_ptr<RunArgs>& args, bool 
       "Set a parameter the model declares (parameters:) to an exact value, e.g. --param misread_flush=0.2; "
       "repeatable; every probability written over it is re-evaluated and the model validated again";
   if (intervals)
-    help += ". NAME=LOW:HIGH instead: also bound P(success) and P(failure) at every point of that interval (a box with "
-            "several), with the points where P(success) is lowest and highest (docs/exact-analysis.md, bounds; --bound-gap)";
+    help += ". NAME=LOW:HIGH instead: also bound P(success), P(failure) and E[rounds] (infinite where P(stuck) may be > 0) at "
+            "every point of that interval (a box with several), with the points where P(success) and E[rounds] are lowest and "
+            "highest (docs/exact-analysis.md, bounds; --bound-gap)";
   cmd->add_option("--param", args->params, help)
       ->type_name(intervals ? "NAME=VALUE|NAME=LOW:HIGH" : "NAME=VALUE")
       ->allow_extra_args(false);  // one value per --param, so a model path after it stays positional

@@ -130,7 +130,7 @@ TEST_CASE("simulate --json estimates the hand-derived P(success) of the stateles
   }
 }
 
-TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the worst point's own analysis lies in the bounds", "[cli][bounds]") {
+TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) and E[rounds] over the box; the extreme points' own analyses lie in the bounds", "[cli][bounds]") {
   auto dir = std::filesystem::temp_directory_path() / "mrsc-cli-bounds-test";
   std::filesystem::create_directories(dir);
   const auto model = (dir / "m.yaml").string();
@@ -155,14 +155,15 @@ TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the wor
   CHECK(gap <= 1e-4);
   CHECK(j.at("p_failure_bounds").at("low").get<double>() <= j.at("p_failure_bounds").at("high").get<double>());
   // The worst point, analysed on its own with --param NAME=VALUE, gives the value in [low, low + gap].
-  auto at = [&](const nlohmann::json& point) {
+  auto analysis_at = [&](const nlohmann::json& point) {
     char args[256];
     std::snprintf(args, sizeof args, " --param misread=%.17g --param p_slip=%.17g --json", point.at("misread").get<double>(),
                   point.at("p_slip").get<double>());
     const auto one = run_mrsc("analyze " + quote(model) + args);
     REQUIRE(one.code == 0);
-    return nlohmann::json::parse(one.out).at("p_success").get<double>();
+    return nlohmann::json::parse(one.out);
   };
+  auto at = [&](const nlohmann::json& point) { return analysis_at(point).at("p_success").get<double>(); };
   const double worst = at(b.at("worst"));
   CHECK(worst >= low - 1e-12);
   CHECK(worst <= low + 1e-4 + 1e-12);
@@ -173,6 +174,51 @@ TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the wor
     CHECK(v >= low - 1e-12);
     CHECK(v <= high + 1e-12);
   }
+  // E[rounds]: finite bounds (nothing gets stuck here) that contain each point's own expected_rounds,
+  // the extremes found among them, refined to --rounds-gap (default 1e-2) relative.
+  const auto& e = j.at("expected_rounds_bounds");
+  REQUIRE(e.at("high").is_number());
+  const double elow = e.at("low"), ehigh = e.at("high");
+  CHECK(elow <= ehigh);
+  CHECK(e.at("gap_reached") == true);
+  CHECK(e.at("gap").get<double>() <= 1e-2);
+  for (const char* side : {"lowest", "highest"}) {
+    const double v = analysis_at(e.at(side)).at("expected_rounds");
+    CHECK(v == Approx(e.at(std::string(side) + "_expected_rounds").get<double>()).epsilon(1e-12));
+    CHECK(v >= elow * (1 - 1e-12));
+    CHECK(v <= ehigh * (1 + 1e-12));
+  }
+  for (const auto& [m, s] : std::vector<std::pair<double, double>>{{0.08, 0}, {0.15, 0.05}, {0.1, 0.02}}) {
+    const double v = analysis_at(nlohmann::json{{"misread", m}, {"p_slip", s}}).at("expected_rounds");
+    CHECK(v >= elow * (1 - 1e-12));
+    CHECK(v <= ehigh * (1 + 1e-12));
+  }
+  // A model that can get stuck (S1 sees only <z>, for which no rule fires): E[rounds] is infinite at
+  // every point of the box, so both bounds are null.
+  const auto stuck_model = (dir / "stuck.yaml").string();
+  {
+    std::FILE* f = std::fopen(stuck_model.c_str(), "w");
+    std::fputs("format: mrsc/1\nrobots: 1\nparameters:\n  misread: {value: 0.1, range: [0.05, 0.2]}\n"
+               "world:\n  states:\n    S0:\n      observe: {x: 1}\n      act: {a: {T: \"1 - misread\", S1: misread}}\n"
+               "    S1:\n      observe: {z: 1}\n"
+               "task: {start: S0, terminal: [T], edges: [[S0, T], [S0, S1], [S1, T]]}\n"
+               "controller:\n  act:\n    - \"Act(x, *, {}, a) = 0.5\"\n",
+               f);
+    std::fclose(f);
+  }
+  const auto stuck = run_mrsc("analyze " + quote(stuck_model) + " --param misread=0.08:0.15 --json");
+  INFO(stuck.err);
+  REQUIRE(stuck.code == 0);
+  const auto sj = nlohmann::json::parse(stuck.out);
+  CHECK(sj.at("p_stuck").get<double>() > 0);
+  CHECK(sj.at("expected_rounds_bounds").at("low").is_null());
+  CHECK(sj.at("expected_rounds_bounds").at("high").is_null());
+  CHECK(sj.at("expected_rounds_bounds").at("gap_reached") == true);
+  const auto stuck_text = run_mrsc("analyze " + quote(stuck_model) + " --param misread=0.08:0.15");
+  CHECK_THAT(stuck_text.out, Catch::Contains("E[rounds]              [infinite, infinite]"));
+  auto rounds_gap_alone = run_mrsc("analyze " + quote(model) + " --rounds-gap 0.01");
+  CHECK(rounds_gap_alone.code == 2);
+  CHECK_THAT(rounds_gap_alone.err, Catch::Contains("--rounds-gap needs a box"));
   // Bad boxes: exit 2 naming the parameter.
   auto unknown = run_mrsc("analyze " + quote(model) + " --param misreed=0.1:0.2");
   CHECK(unknown.code == 2);
@@ -186,6 +232,7 @@ TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) over the box; the wor
   auto interval_elsewhere = run_mrsc("simulate " + quote(model) + " --param misread=0.08:0.15");
   CHECK(interval_elsewhere.code == 2);
   auto help = run_mrsc("analyze --help");
-  CHECK_THAT(help.out, Catch::Contains("NAME=LOW:HIGH") && Catch::Contains("--bound-gap"));
+  CHECK_THAT(help.out, Catch::Contains("NAME=LOW:HIGH") && Catch::Contains("--bound-gap") && Catch::Contains("--rounds-gap") &&
+                          Catch::Contains("E[rounds]"));
   std::filesystem::remove_all(dir);
 }

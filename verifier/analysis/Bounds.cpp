@@ -6,10 +6,12 @@
 #include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Parameters.hpp"
 #include "mrsc/verifier/solver/ImcReach.hpp"
+#include "mrsc/verifier/solver/ImcReward.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -47,6 +49,30 @@ struct Leaf {
   ChainBounds bounds;
 };
 
+// A sub-box's bounds hold on it, and so do its parent's: keep the tighter of each.
+ChainBounds intersect(ChainBounds a, const ChainBounds& parent) {
+  auto meet = [](auto& x, const auto& y) {
+    x.low = std::max(x.low, y.low);
+    x.high = std::min(x.high, y.high);
+  };
+  meet(a.success, parent.success);
+  meet(a.failure, parent.failure);
+  meet(a.rounds, parent.rounds);
+  return a;
+}
+
+// The relative gap between an extreme found and its bound (Bounds.hpp, BoxBoundsResult).
+double rounds_gap(double found, double bound) {
+  if (found == bound) return 0.0;  // both infinite, too
+  if (std::isinf(found) || std::isinf(bound)) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, std::fabs(found - bound)) / std::max(1.0, std::fabs(found));
+}
+
+BoxValue value_of(const AnalysisResult& a) {
+  return BoxValue{a.p_success.value, a.p_failure.value,
+                  a.expected_rounds ? a.expected_rounds->value : std::numeric_limits<double>::infinity()};
+}
+
 std::vector<double> centre(const ParameterBox& b) {
   std::vector<double> c(b.low.size());
   for (std::size_t k = 0; k < c.size(); ++k) c[k] = 0.5 * (b.low[k] + b.high[k]);
@@ -67,6 +93,10 @@ ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, B
     p.high = b.high[static_cast<std::size_t>(chain.initial)];
     out.converged = out.converged && b.converged;
   }
+  const solver::ImcRoundsBounds r = solver::imc_rounds_bounds(imc_of(chain, true));
+  out.rounds.low = r.low[static_cast<std::size_t>(chain.initial)];
+  out.rounds.high = r.high[static_cast<std::size_t>(chain.initial)];
+  out.converged = out.converged && r.converged;
   return out;
 }
 
@@ -94,8 +124,7 @@ BoxProblem rule_box_problem(const Model& model, const std::vector<RuleRef>& rule
       else if (r.kind == RuleRef::Kind::IState) cc.istate[static_cast<std::size_t>(r.index)].p = v;
       else cc.comm[static_cast<std::size_t>(r.index)].p = v;
     }
-    const AnalysisResult a = analyze(*copy, options);
-    return std::make_pair(a.p_success.value, a.p_failure.value);
+    return value_of(analyze(*copy, options));
   };
   p.enclose = [copy, rp, options](const ParameterBox& box) {
     BuildOptions build = options.build;
@@ -119,8 +148,7 @@ BoxProblem named_box_problem(const Model& model, const std::vector<int>& paramet
   BoxProblem out;
   out.exact = [copy, move_to, options](const std::vector<double>& point) {
     move_to(point);
-    const AnalysisResult a = analyze(*copy, options);
-    return std::make_pair(a.p_success.value, a.p_failure.value);
+    return value_of(analyze(*copy, options));
   };
   out.enclose = [copy, move_to, base, parameters, options](const ParameterBox& b) {
     // The task-graph world leaves out probabilities that are 0 at the model's current point: built at
@@ -162,10 +190,13 @@ BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& bo
   BoxBoundsResult out;
   bool any = false;
   auto evaluate = [&](const std::vector<double>& point) {
-    const auto [s, f] = problem.exact(point);
+    const BoxValue v = problem.exact(point);
     ++out.evaluations;
-    if (!any || s < out.worst.p_success) out.worst = BoxPoint{point, s, f};
-    if (!any || s > out.best.p_success) out.best = BoxPoint{point, s, f};
+    const BoxPoint p{point, v.p_success, v.p_failure, v.expected_rounds};
+    if (!any || v.p_success < out.worst.p_success) out.worst = p;
+    if (!any || v.p_success > out.best.p_success) out.best = p;
+    if (!any || v.expected_rounds < out.rounds_lowest.expected_rounds) out.rounds_lowest = p;
+    if (!any || v.expected_rounds > out.rounds_highest.expected_rounds) out.rounds_highest = p;
     any = true;
   };
   // The corners (at most 2^4 of them) and the centre.
@@ -181,36 +212,39 @@ BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& bo
   auto update = [&] {
     out.success = {1.0, 0.0};
     out.failure = {1.0, 0.0};
+    out.rounds = {std::numeric_limits<double>::infinity(), 0.0};
     out.converged = true;
     for (const Leaf& l : leaves) {
       out.success.low = std::min(out.success.low, l.bounds.success.low);
       out.success.high = std::max(out.success.high, l.bounds.success.high);
       out.failure.low = std::min(out.failure.low, l.bounds.failure.low);
       out.failure.high = std::max(out.failure.high, l.bounds.failure.high);
+      out.rounds.low = std::min(out.rounds.low, l.bounds.rounds.low);
+      out.rounds.high = std::max(out.rounds.high, l.bounds.rounds.high);
       out.converged = out.converged && l.bounds.converged;
     }
     out.gap_low = std::max(0.0, out.worst.p_success - out.success.low);
     out.gap_high = std::max(0.0, out.success.high - out.best.p_success);
+    out.rounds_gap_low = rounds_gap(out.rounds_lowest.expected_rounds, out.rounds.low);
+    out.rounds_gap_high = rounds_gap(out.rounds_highest.expected_rounds, out.rounds.high);
   };
-  update();
-  while (!(out.gap_low <= options.gap && out.gap_high <= options.gap)) {
-    if ((options.stop && options.stop->stop_requested()) || static_cast<int>(leaves.size()) >= options.max_boxes) break;
-    // The leaf that holds the side with the larger gap back.
-    const bool low_side = out.gap_low >= out.gap_high;
-    // Ties (boxes with trivial bounds, say) go to the larger box.
-    auto size = [&](const ParameterBox& b) {
-      double v = 1.0;
-      for (std::size_t k = 0; k < dims; ++k)
-        if (box.high[k] > box.low[k]) v *= (b.high[k] - b.low[k]) / (box.high[k] - box.low[k]);
-      return v;
-    };
+  // Ties (boxes with trivial bounds, say) go to the larger box.
+  auto size = [&](const ParameterBox& b) {
+    double v = 1.0;
+    for (std::size_t k = 0; k < dims; ++k)
+      if (box.high[k] > box.low[k]) v *= (b.high[k] - b.low[k]) / (box.high[k] - box.low[k]);
+    return v;
+  };
+  // Splits the leaf whose `key` is largest in two along its widest dimension (relative to the whole
+  // box), bounds and evaluates the halves; false when it cannot be split further.
+  auto split = [&](auto key) {
     std::size_t pick = 0;
     for (std::size_t i = 1; i < leaves.size(); ++i) {
-      const double a = low_side ? -leaves[i].bounds.success.low : leaves[i].bounds.success.high;
-      const double b = low_side ? -leaves[pick].bounds.success.low : leaves[pick].bounds.success.high;
+      const double a = key(leaves[i].bounds), b = key(leaves[pick].bounds);
       if (a > b || (a == b && size(leaves[i].box) > size(leaves[pick].box))) pick = i;
     }
     const ParameterBox b = leaves[pick].box;
+    const ChainBounds parent = leaves[pick].bounds;
     std::size_t dim = 0;
     double widest = -1.0;
     for (std::size_t k = 0; k < dims; ++k) {
@@ -222,18 +256,35 @@ BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& bo
       }
     }
     const double mid = 0.5 * (b.low[dim] + b.high[dim]);
-    if (!(widest > 0.0) || !(mid > b.low[dim] && mid < b.high[dim])) break;  // cannot split further
+    if (!(widest > 0.0) || !(mid > b.low[dim] && mid < b.high[dim])) return false;
     ParameterBox lower = b, upper = b;
     lower.high[dim] = mid;
     upper.low[dim] = mid;
-    leaves[pick] = Leaf{lower, problem.enclose(lower)};
-    leaves.push_back(Leaf{upper, problem.enclose(upper)});
+    leaves[pick] = Leaf{lower, intersect(problem.enclose(lower), parent)};
+    leaves.push_back(Leaf{upper, intersect(problem.enclose(upper), parent)});
     evaluate(centre(lower));
     evaluate(centre(upper));
     update();
+    return true;
+  };
+  auto stopped = [&] { return (options.stop && options.stop->stop_requested()) || static_cast<int>(leaves.size()) >= options.max_boxes; };
+  update();
+  // First pass: P(success), the side with the larger gap each time.
+  while (!(out.gap_low <= options.gap && out.gap_high <= options.gap) && !stopped()) {
+    const bool low_side = out.gap_low >= out.gap_high;
+    if (!split([&](const ChainBounds& c) { return low_side ? -c.success.low : c.success.high; })) break;
   }
+  // Second pass: E[rounds], to its gap relative to the value.
+  const std::size_t first = leaves.size();
+  while (!(out.rounds_gap_low <= options.rounds_gap && out.rounds_gap_high <= options.rounds_gap) && !stopped() &&
+         static_cast<int>(leaves.size() - first) < options.max_rounds_boxes) {
+    const bool low_side = out.rounds_gap_low >= out.rounds_gap_high;
+    if (!split([&](const ChainBounds& c) { return low_side ? -c.rounds.low : c.rounds.high; })) break;
+  }
+  out.reached = out.gap_low <= options.gap && out.gap_high <= options.gap;  // the second pass only narrows
+  out.rounds_boxes = static_cast<int>(leaves.size() - first);
+  out.rounds_reached = out.rounds_gap_low <= options.rounds_gap && out.rounds_gap_high <= options.rounds_gap;
   out.boxes = static_cast<int>(leaves.size());
-  out.reached = out.gap_low <= options.gap && out.gap_high <= options.gap;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

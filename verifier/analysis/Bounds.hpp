@@ -1,5 +1,5 @@
-// Guaranteed bounds of P(success) and P(failure) over a box of parameter values: the interval chain
-// relaxed to an interval Markov chain, refined by branch and bound (docs/exact-analysis.md, bounds).
+// Guaranteed bounds of P(success), P(failure) and E[rounds] over a box of parameter values: the interval
+// chain relaxed to an interval Markov chain, refined by branch and bound (docs/exact-analysis.md, bounds).
 #pragma once
 
 #include "mrsc/model/Model.hpp"
@@ -10,6 +10,7 @@
 #include "mrsc/verifier/chain/Interval.hpp"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,23 +20,36 @@ struct ProbabilityBounds {
   double low = 0.0, high = 1.0;
 };
 
-// Bounds valid at every point of one box: P(success) and P(failure) of the interval chain's initial
-// state over every interval Markov chain in its intervals (a relaxation of the parametric chain).
+// Bounds of E[rounds]; +infinity stands for "infinite" (low: at every point of the box P(stuck) > 0;
+// high: no finite bound was proved, as when P(stuck) may be > 0 somewhere).
+struct RoundsBounds {
+  double low = 0.0, high = std::numeric_limits<double>::infinity();
+};
+
+// Bounds valid at every point of one box: P(success), P(failure) and E[rounds] of the interval chain's
+// initial state over every interval Markov chain in its intervals (a relaxation of the parametric chain).
 struct ChainBounds {
   ProbabilityBounds success, failure;
+  RoundsBounds rounds;
   int states = 0;
   bool converged = true;  // every component iteration met its tolerance (else sound but looser)
 };
 
 // Builds build_chain<Interval> over `box` (the model's probabilities enclosed over it) and bounds
-// the initial state's reach of success and of failure with imc_reach_bounds.
+// the initial state's reach of success and of failure with imc_reach_bounds, its E[rounds] with
+// imc_rounds_bounds.
 ChainBounds interval_chain_bounds(const Model& model, const ParameterBox& box, BuildOptions build);
 
-// What branch and bound needs from a model: the exact P(success), P(failure) at a point, and sound
-// bounds over a box. The model wiring (set the parameters, analyze; interval_chain_bounds) is the
+// The exact values at one point: E[rounds] is +infinity when P(stuck) > 0 there.
+struct BoxValue {
+  double p_success = 0.0, p_failure = 0.0, expected_rounds = 0.0;
+};
+
+// What branch and bound needs from a model: the exact P(success), P(failure), E[rounds] at a point,
+// and sound bounds over a box. The model wiring (set the parameters, analyze; interval_chain_bounds) is the
 // caller's, so the search is tested on functions whose extremes are known.
 struct BoxProblem {
-  std::function<std::pair<double, double>(const std::vector<double>& point)> exact;
+  std::function<BoxValue(const std::vector<double>& point)> exact;
   std::function<ChainBounds(const ParameterBox& box)> enclose;
 };
 
@@ -52,13 +66,17 @@ BoxProblem named_box_problem(const Model& model, const std::vector<int>& paramet
 
 struct BoxPoint {
   std::vector<double> point;
-  double p_success = 0.0, p_failure = 0.0;
+  double p_success = 0.0, p_failure = 0.0, expected_rounds = 0.0;
 };
 
 struct BoxBoundsOptions {
   double gap = 1e-3;               // --bound-gap
   const StopCondition* stop = nullptr;  // --time-limit, signals
   int max_boxes = 200000;
+  // The second pass refines E[rounds] to rounds_gap relative (--rounds-gap; see bound_over_box) and
+  // adds at most max_rounds_boxes boxes; 0 skips it (the bounds are then the first pass's boxes').
+  double rounds_gap = 1e-2;
+  int max_rounds_boxes = 2000;
 };
 
 struct BoxBoundsResult {
@@ -70,13 +88,24 @@ struct BoxBoundsResult {
   bool reached = false;  // both gaps <= options.gap
   bool converged = true; // every interval chain's iteration met its tolerance
   double seconds = 0.0;
+  // E[rounds]: valid at every point of the box (+infinity as in RoundsBounds), the evaluated points
+  // with the lowest and the highest exact E[rounds], the relative gaps (lowest - low) / max(1, lowest)
+  // and (high - highest) / max(1, highest) (0 when both sides are infinite, +infinity when only the
+  // bound is), and whether both are <= options.rounds_gap.
+  RoundsBounds rounds;
+  BoxPoint rounds_lowest, rounds_highest;
+  double rounds_gap_low = 1.0, rounds_gap_high = 1.0;
+  bool rounds_reached = false;
+  int rounds_boxes = 0;  // boxes the second pass added
 };
 
 // Branch and bound: the box's corners and centre evaluated exactly; repeatedly the leaf box with the
 // lowest lower bound (or the highest upper bound, whichever side's gap is larger) split in two along
-// its widest dimension (relative to the whole box), each half bounded and its centre evaluated;
-// until both gaps are <= options.gap, the time limit, or max_boxes. The bounds are the min (max) over
-// the leaves, which cover the box: sound at every stop.
+// its widest dimension (relative to the whole box), each half bounded (and its bounds intersected with
+// its parent's, which hold on it too) and its centre evaluated; until both gaps are <= options.gap, the
+// time limit, or max_boxes. Then a second pass does the same for E[rounds] with its relative gaps and
+// options.rounds_gap, at most max_rounds_boxes more boxes. The bounds are the min (max) over the leaves, which cover the
+// box: sound at every stop.
 BoxBoundsResult bound_over_box(const BoxProblem& problem, const ParameterBox& box, const BoxBoundsOptions& options);
 
 }  // namespace mrsc

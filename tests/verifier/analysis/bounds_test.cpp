@@ -1,5 +1,6 @@
 // Guaranteed bounds (verifier/analysis/Bounds.hpp): the interval chain's IMC bounds enclose the exact
-// value on random models, and branch and bound finds the extremes of functions whose extremes are known.
+// values (P(success), P(failure), E[rounds]) on random models, and branch and bound finds the extremes of
+// functions whose extremes are known.
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Bounds.hpp"
 #include "mrsc/model/Expression.hpp"
@@ -11,13 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace mrsc;
 
-TEST_CASE("the interval chain of a model without parameters encloses its exact P(success) and P(failure) tightly", "[analysis][bounds]") {
+TEST_CASE("the interval chain of a model without parameters encloses its exact P(success), P(failure), E[rounds] tightly", "[analysis][bounds]") {
   const int n = test::random_cases(60);
-  int with_loops = 0;
+  int with_loops = 0, stuck = 0;
   for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
     Model m = test::random_model(seed);
     INFO("seed " << seed << ", " << m.robots << " robots");
@@ -33,9 +35,23 @@ TEST_CASE("the interval chain of a model without parameters encloses its exact P
     // Intervals of width an ulp or so around every probability: the relaxation is nearly exact.
     CHECK(b.success.high - b.success.low <= 1e-9);
     CHECK(b.failure.high - b.failure.low <= 1e-9);
+    // E[rounds]: infinite on both sides exactly when P(stuck) > 0 (the structure is the same at every
+    // point of an empty box), else a narrow enclosure of the rational value.
+    if (exact.expected_rounds) {
+      const double e = exact.expected_rounds->exact->get_d();
+      CHECK(b.rounds.low <= e);
+      CHECK(e <= b.rounds.high);
+      CHECK(b.rounds.high - b.rounds.low <= 1e-9 * std::max(1.0, e));
+    } else {
+      CHECK(std::isinf(b.rounds.low));
+      CHECK(std::isinf(b.rounds.high));
+      ++stuck;
+    }
     if (exact.states > 1) ++with_loops;
   }
   CHECK(with_loops > test::scaled_threshold(20, 60));
+  CHECK(stuck > 0);
+  CHECK(stuck < n);
 }
 
 TEST_CASE("branch and bound brackets the extremes of a function over a box", "[analysis][bounds]") {
@@ -44,18 +60,21 @@ TEST_CASE("branch and bound brackets the extremes of a function over a box", "[a
   // are at interior or edge points found by a fine grid (with the Lipschitz margin).
   auto f = [](const std::vector<double>& p) { return 0.5 + 0.3 * std::sin(3 * p[0]) * std::cos(2 * p[1]); };
   BoxProblem problem;
-  problem.exact = [&](const std::vector<double>& p) { return std::make_pair(f(p), 1 - f(p)); };
+  // E[rounds] = 10 + 50 f, refined by the second pass relative to its value.
+  problem.exact = [&](const std::vector<double>& p) { return BoxValue{f(p), 1 - f(p), 10 + 50 * f(p)}; };
   problem.enclose = [&](const ParameterBox& b) {
     const std::vector<double> c = {0.5 * (b.low[0] + b.high[0]), 0.5 * (b.low[1] + b.high[1])};
     const double r = 0.9 * 0.5 * (b.high[0] - b.low[0]) + 0.6 * 0.5 * (b.high[1] - b.low[1]) + 1e-12;
     ChainBounds out;
     out.success = {f(c) - r, f(c) + r};
     out.failure = {1 - f(c) - r, 1 - f(c) + r};
+    out.rounds = {10 + 50 * (f(c) - r), 10 + 50 * (f(c) + r)};
     return out;
   };
   ParameterBox box{{0.0, -1.0}, {1.0, 1.0}};
   BoxBoundsOptions o;
   o.gap = 1e-3;
+  o.rounds_gap = 1e-3;
   const BoxBoundsResult r = bound_over_box(problem, box, o);
   REQUIRE(r.reached);
   double lo = 1, hi = 0;
@@ -75,9 +94,37 @@ TEST_CASE("branch and bound brackets the extremes of a function over a box", "[a
   CHECK(r.worst.p_success == f(r.worst.point));
   CHECK(r.success.low <= r.success.high);
   CHECK(r.boxes > 1);
+  // The second pass: E[rounds]'s bounds bracket its grid extremes, to the gap relative.
+  REQUIRE(r.rounds_reached);
+  CHECK(r.rounds_boxes > 0);
+  CHECK(r.rounds.low <= 10 + 50 * lo);
+  CHECK(r.rounds.high >= 10 + 50 * hi);
+  CHECK(r.rounds_lowest.expected_rounds - r.rounds.low <= o.gap * r.rounds_lowest.expected_rounds);
+  CHECK(r.rounds.high - r.rounds_highest.expected_rounds <= o.gap * r.rounds_highest.expected_rounds);
+  CHECK(r.rounds.low >= 10 + 50 * (lo - margin) - o.gap * 60);
 }
 
 namespace {
+
+// E[rounds] at a point of the box (infinite when P(stuck) > 0 there) lies in the box's bounds; the
+// point's value is a double analysis, accurate to its residual check.
+void check_rounds(const BoxBoundsResult& r, double e) {
+  INFO("E[rounds] " << e << " in [" << r.rounds.low << ", " << r.rounds.high << "]");
+  CHECK(r.rounds.low <= e * (1 + 1e-9));
+  CHECK(e <= r.rounds.high * (1 + 1e-9));
+  if (std::isinf(r.rounds.low)) CHECK(std::isinf(e));
+}
+
+// Sound extremes of E[rounds] found at evaluated points, and the second pass's gap when reached.
+void check_rounds_search(const BoxBoundsResult& r, double gap, int& refined) {
+  CHECK(r.rounds.low <= r.rounds_lowest.expected_rounds * (1 + 1e-9));
+  CHECK(r.rounds_highest.expected_rounds <= r.rounds.high * (1 + 1e-9));
+  if (r.rounds_reached && !std::isinf(r.rounds.high)) {
+    CHECK((r.rounds_lowest.expected_rounds - r.rounds.low) <= gap * std::max(1.0, r.rounds_lowest.expected_rounds) * (1 + 1e-9));
+    CHECK((r.rounds.high - r.rounds_highest.expected_rounds) <= gap * std::max(1.0, r.rounds_highest.expected_rounds) * (1 + 1e-9));
+    ++refined;
+  }
+}
 
 // Up to two rules with 0 < p < 1 (or any rule, when there are none) of a random model.
 std::vector<RuleRef> pick_rules(const Model& m, std::mt19937& g) {
@@ -102,7 +149,7 @@ double rule_p(const Model& m, const RuleRef& r) {
 TEST_CASE("bounds over a box of rule probabilities contain the exact value at random points of the box", "[analysis][bounds]") {
   const int n = test::random_cases(40);
   std::mt19937 g(11);
-  int proper = 0;
+  int proper = 0, refined = 0;
   for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
     Model m = test::random_model(1000 + seed);
     const std::vector<RuleRef> rules = pick_rules(m, g);
@@ -119,6 +166,8 @@ TEST_CASE("bounds over a box of rule probabilities contain the exact value at ra
     BoxBoundsOptions bo;
     bo.gap = 1e-3;
     bo.max_boxes = 400;
+    bo.max_rounds_boxes = 100;
+    bo.rounds_gap = 1e-3;
     const BoxBoundsResult r = bound_over_box(problem, box, bo);
     CHECK(r.success.low <= r.success.high);
     CHECK(r.success.low <= r.worst.p_success + 1e-12);  // a point's value is a double analysis (rounding)
@@ -127,17 +176,20 @@ TEST_CASE("bounds over a box of rule probabilities contain the exact value at ra
       CHECK(r.worst.p_success - r.success.low <= bo.gap);
       ++proper;
     }
+    check_rounds_search(r, bo.gap, refined);
     for (int k = 0; k < 20; ++k) {
       std::vector<double> point;
       for (std::size_t d = 0; d < rules.size(); ++d) point.push_back(std::uniform_real_distribution<double>(box.low[d], box.high[d])(g));
-      const auto [s, f] = problem.exact(point);
-      CHECK(r.success.low <= s + 1e-12);
-      CHECK(s <= r.success.high + 1e-12);
-      CHECK(r.failure.low <= f + 1e-12);
-      CHECK(f <= r.failure.high + 1e-12);
+      const BoxValue v = problem.exact(point);
+      CHECK(r.success.low <= v.p_success + 1e-12);
+      CHECK(v.p_success <= r.success.high + 1e-12);
+      CHECK(r.failure.low <= v.p_failure + 1e-12);
+      CHECK(v.p_failure <= r.failure.high + 1e-12);
+      check_rounds(r, v.expected_rounds);
     }
   }
   CHECK(proper > test::scaled_threshold(20, 40));
+  CHECK(refined > test::scaled_threshold(10, 40));
 }
 
 namespace {
@@ -180,7 +232,7 @@ bool add_parameters(Model& m, double a0, std::mt19937& g) {
 TEST_CASE("bounds over a box of named parameters contain the exact value at random points of the box", "[analysis][bounds]") {
   const int n = test::random_cases(40);
   std::mt19937 g(5);
-  int proper = 0, used = 0;
+  int proper = 0, used = 0, refined = 0;
   for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(n); ++seed) {
     Model m = test::random_model(2000 + seed);
     const double a0 = std::uniform_real_distribution<double>(0.15, 0.85)(g);
@@ -194,6 +246,8 @@ TEST_CASE("bounds over a box of named parameters contain the exact value at rand
     BoxBoundsOptions bo;
     bo.gap = 1e-3;
     bo.max_boxes = 400;
+    bo.max_rounds_boxes = 100;
+    bo.rounds_gap = 1e-3;
     const BoxBoundsResult r = bound_over_box(problem, box, bo);
     CHECK(r.success.low <= r.success.high);
     CHECK(r.success.low <= r.worst.p_success + 1e-12);  // a point's value is a double analysis (rounding)
@@ -202,16 +256,19 @@ TEST_CASE("bounds over a box of named parameters contain the exact value at rand
       CHECK(r.worst.p_success - r.success.low <= bo.gap);
       ++proper;
     }
+    check_rounds_search(r, bo.gap, refined);
     for (int k = 0; k < 20; ++k) {
       const std::vector<double> point = {std::uniform_real_distribution<double>(box.low[0], box.high[0])(g),
                                          std::uniform_real_distribution<double>(box.low[1], box.high[1])(g)};
-      const auto [s, f] = problem.exact(point);
-      CHECK(r.success.low <= s + 1e-12);
-      CHECK(s <= r.success.high + 1e-12);
-      CHECK(r.failure.low <= f + 1e-12);
-      CHECK(f <= r.failure.high + 1e-12);
+      const BoxValue v = problem.exact(point);
+      CHECK(r.success.low <= v.p_success + 1e-12);
+      CHECK(v.p_success <= r.success.high + 1e-12);
+      CHECK(r.failure.low <= v.p_failure + 1e-12);
+      CHECK(v.p_failure <= r.failure.high + 1e-12);
+      check_rounds(r, v.expected_rounds);
     }
   }
   CHECK(used > n / 2);
   CHECK(proper > test::scaled_threshold(15, 40));
+  CHECK(refined > test::scaled_threshold(10, 40));
 }
