@@ -1,5 +1,5 @@
 // Google Benchmark of the guaranteed bounds (docs/exact-analysis.md, bounds): Task 1 with the Table
-// 5.2 controller at 2 robots, P(success) bounded over misread_flush and misread_corner at +-20%.
+// 5.2 controller at 2 robots, P(success) and E[rounds] bounded over misread_flush and misread_corner at +-20%.
 #include "mrsc/api/Facade.hpp"
 #include "mrsc/model/Parameters.hpp"
 
@@ -33,6 +33,8 @@ void BM_BoundsTask1Table52(benchmark::State& state) {
   const mrsc::BoxBoundsResult& b = *rep.bounds;
   std::fprintf(stderr, "P(success) in [%.12g, %.12g], worst %.12g, best %.12g, %d boxes, %d evaluations\n", b.success.low, b.success.high,
                b.worst.p_success, b.best.p_success, b.boxes, b.evaluations);
+  std::fprintf(stderr, "E[rounds] in [%.12g, %.12g], relative gap %.3g, %d of the boxes for it\n", b.rounds.low, b.rounds.high,
+               std::max(b.rounds_gap_low, b.rounds_gap_high), b.rounds_boxes);
   state.counters["low"] = b.success.low;
   state.counters["high"] = b.success.high;
   state.counters["gap"] = std::max(b.gap_low, b.gap_high);
