@@ -71,7 +71,7 @@ TEST_CASE("branch and bound brackets the extremes of a function over a box", "[a
     out.rounds = {10 + 50 * (f(c) - r), 10 + 50 * (f(c) + r)};
     return out;
   };
-  ParameterBox box{{0.0, -1.0}, {1.0, 1.0}};
+  ParameterBox box{{0.0, -1.0}, {1.0, 1.0}, {}};
   BoxBoundsOptions o;
   o.gap = 1e-3;
   o.rounds_gap = 1e-3;
@@ -240,7 +240,7 @@ TEST_CASE("bounds over a box of named parameters contain the exact value at rand
     ++used;
     INFO("seed " << 2000 + seed << ", " << m.robots << " robots");
     const double wa = std::uniform_real_distribution<double>(0.01, 0.15)(g), wd = std::uniform_real_distribution<double>(0.0, 0.05)(g);
-    ParameterBox box{{a0 - wa, -wd}, {a0 + wa, wd}};
+    ParameterBox box{{a0 - wa, -wd}, {a0 + wa, wd}, {}};
     AnalysisOptions o;
     const BoxProblem problem = named_box_problem(m, {0, 1}, o);
     BoxBoundsOptions bo;
