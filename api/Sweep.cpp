@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace mrsc {
 namespace {
@@ -77,9 +78,17 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
   std::vector<std::optional<long long>> robots;
   for (long long n : request.robots) robots.emplace_back(n);
   if (robots.empty()) robots.emplace_back(std::nullopt);
-  const std::size_t total = robots.size() * static_cast<std::size_t>(request.grid.steps + 1);
+  const std::size_t jobs = robots.size() * static_cast<std::size_t>(request.grid.steps + 1);
+  const SweepShare& share = request.share;
+  if (share.count < 1 || share.index < 0 || share.index >= share.count)
+    throw std::invalid_argument("sweep: share " + std::to_string(share.index) + " of " + std::to_string(share.count));
+  const auto count = static_cast<std::size_t>(share.count), index = static_cast<std::size_t>(share.index);
+  const std::size_t total = jobs / count + (index < jobs % count ? 1 : 0);  // this share's jobs
+  std::size_t job = 0;
   for (const auto& n : robots)
-    for (int i = 0; i <= request.grid.steps; ++i) {
+    for (int i = 0; i <= request.grid.steps; ++i, ++job) {
+      if (!share.mine(job)) continue;
+      if (request.on_job) request.on_job(job);
       poll(request.stop, "sweep");
       LoadedModel at = model;
       const mpq_class v = request.grid.at(i);
@@ -99,6 +108,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
       p.expected_rounds = r.result.expected_rounds;
       p.states = r.result.states;
       p.residual = r.result.residual;
+      p.solver = r.result.solver;
       rep.solver = r.result.solver;
       rep.points.push_back(std::move(p));
       if (request.cell_bounds && i < request.grid.steps) {
@@ -120,7 +130,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
       if (request.stop) {
         Progress pr;
         pr.stage = "sweep";
-        pr.unit = "points";
+        pr.unit = share.count == 1 ? "points" : "points (this process's share)";
         pr.done = rep.points.size();
         pr.total = total;
         request.stop->report(pr);

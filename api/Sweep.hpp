@@ -7,6 +7,7 @@
 #include <gmpxx.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,16 @@ inline constexpr int kMaxSweepSteps = 100000;
 // Parses the text of --param; InputError naming --param and what is expected.
 SweepGrid parse_sweep_grid(const std::string& text);
 
+// One process's fixed part of the sweep's jobs when several share it (mpirun -np K mrsc sweep). Job j is
+// the j-th point in report order (robots outermost, then the grid) together with, under cell_bounds,
+// the cell to its right; process `index` of `count` does the jobs j with j mod count == index, so that
+// the large numbers of robots, the expensive jobs, are dealt out to every process (api/SweepShare.hpp
+// puts the parts back together).
+struct SweepShare {
+  int index = 0, count = 1;
+  bool mine(std::size_t job) const { return job % static_cast<std::size_t>(count) == static_cast<std::size_t>(index); }
+};
+
 struct SweepRequest {
   SweepGrid grid;
   std::vector<long long> robots;  // empty: the file's number
@@ -38,6 +49,11 @@ struct SweepRequest {
   // --time-limit and Ctrl-C, polled between points and inside each analysis; each point done is
   // reported to it as progress ("sweep: 3/21 points").
   const StopCondition* stop = nullptr;
+  // Only this share's jobs are done (the report then holds those alone; progress counts them).
+  SweepShare share;
+  // Called with each job's number before the job starts (the command marks where a failure happened:
+  // of several processes that fail, the one that failed at the lowest job reports, as one process would).
+  std::function<void(std::size_t job)> on_job;
 };
 
 struct SweepPoint {
@@ -47,6 +63,7 @@ struct SweepPoint {
   std::optional<Number> expected_rounds;  // absent when infinite (P(stuck) > 0)
   int states = 0;
   double residual = 0.0;
+  std::string solver;  // the solver that ran at this point (the report's is the last point's)
 };
 
 // The guaranteed range of P(success) between two neighbouring points of the grid.

@@ -6,4 +6,5 @@
 #include "mrsc/api/Crosscheck.hpp"
 #include "mrsc/api/Export.hpp"
 #include "mrsc/api/Sweep.hpp"
+#include "mrsc/api/SweepShare.hpp"
 #include "mrsc/api/Synthesize.hpp"

@@ -31,6 +31,7 @@ int launcher_rank() {
 }
 
 std::optional<Failure> g_agreed;
+std::uint64_t g_position = 0;
 
 }  // namespace
 
@@ -63,10 +64,13 @@ int size() { return mpi::size(); }
 
 std::optional<Failure> agree(const Failure& mine) {
   if (size() == 1) return mine.code ? std::optional<Failure>(mine) : std::nullopt;
-  std::vector<std::uint64_t> lowest{static_cast<std::uint64_t>(mine.code ? rank() : size())};
+  // One word orders the failures by (position, rank); no failure is the largest word.
+  constexpr std::uint64_t none = ~std::uint64_t{0};
+  const auto ranks = static_cast<std::uint64_t>(size());
+  std::vector<std::uint64_t> lowest{mine.code ? g_position * ranks + static_cast<std::uint64_t>(rank()) : none};
   mpi::allreduce(lowest, mpi::Op::Min);
-  const int reporter = static_cast<int>(lowest[0]);
-  if (reporter == size()) return std::nullopt;
+  if (lowest[0] == none) return std::nullopt;
+  const int reporter = static_cast<int>(lowest[0] % ranks);
   // The failing rank's code and messages, to every rank (rank 0 prints them).
   std::string packed;
   if (rank() == reporter) packed = std::to_string(mine.code) + '\n' + mine.text + '\0' + mine.json;
@@ -83,9 +87,13 @@ std::optional<Failure> agree(const Failure& mine) {
 
 const std::optional<Failure>& agreed_failure() { return g_agreed; }
 
+void set_failure_position(std::uint64_t position) { g_position = position; }
+
+std::vector<std::string> gather(const std::string& text) { return mpi::gather(text, 0); }
+
 void require_single_process(const std::string& command) {
   if (size() > 1)
-    throw InputError("mrsc " + command + " does not share its work between MPI processes (simulate, crosscheck and synth --evaluator mc do): "
+    throw InputError("mrsc " + command + " does not share its work between MPI processes (simulate, crosscheck, synth --evaluator mc and sweep do): "
                      "run it without mpirun, or with -np 1; it was started as " + std::to_string(size()) + " processes");
 }
 

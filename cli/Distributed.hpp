@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mrsc::cli::dist {
 
@@ -48,6 +49,14 @@ private:
 std::optional<Failure> agree(const Failure& mine);
 // The failure an agree() learnt, if one did.
 const std::optional<Failure>& agreed_failure();
+// Where this rank is in a work of fixed order (a sweep's job number + 1; 0, the default: before any
+// job). Of several ranks that fail, agree() picks the one at the lowest position, then the lowest rank:
+// when every rank does its jobs in order, that is the failure one process doing them all meets first.
+void set_failure_position(std::uint64_t position);
+
+// Every rank's `text` onto rank 0, in rank order (the other ranks get an empty list). Call it only
+// after an agree() that found no failure, on every rank.
+std::vector<std::string> gather(const std::string& text);
 
 // Refuses (InputError) a command that does not share its work between ranks when there are several.
 void require_single_process(const std::string& command);

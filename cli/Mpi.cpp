@@ -6,9 +6,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace mrsc::cli::mpi {
 namespace {
@@ -78,6 +80,31 @@ void broadcast(std::string& text, int root) {
   if (length == 0) return;
   check(MPI_Ibcast(text.data(), static_cast<int>(length), MPI_CHAR, root, MPI_COMM_WORLD, &request), "MPI_Ibcast");
   wait(request, "MPI_Ibcast");
+}
+
+std::vector<std::string> gather(const std::string& text, int root) {
+  if (g_size == 1) return {text};
+  // The lengths first, then the bytes at the offsets they give (MPI counts are ints: 2 GiB per rank).
+  if (text.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("MPI: a message above 2 GiB");
+  int length = static_cast<int>(text.size());
+  std::vector<int> lengths(g_rank == root ? g_size : 0), offsets(lengths.size());
+  MPI_Request request;
+  check(MPI_Igather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, root, MPI_COMM_WORLD, &request), "MPI_Igather");
+  wait(request, "MPI_Igather");
+  long long all = 0;
+  for (std::size_t r = 0; r < lengths.size(); ++r) {
+    offsets[r] = static_cast<int>(all);
+    all += lengths[r];
+    if (all > INT32_MAX) throw std::runtime_error("MPI: gathered messages above 2 GiB");
+  }
+  std::string bytes(static_cast<std::size_t>(all), '\0');
+  check(MPI_Igatherv(text.data(), length, MPI_CHAR, bytes.data(), lengths.data(), offsets.data(), MPI_CHAR, root, MPI_COMM_WORLD,
+                     &request),
+        "MPI_Igatherv");
+  wait(request, "MPI_Igatherv");
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < lengths.size(); ++r) out.push_back(bytes.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
+  return out;
 }
 
 }  // namespace mrsc::cli::mpi

@@ -25,6 +25,8 @@ enum class Op { Sum, Min };
 void allreduce(std::vector<std::uint64_t>& words, Op op);
 // `text` of rank `root` onto every rank.
 void broadcast(std::string& text, int root);
+// Every rank's `text` onto rank `root`, in rank order; the other ranks get an empty list.
+std::vector<std::string> gather(const std::string& text, int root);
 
 // True while this rank waits in allreduce() or broadcast() for the others (any thread may ask).
 bool waiting();

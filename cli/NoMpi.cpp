@@ -11,6 +11,7 @@ int rank() { return 0; }
 int size() { return 1; }
 void allreduce(std::vector<std::uint64_t>&, Op) {}
 void broadcast(std::string&, int) {}
+std::vector<std::string> gather(const std::string& text, int) { return {text}; }
 bool waiting() { return false; }
 
 }  // namespace mrsc::cli::mpi

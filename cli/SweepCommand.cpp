@@ -6,6 +6,7 @@
 #include "RunControl.hpp"
 
 #include "mrsc/api/Sweep.hpp"
+#include "mrsc/api/SweepShare.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/model/Files.hpp"
 #include "mrsc/verifier/solver/SolverOptions.hpp"
@@ -60,8 +61,26 @@ bool is_grid(const std::string& text) {
   return eq != std::string::npos && text.find(':', eq) != std::string::npos;
 }
 
+// The sweep, shared between the ranks of an MPI job: each does its share of the jobs (SweepShare: job j
+// on rank j mod K), and rank 0 puts the parts together, exactly, in grid order. Other ranks get an
+// empty report. A failure stops the rank that meets it; the others learn it at the exchange (agree),
+// and of several, the one at the lowest job is reported: the one a single process would meet first.
+SweepReport run_shared(const LoadedModel& m, SweepRequest request) {
+  if (dist::size() == 1) return sweep(m, request);
+  // A failure before the sweep (a model missing on one node, rank 0's output files) is learnt now,
+  // not after every other rank has done its share.
+  if (auto failed = dist::agree({})) throw dist::RankFailure(*failed);
+  request.share = {dist::rank(), dist::size()};
+  request.on_job = [](std::size_t job) { dist::set_failure_position(job + 1); };
+  SweepReport part = sweep(m, request);
+  dist::set_failure_position(0);
+  if (auto failed = dist::agree({})) throw dist::RankFailure(*failed);
+  const std::vector<std::string> parts = dist::gather(encode_sweep_part(part));
+  if (!dist::root()) return {};
+  return merge_sweep_parts(part, request, parts);
+}
+
 int run_sweep(const SweepArgs& opt) {
-  dist::require_single_process("sweep");
   SweepRequest request;
   int grids = 0;
   std::vector<std::pair<std::string, std::string>> held;
@@ -94,9 +113,11 @@ int run_sweep(const SweepArgs& opt) {
   LoadedModel m = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
   for (const auto& [name, value] : held) set_parameter(m, name, value);
   // Opened before the run (a directory that does not exist stops it at once), committed after it.
-  if (!opt.csv.empty() && opt.csv != "-") csv.emplace(opt.csv);
-  if (!opt.svg.empty()) svg.emplace(opt.svg);
-  const SweepReport rep = sweep(m, request);
+  // Under mpirun rank 0 alone writes them.
+  if (dist::root() && !opt.csv.empty() && opt.csv != "-") csv.emplace(opt.csv);
+  if (dist::root() && !opt.svg.empty()) svg.emplace(opt.svg);
+  const SweepReport rep = run_shared(m, request);
+  if (!dist::root()) return 0;
   ctx.computed();
   nlohmann::json files = nlohmann::json::array();
   if (csv) {

@@ -182,7 +182,7 @@ int run_main(int argc, char** argv) {
   // Several MPI ranks: the commands that share their work, and the rest refused (on every rank alike).
   g_defer = true;
   const std::string command = app.get_subcommands().front()->get_name();
-  if (command != "simulate" && command != "crosscheck" && command != "synth")
+  if (command != "simulate" && command != "crosscheck" && command != "synth" && command != "sweep")
     run = [command] {
       dist::require_single_process(command);
       return 0;

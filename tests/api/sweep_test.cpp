@@ -1,5 +1,6 @@
 // `mrsc sweep` and the facade's sweep (api/Sweep.hpp): the grid is exact, every point equals the
-// model file rewritten with that value and analysed on its own, and the command's outputs agree.
+// model file rewritten with that value and analysed on its own, the command's outputs agree, and shares
+// merged (api/SweepShare.hpp) give the whole sweep.
 #include "ApiTestHelpers.hpp"
 #include "support/RunMrsc.hpp"
 
@@ -10,6 +11,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,4 +143,52 @@ TEST_CASE("sweep --bounds: each cell's guaranteed range holds the exact values i
   CHECK(nlohmann::json::parse(run.out)["cells"].size() == 4);
   CHECK(run_mrsc("sweep " + example("aliasing/internal-state.yaml") + " --param 'O(S0, <y>)=0.1:0.5:4' --bounds").code == 2);
   CHECK(run_mrsc("sweep " + example("parametric/aliasing-noisy.yaml") + " --param alias=0.1:0.9:4 --bound-gap 1e-3").code == 2);
+}
+
+TEST_CASE("a sweep split into shares and put back together is the single sweep, byte for byte") {
+  // What mpirun -np K mrsc sweep does, in one process: share k of K computes its jobs, its part travels
+  // as text, and the parts are merged; the outputs must equal the sweep done whole.
+  struct Case {
+    std::string path, grid;
+    std::vector<long long> robots;
+    bool bounds;
+  };
+  for (const Case& c : {Case{"examples/aliasing/internal-state.yaml", "O(S0, <y>)=1/10:1/2:4", {1, 2, 3}, false},
+                        Case{"examples/parametric/aliasing-noisy.yaml", "alias=0.1:0.9:2", {2}, true}}) {
+    INFO(c.path);
+    const mrsc::LoadedModel model = mrsc::load_model(source(c.path));
+    mrsc::SweepRequest r;
+    r.grid = mrsc::parse_sweep_grid(c.grid);
+    r.robots = c.robots;
+    r.cell_bounds = c.bounds;
+    const mrsc::SweepReport whole = mrsc::sweep(model, r);
+    for (int count : {1, 2, 4, 16}) {  // 16: more shares than jobs, some empty
+      INFO(count << " shares");
+      std::vector<std::string> parts;
+      std::vector<std::size_t> started;
+      std::size_t points = 0;
+      for (int k = 0; k < count; ++k) {
+        mrsc::SweepRequest s = r;
+        s.share = {k, count};
+        s.on_job = [&](std::size_t job) { started.push_back(job); };
+        const mrsc::SweepReport part = mrsc::sweep(model, s);
+        points += part.points.size();
+        parts.push_back(mrsc::encode_sweep_part(part));
+      }
+      CHECK(points == whole.points.size());  // every job done once
+      std::sort(started.begin(), started.end());
+      for (std::size_t j = 0; j < started.size(); ++j) CHECK(started[j] == j);
+      const mrsc::SweepReport merged = mrsc::merge_sweep_parts(whole, r, parts);
+      CHECK(mrsc::sweep_json(merged) == mrsc::sweep_json(whole));
+      CHECK(mrsc::sweep_csv(merged) == mrsc::sweep_csv(whole));
+      CHECK(mrsc::sweep_svg(merged) == mrsc::sweep_svg(whole));
+      if (count > 1) {
+        // A part missing, or the parts in another order, is caught rather than merged into another grid.
+        CHECK_THROWS_AS(mrsc::merge_sweep_parts(whole, r, std::vector<std::string>(parts.begin() + 1, parts.end())), std::logic_error);
+        std::vector<std::string> swapped = parts;
+        std::swap(swapped[0], swapped[1]);
+        CHECK_THROWS_AS(mrsc::merge_sweep_parts(whole, r, swapped), std::logic_error);
+      }
+    }
+  }
 }
