@@ -161,7 +161,8 @@ int run_sweep(const SweepArgs& opt) {
 
 void register_sweep(CLI::App& app, Runner& run) {
   auto opt = std::make_shared<SweepArgs>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Exact P(success) over a grid of one parameter, for one or more numbers of robots");
+  CLI::App* cmd = app.add_subcommand("sweep", "Exact P(success) over a grid of one parameter, for one or more numbers of robots. Under `mpirun -np K` the K processes share the "
+                                     "points and print, from rank 0, exactly what one process prints (docs/scaling.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_option("--param", opt->params,
                   "NAME=FROM:TO:STEPS: the parameter to sweep, STEPS equal steps (STEPS+1 points, both ends included); "

@@ -1,4 +1,4 @@
-// mpirun -np 2 mrsc simulate / crosscheck (built with MRSC_MPI): the ranks' output is one process's,
+// mpirun -np 2 mrsc simulate / crosscheck / synth / sweep (built with MRSC_MPI): the ranks' output is one process's,
 // bit for bit, and a failure on any rank ends every rank with its exit code instead of a hang.
 #include "DistributedHelpers.hpp"
 #include "LongRunHelpers.hpp"
@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -130,4 +131,69 @@ TEST_CASE("mpirun -np 2 synth --evaluator mc runs the single process's synthesis
   const auto exact = run_mrsc_launched(mpirun(2), "synth " + example("aliasing/internal-state.yaml") + " --method dact-nois-nocomm");
   CHECK(exact.code == 2);
   CHECK_THAT(exact.err, Catch::Contains("give --evaluator mc"));
+}
+
+namespace {
+
+// A failure's text with what differs from run to run left out: the seconds a chain build took, and
+// the rank that reports it ("(on MPI rank 1 of 2)", main's addition under mpirun).
+std::string comparable_error(std::string text) {
+  const auto banner = text.find("\n-----");  // mpirun's own banner after the message
+  if (banner != std::string::npos) text.erase(banner + 1);
+  text = std::regex_replace(text, std::regex(" in [0-9.e+-]+ s\\."), " in T s.");
+  return std::regex_replace(text, std::regex(" \\(on MPI rank [0-9]+ of [0-9]+\\)"), "");
+}
+
+}  // namespace
+
+TEST_CASE("mpirun -np K sweep prints the single process's table, CSV, JSON and picture byte for byte", "[cli][mpi][sweep]") {
+  Scratch scratch("mrsc-mpi-sweep-test");
+  for (const std::string& run : {example("aliasing/internal-state.yaml") + " --param 'O(S0, <y>)=0.1:0.5:4' --robots 2,3",
+                                 example("parametric/aliasing-noisy.yaml") + " --param alias=0.1:0.9:2 --robots 2,3 --bounds"}) {
+    INFO(run);
+    for (const char* form : {" --csv -", " --json", ""}) {
+      INFO(form);
+      const auto one = run_mrsc("sweep " + run + form);
+      REQUIRE(one.code == 0);
+      for (int ranks : {2, 3}) {  // 3 ranks: 10 or 6 jobs do not divide evenly
+        if (ranks == 3 && std::string(form) != " --json") continue;  // the outputs come from one report: one form is enough
+        const auto mpi = run_mrsc_launched(mpirun(ranks), "sweep " + run + form);
+        INFO(ranks << " ranks: " << mpi.err);
+        REQUIRE(mpi.code == 0);
+        CHECK(mpi.out == one.out);
+      }
+    }
+    const std::string one_svg = scratch.path("one.svg"), mpi_svg = scratch.path("mpi.svg");
+    REQUIRE(run_mrsc("sweep " + run + " --svg " + quote(one_svg)).code == 0);
+    REQUIRE(run_mrsc_launched(mpirun(2), "sweep " + run + " --svg " + quote(mpi_svg)).code == 0);
+    std::ifstream a(one_svg), b(mpi_svg);
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    CHECK(sa.str().size() > 1000);
+    CHECK(sa.str() == sb.str());
+  }
+}
+
+TEST_CASE("under mpirun a sweep that fails at one point fails as one process does, at the same point", "[cli][mpi][sweep]") {
+  const std::string model = example("aliasing/internal-state.yaml");
+  // The grid leaves the probabilities' range from 1.25 on: job 3 (rank 1 of 2) fails first; rank 0
+  // fails too, later, at 1.5. The message names 1.25, as in one process.
+  // And --max-states 4 stops every chain of 3 robots (5 states): jobs 3, 4, 5 of 6, on both ranks.
+  for (const std::string& run : {"sweep " + model + " --param 'O(S0, <y>)=0.5:1.5:4' --robots 2",
+                                 "sweep " + model + " --param 'O(S0, <y>)=0.1:0.5:2' --robots 2,3 --max-states 4"}) {
+    INFO(run);
+    const auto one = run_mrsc(run);
+    const auto one_json = run_mrsc(run + " --json");
+    const auto mpi = run_mrsc_launched(mpirun(2), run);
+    const auto mpi_json = run_mrsc_launched(mpirun(2), run + " --json");
+    CHECK((one.code == 2 || one.code == 3));
+    CHECK(mpi.code == one.code);
+    CHECK(mpi_json.code == one.code);
+    CHECK(mpi.out.empty());
+    CHECK(comparable_error(mpi.err) == comparable_error(one.err));
+    CHECK_THAT(mpi.err, Catch::Contains("(on MPI rank 1 of 2)"));
+    CHECK(comparable_error(mpi_json.out) == comparable_error(one_json.out));
+  }
+  CHECK_THAT(run_mrsc(std::string("sweep ") + model + " --param 'O(S0, <y>)=0.5:1.5:4' --robots 2").err, Catch::Contains("sum to 1.25"));
 }
