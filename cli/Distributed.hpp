@@ -44,8 +44,9 @@ private:
 
 // The one collective that keeps ranks from waiting for each other forever: every rank calls it at
 // the same points (before each exchange of counts, and once when its command ends, or fails: main).
-// `mine` is this rank's failure (code 0: none). Returns the failure of the lowest failing rank, if any;
-// after one, the ranks that failed have left, so no rank calls agree() again (agreed_failure()).
+// `mine` is this rank's failure (code 0: none). Returns the failure of the failing rank at the lowest
+// set_failure_position() (below), the lowest such rank, if any; after one, the ranks that failed have
+// left, so no rank calls agree() again (agreed_failure()).
 std::optional<Failure> agree(const Failure& mine);
 // The failure an agree() learnt, if one did.
 const std::optional<Failure>& agreed_failure();
