@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mrsc::cli::dist {
 
@@ -43,11 +44,20 @@ private:
 
 // The one collective that keeps ranks from waiting for each other forever: every rank calls it at
 // the same points (before each exchange of counts, and once when its command ends, or fails: main).
-// `mine` is this rank's failure (code 0: none). Returns the failure of the lowest failing rank, if any;
-// after one, the ranks that failed have left, so no rank calls agree() again (agreed_failure()).
+// `mine` is this rank's failure (code 0: none). Returns the failure of the failing rank at the lowest
+// set_failure_position() (below), the lowest such rank, if any; after one, the ranks that failed have
+// left, so no rank calls agree() again (agreed_failure()).
 std::optional<Failure> agree(const Failure& mine);
 // The failure an agree() learnt, if one did.
 const std::optional<Failure>& agreed_failure();
+// Where this rank is in a work of fixed order (a sweep's job number + 1; 0, the default: before any
+// job). Of several ranks that fail, agree() picks the one at the lowest position, then the lowest rank:
+// when every rank does its jobs in order, that is the failure one process doing them all meets first.
+void set_failure_position(std::uint64_t position);
+
+// Every rank's `text` onto rank 0, in rank order (the other ranks get an empty list). Call it only
+// after an agree() that found no failure, on every rank.
+std::vector<std::string> gather(const std::string& text);
 
 // Refuses (InputError) a command that does not share its work between ranks when there are several.
 void require_single_process(const std::string& command);
