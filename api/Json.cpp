@@ -288,7 +288,7 @@ nlohmann::json properties_json(const std::vector<Property>& properties, const Qu
 }
 
 std::string stop_description(const mc::SimulationResult& r) {
-  if (r.interrupted) return "STOPPED before the planned trials: " + r.stopped_by;
+  if (r.interrupted) return r.stopped_by + ", before the planned trials (so no stop rule's guarantee)";
   std::ostringstream s;
   switch (r.stop) {
     case mc::StopRule::Trials: return "the number of trials given by --trials";
@@ -315,7 +315,10 @@ nlohmann::ordered_json simulation_json(const ModelSummary& m, const mc::Simulati
   j["max_rounds"] = r.max_rounds;
   nlohmann::ordered_json stop = {{"rule", std::string(mc::stop_rule_name(r.stop))}};
   if (r.stop != mc::StopRule::Trials) stop["precision"] = r.precision;
-  stop["guarantee"] = r.stop != mc::StopRule::Paper;
+  // An interrupted run stopped where no rule chose to: the confidence intervals still hold for the
+  // trials run, but not the precision --stop promised.
+  stop["guarantee"] = r.stop != mc::StopRule::Paper && !r.interrupted;
+  stop["interrupted"] = r.interrupted;
   stop["description"] = stop_description(r);
   j["stop"] = stop;
   j["successes"] = r.successes;

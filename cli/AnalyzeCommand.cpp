@@ -295,12 +295,12 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", opt->json, "Print one JSON object (with --dot/--svg, \"files\": what was written)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (a bigger chain, the same numbers)");
   opt->bound_gap_option = cmd->add_option("--bound-gap", opt->bound_gap, "With --param: refine the P(success) bounds until each is within this of a point's exact value")
-      ->check(CLI::Range(1e-12, 1.0))
+      ->check(real_range(1e-12, 1.0))
       ->capture_default_str();
   opt->rounds_gap_option =
       cmd->add_option("--rounds-gap", opt->rounds_gap,
                       "With --param: then refine the E[rounds] bounds until each is within this fraction of a point's exact E[rounds]")
-          ->check(CLI::Range(1e-12, 1.0))
+          ->check(real_range(1e-12, 1.0))
           ->capture_default_str();
   add_run_options(cmd, opt->run, true);
   add_param_option(cmd, opt->run, true);

@@ -108,11 +108,24 @@ CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int
                         [&value](long long v) { value = static_cast<int>(v); });
 }
 
+CLI::Validator real_range(double low, double high) {
+  const std::string range = "a number from " + number_text(low) + " to " + number_text(high);
+  return CLI::Validator(
+      [low, high, range](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(v >= low && v <= high)) return "must be " + range + ", got '" + text + "'";
+        return std::string();
+      },
+      "[" + number_text(low) + ", " + number_text(high) + "]");
+}
+
 void add_exit_codes(CLI::App* cmd) {
   cmd->footer(
       "Exit codes: 0 success; 1 a finding (an error-level check, a crosscheck disagreement, a property bound that does not hold); 2 invalid input "
       "(file:line:column and what was expected); 3 could not complete (a guard such as --max-states or "
-      "--time-limit, memory, threads, disk); 130 interrupted (SIGINT/SIGTERM). With --json an error is "
+      "--time-limit, memory, threads, disk); 130 interrupted (SIGINT/SIGTERM); 4 an internal error (a bug in mrsc, "
+      "to be reported). With --json an error is "
       "{\"error\": {\"code\", \"file\", \"line\", \"column\", \"message\"}} on stdout. Integer options take "
       "digits, optionally with an exponent: 100000 or 1e5.\n");
 }

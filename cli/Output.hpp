@@ -46,6 +46,9 @@ CLI::Option* add_integer(CLI::App* cmd, const std::string& name, int& value, int
 
 // The exit codes, as the footer of a command's --help (README, "Exit codes").
 void add_exit_codes(CLI::App* cmd);
+// A check for a real option in [low, high] whose message names the range as given ("a number from
+// 1e-12 to 1, got '0'"), where CLI::Range printed it with six decimals ("0.000000 to 1.000000").
+CLI::Validator real_range(double low, double high);
 
 // {"error": {"code": 2, "file": ..., "line": ..., "column": ..., "message": ...}}: what --json prints
 // on stdout instead of a result (file, line and column null when unknown).

@@ -75,7 +75,7 @@ std::optional<Probability> Probability::parse(std::string_view text, std::string
     return std::nullopt;
   }
   if (text.size() > 200) {
-    if (why) *why = "number is too long";
+    if (why) *why = "number is too long (more than 200 characters)";
     return std::nullopt;
   }
   auto slash = text.find('/');

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdint>
+#include <ctime>
 #include <string_view>
 #include <cstdio>
 
@@ -15,7 +17,29 @@ namespace {
 std::atomic<int> g_signals{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free counter");
 
-extern "C" void on_stop_signal(int) { g_signals.fetch_add(1, std::memory_order_relaxed); }
+// One Ctrl-C can arrive as two signals microseconds apart: GNU timeout sends its signal to the child
+// and then to the child's process group, and a shell may do the same. A second signal counts only
+// when it comes this long after the first (a person pressing twice takes longer), so that one stop
+// request still ends with the partial result instead of the hard stop of "interrupted twice".
+constexpr std::int64_t kRepeatWindowNs = 100'000'000;  // 100 ms
+std::atomic<std::int64_t> g_first_signal_ns{0};
+static_assert(std::atomic<std::int64_t>::is_always_lock_free, "the signal handler needs a lock-free time");
+
+std::int64_t monotonic_ns() {  // clock_gettime is async-signal-safe (POSIX.1-2008)
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+extern "C" void on_stop_signal(int) {
+  const std::int64_t now = monotonic_ns();
+  if (g_signals.load(std::memory_order_relaxed) == 0) {
+    g_first_signal_ns.store(now, std::memory_order_relaxed);
+  } else if (now - g_first_signal_ns.load(std::memory_order_relaxed) < kRepeatWindowNs) {
+    return;  // the same request delivered twice
+  }
+  g_signals.fetch_add(1, std::memory_order_relaxed);
+}
 
 std::string number(double x, const char* format) {
   char buf[64];

@@ -41,7 +41,8 @@ public:
   void set_progress(ProgressSink sink, double interval = 0.5);
 
   // SIGINT and SIGTERM set the process-wide flag every StopCondition reads. A second signal is left to
-  // the caller (signals_received() counts them); see cli/Supervisor.hpp.
+  // the caller (signals_received() counts them; cli/RunControl.cpp stops at once on it); one that comes
+  // within 100 ms of the first is taken as the same request delivered twice and not counted.
   static void install_signal_handlers();
   static int signals_received();
   // As if a signal had arrived (tests; the supervisor's own stop).

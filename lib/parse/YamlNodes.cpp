@@ -136,7 +136,8 @@ YAML::Node load(const std::string& text, const std::string& file) {
     if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(SourceLoc{file, e.mark.line + 1, e.mark.column + 1},
-                     "YAML nesting is deeper than " + std::to_string(e.depth()) + " levels (the reader's limit)");
+                     "YAML nesting reaches " + std::to_string(e.depth()) + " levels (the reader accepts at most " +
+                         std::to_string(e.depth() - 1) + ", the top-level mapping counting as one)");
   } catch (const YAML::Exception& e) {
     const std::size_t pos = e.mark.pos >= 0 ? static_cast<std::size_t>(e.mark.pos) : 0;
     if (auto tok = long_token_after(text, pos))
@@ -237,7 +238,11 @@ std::optional<Probability> Context::parse_probability(const std::string& text, s
   if (!e) {
     // Without declared parameters the text was meant as a number: say why it is not one, and what an
     // expression would need.
-    if (why) *why = parameter_names_.empty() && expr_why.find("is not a declared parameter") == std::string::npos ? literal_why : expr_why;
+    // Unless the text broke an expression's own limits (nesting, length): that is what to report then.
+    const bool structural = expr_why.find("nested too deeply") != std::string::npos || expr_why.find("is longer than") != std::string::npos;
+    if (why)
+      *why = parameter_names_.empty() && !structural && expr_why.find("is not a declared parameter") == std::string::npos ? literal_why
+                                                                                                                        : expr_why;
     return std::nullopt;
   }
   mpq_class value;
@@ -258,7 +263,9 @@ Probability Context::probability(const YAML::Node& n, const std::string& what) c
   std::string text = scalar(n, what);
   std::string why;
   auto p = parse_probability(text, &why);
-  if (!p) fail(n, what + " must be a probability (a number in [0, 1] such as 0.25 or 1/6, or an expression over the declared parameters), got '" + text + "': " + why);
+  // A long text is shown by its start and its length: the reason (a limit, a column) says the rest.
+  const std::string echoed = text.size() <= 120 ? text : text.substr(0, 100) + "...' (" + std::to_string(text.size()) + " characters in all";
+  if (!p) fail(n, what + " must be a probability (a number in [0, 1] such as 0.25 or 1/6, or an expression over the declared parameters), got '" + echoed + (text.size() <= 120 ? "'" : ")") + ": " + why);
   if (sgn(p->exact()) < 0 || p->exact() > 1)
     fail(n, what + " must be a probability in [0, 1], got " + shown(text, *p));
   return *p;

@@ -229,6 +229,10 @@ TEST_CASE("analyze --param NAME=LOW:HIGH bounds P(success) and E[rounds] over th
   auto gap_alone = run_mrsc("analyze " + quote(model) + " --bound-gap 0.01");
   CHECK(gap_alone.code == 2);
   CHECK_THAT(gap_alone.err, Catch::Contains("--bound-gap needs a box"));
+  // The range as the help gives it, not CLI::Range's "0.000000 to 1.000000".
+  auto gap_zero = run_mrsc("analyze " + quote(model) + " --param misread=0.08:0.15 --bound-gap 0");
+  CHECK(gap_zero.code == 2);
+  CHECK_THAT(gap_zero.err, Catch::Contains("--bound-gap: must be a number from 1e-12 to 1, got '0'"));
   auto interval_elsewhere = run_mrsc("simulate " + quote(model) + " --param misread=0.08:0.15");
   CHECK(interval_elsewhere.code == 2);
   auto help = run_mrsc("analyze --help");

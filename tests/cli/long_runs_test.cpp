@@ -21,6 +21,8 @@ using mrsc::test::run_mrsc;
 using mrsc::test::Scratch;
 using mrsc::test::seconds_since;
 using mrsc::test::run_mrsc_interrupted;
+using mrsc::test::run_mrsc_interrupted_burst;
+using mrsc::test::run_mrsc_launched;
 using mrsc::test::run_mrsc_signalled_until_exit;
 using mrsc::test::run_mrsc_limited;
 
@@ -178,10 +180,26 @@ TEST_CASE("Ctrl-C stops simulate at the next trials with the estimate so far, ex
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["interrupted"] == true);
   CHECK_THAT(j["stopped_by"].get<std::string>(), Catch::StartsWith("interrupted while simulating"));
+  CHECK(j["stop"]["interrupted"] == true);
+  CHECK(j["stop"]["guarantee"] == false);  // before: true, though the run stopped where no rule chose
   // The chain build polls inside its one huge round, so a first signal stops it cooperatively.
   auto huge = run_mrsc_interrupted("analyze " + kHuge, 1.0);
   CHECK(huge.code == 130);
   CHECK_THAT(huge.err, Catch::Contains("interrupted while building the chain (inside one round)"));
+}
+
+TEST_CASE("one stop request delivered twice at once (GNU timeout signals the child, then its group) still gives the estimate", "[cli][interrupt]") {
+  // Before: 2 runs of 6 printed "interrupted twice" and no estimate. Both signals come from the
+  // shell within a few milliseconds, as timeout's two do.
+  auto r = run_mrsc_interrupted_burst("simulate --json --trials 1e12 " + example("aliasing/internal-state.yaml"), 1.0, 2);
+  CHECK(r.code == 130);
+  INFO(r.err);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["interrupted"] == true);
+  CHECK(j["trials"].get<long long>() > 0);
+  auto t = run_mrsc_launched("timeout --preserve-status -s INT 1", "simulate --json --trials 1e12 " + example("aliasing/internal-state.yaml"));
+  CHECK(t.code == 130);
+  CHECK(nlohmann::json::parse(t.out)["interrupted"] == true);
 }
 
 TEST_CASE("a second Ctrl-C stops at once a run that cannot stop where it is: waiting to open a FIFO no one writes", "[cli][interrupt]") {

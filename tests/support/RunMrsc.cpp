@@ -81,6 +81,12 @@ CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals
   return run_script("MRSC " + args + " </dev/null >OUT 2>ERR & p=$!; " + wait + (signals > 1 ? wait : "") + "wait $p");
 }
 
+CliRun run_mrsc_interrupted_burst(const std::string& args, double seconds, int count) {
+  std::string kills;
+  for (int i = 0; i < count; ++i) kills += "kill -INT $p; ";
+  return run_script("MRSC " + args + " </dev/null >OUT 2>ERR & p=$!; sleep " + std::to_string(seconds) + "; " + kills + "wait $p");
+}
+
 CliRun run_mrsc_signalled_until_exit(const std::string& args, double seconds, double every, int most) {
   return run_script("MRSC " + args + " </dev/null >OUT 2>ERR & p=$!; sleep " + std::to_string(seconds) + "; n=0; while [ $n -lt " +
                     std::to_string(most) + " ] && kill -INT $p 2>/dev/null; do n=$((n+1)); sleep " + std::to_string(every) +

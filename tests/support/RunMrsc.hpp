@@ -21,6 +21,9 @@ CliRun run_mrsc_with(const std::string& env, const std::string& args);
 // `mrsc ARGS` sent SIGINT after `seconds` (then again after another `seconds` when `signals` is 2),
 // as a user pressing Ctrl-C; the exit code is the program's own (130), or 128 + signal if it died.
 CliRun run_mrsc_interrupted(const std::string& args, double seconds, int signals = 1);
+// `mrsc ARGS` sent `count` SIGINTs back to back after `seconds`: one stop request delivered several
+// times, as GNU timeout and process-group signals do.
+CliRun run_mrsc_interrupted_burst(const std::string& args, double seconds, int count);
 // SIGINT after `seconds`, then again every `every` seconds until the process has ended (at most
 // `most` signals). A background job of a script starts with SIGINT ignored until mrsc installs its
 // handler, so on a slow start (a sanitizer build, a loaded machine) a first signal can be lost; this

@@ -212,12 +212,28 @@ TEST_CASE("a name over the length limit gets a length message, as a key and as a
   }
 }
 
+TEST_CASE("a probability past a documented limit is refused naming that limit, even without parameters", "[reader][limits]") {
+  // Before: all three said "number is too long" (the literal reader's reason), though the first two
+  // are expressions that broke the expression's own limits, and the third never said the limit.
+  auto with = [](const std::string& p) { return mutate("{\"<y>\": 0.5,", "{\"<y>\": \"" + p + "\","); };
+  const std::string deep = std::string(300, '(') + "0.5" + std::string(300, ')');
+  std::string sum = "0.0001";
+  while (sum.size() <= 10000) sum += "+0.0001";
+  CHECK_THROWS_WITH(read_model_string(with(deep), "m.yaml"), Catch::Contains("nested too deeply (more than 200 levels)"));
+  CHECK_THROWS_WITH(read_model_string(with(sum), "m.yaml"), Catch::Contains("longer than 10000 characters") && Catch::Contains("characters in all"));
+  CHECK_THROWS_WITH(read_model_string(with("0." + std::string(300, '5')), "m.yaml"), Catch::Contains("number is too long (more than 200 characters)"));
+  CHECK_NOTHROW(read_model_string(with("((0.5))"), "m.yaml"));  // a constant expression is a probability
+}
+
 TEST_CASE("YAML nesting up to the documented depth reads and beyond it is refused", "[reader][depth]") {
-  // docs/model-format.md: nesting deeper than 500 levels is refused (yaml-cpp's guard, and the reader
-  // never recurses itself). 400 levels get as far as the model's own checks.
+  // docs/model-format.md: at most 499 levels, the top-level mapping counting as one (yaml-cpp's guard,
+  // and the reader never recurses itself); the docs said 500 were accepted. 498 lists under the top
+  // mapping get as far as the model's own checks, 499 do not.
   auto nested = [](int depth) { return "format: mrsc/1\nname: " + std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']') + "\n"; };
   CHECK_THROWS_WITH(read_model_string(nested(400), "m.yaml"), Catch::Contains("name must be a single value"));
-  CHECK_THROWS_WITH(read_model_string(nested(600), "m.yaml"), Catch::Contains("YAML nesting is deeper than 500 levels"));
+  CHECK_THROWS_WITH(read_model_string(nested(498), "m.yaml"), Catch::Contains("name must be a single value"));
+  CHECK_THROWS_WITH(read_model_string(nested(499), "m.yaml"), Catch::Contains("YAML nesting reaches 500 levels (the reader accepts at most 499"));
+  CHECK_THROWS_WITH(read_model_string(nested(600), "m.yaml"), Catch::Contains("YAML nesting reaches 500 levels"));
 }
 
 TEST_CASE("a model file read from a device stops at the input limit, quickly", "[reader][size]") {
