@@ -8,6 +8,8 @@
 #include "mrsc/verifier/analysis/ParametricExport.hpp"
 
 #include <algorithm>
+#include <cfenv>
+#include <type_traits>
 
 namespace mrsc {
 namespace {
@@ -28,9 +30,17 @@ ExportReport write(const Model& m, const ExportRequest& opt) {
     }
     if (std::find(b.track_sent.begin(), b.track_sent.end(), *id) == b.track_sent.end()) b.track_sent.push_back(*id);
   }
+  // The floating-point underflow flag over the build, as analyze's (verifier/analysis/Analysis.cpp).
+  if constexpr (std::is_same_v<Scalar, double>) std::feclearexcept(FE_UNDERFLOW);
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(m, b);
-  if (opt.built) opt.built();
   ExportReport rep;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // A probability the file states below the normal range was converted when it was read, before
+    // the flag was cleared: it is found from its exact value.
+    rep.tiny_probability = first_tiny_probability(m);
+    rep.underflow = std::fetestexcept(FE_UNDERFLOW) != 0 || rep.tiny_probability.has_value();
+  }
+  if (opt.built) opt.built();
   auto file = [&rep](const std::string& path, const char* kind, std::uint64_t bytes) { rep.files.push_back({path, kind, bytes}); };
   std::string& text = rep.text;
   if (!opt.dot.empty()) {
@@ -134,6 +144,8 @@ nlohmann::ordered_json export_json(const ExportReport& rep) {
   j["lumped"] = rep.lumped;
   j["exact"] = rep.exact;
   j["mid_round"] = rep.mid_round;
+  j["underflow"] = rep.underflow;
+  j["underflow_source"] = rep.tiny_probability ? nlohmann::ordered_json(rep.tiny_probability->str()) : nlohmann::ordered_json(nullptr);
   if (!rep.parametric.empty()) j["parametric_parameters"] = rep.parametric;
   j["files"] = files;
   return j;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrsc/api/Facade.hpp"
+#include "mrsc/model/Underflow.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -41,6 +42,11 @@ struct ExportReport {
   std::uint64_t states = 0, transitions = 0;
   bool lumped = false, exact = false, mid_round = false;
   std::vector<File> files;
+  // Doubles only (not --exact, not --parametric): some probability fell below the smallest normal
+  // double (about 2e-308) while the chain was built, or the model states one (tiny_probability), so
+  // the files hold it as 0 or with lost digits (issue 12, item 4); --exact writes it exactly.
+  bool underflow = false;
+  std::optional<TinyProbability> tiny_probability;
   std::string text;  // what the command prints without --json: the files and the PRISM command to check them
 };
 

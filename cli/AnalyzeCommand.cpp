@@ -197,10 +197,7 @@ int run_analyze(const AnalyzeArgs& given) {
   const std::optional<Explanation>& ex = rep.explanation;
   ctx.progress().clear();
   // A probability the doubles cannot hold is named where it is written (stderr, --json too).
-  if (res.tiny_probability)
-    std::cerr << "warning: " << res.tiny_probability->str() << ": the " << res.solver
-              << " solver computes in doubles, where it is 0 or loses digits, so the results may be wrong; "
-                 "--solver rational keeps it exactly\n";
+  if (res.tiny_probability) warn_underflow(res.tiny_probability, "the " + res.solver + " solver computes", "the results", "--solver rational");
   ctx.computed();
   const nlohmann::json files = pictures.wanted() ? pictures.write(m, res, *ex) : nlohmann::json::array();
 

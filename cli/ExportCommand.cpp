@@ -48,6 +48,8 @@ int run_export(const ExportOptions& opt) {
   request.built = [&ctx] { ctx.computed(); };
   request.stop = ctx.stop();
   const ExportReport report = export_model(load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes(), ctx.parameters()), request);
+  // A probability the doubles could not hold is named on stderr (and in --json): --exact keeps it.
+  if (report.underflow) warn_underflow(report.tiny_probability, "the export writes the chain", "the written probabilities", "--exact");
   if (opt.json) std::cout << to_json(report) << "\n";
   else std::cout << report.text;
   return 0;

@@ -146,6 +146,17 @@ std::string number_text(double x) {
   return buf;
 }
 
+void warn_underflow(const std::optional<TinyProbability>& tiny, const std::string& doing, const std::string& what,
+                    const std::string& exact) {
+  if (tiny)
+    std::cerr << "warning: " << tiny->str() << ": " << doing << " in doubles, where it is 0 or loses digits, so " << what
+              << " may be wrong; " << exact << " keeps it exactly\n";
+  else
+    std::cerr << "warning: some probabilities fell below 2e-308 (floating-point underflow) while " << doing
+              << " in doubles: values that small are 0 or lose digits, so " << what << " may be wrong; " << exact
+              << " keeps them exactly\n";
+}
+
 std::string obs_set_text(const Model& m, const std::vector<ObsId>& xs) {
   std::string out = "{";
   for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + m.obs_name(xs[i]);

@@ -6,6 +6,7 @@
 #include "mrsc/api/Json.hpp"
 #include "mrsc/model/Files.hpp"
 #include "mrsc/model/SourceLoc.hpp"
+#include "mrsc/model/Underflow.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -63,6 +64,12 @@ std::string fixed(double x, int digits = 6);
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& text);
 // A number in 12 significant digits ("%.12g"), the commands' text for values that are not table columns.
 std::string number_text(double x);
+// The stderr warning when doubles could not hold a probability (issue 12, item 4): the first one the
+// model states (tiny), else the floating-point underflow flag of the computation. "warning: F:L:C:
+// O(S0, <x>) = 1e-400 is below ...: <doing> in doubles, where it is 0 or loses digits, so <what> may
+// be wrong; <exact> keeps it exactly".
+void warn_underflow(const std::optional<TinyProbability>& tiny, const std::string& doing, const std::string& what,
+                    const std::string& exact);
 // "{x1, x2}": a set of observations by their names (check's and color's reports).
 std::string obs_set_text(const Model& m, const std::vector<ObsId>& xs);
 // An id (StateId, ObsId, a rule's index, all int) as an index into a vector.

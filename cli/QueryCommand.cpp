@@ -41,6 +41,8 @@ int run_query(const QueryCommandOptions& opt) {
   q.build.stop = ctx.stop();
   QueryResult res = query(m, props, q);
   ctx.computed();
+  // As analyze: a probability the doubles could not hold is named on stderr, and --json says so too.
+  if (res.underflow) warn_underflow(res.tiny_probability, "the " + res.solver + " solver computes", "the values and verdicts", "--solver rational");
   if (opt.json) {
     nlohmann::json j;
     j["model"] = opt.model;
@@ -48,6 +50,8 @@ int run_query(const QueryCommandOptions& opt) {
     j["states"] = res.states;
     j["moments"] = res.moments;
     j["lumped"] = res.lumped;
+    j["underflow"] = res.underflow;
+    j["underflow_source"] = res.tiny_probability ? nlohmann::json(res.tiny_probability->str()) : nlohmann::json(nullptr);
     j["solver"] = res.solver;
     j["residual"] = res.residual;
     j["build_seconds"] = res.build_seconds;

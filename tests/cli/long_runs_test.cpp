@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 using mrsc::test::example;
@@ -123,6 +124,39 @@ TEST_CASE("a probability of 1e-400 is reported by analyze, crosscheck and simula
   REQUIRE(m.code == 0);
   CHECK(nlohmann::json::parse(m.out)["underflow"] == true);
   CHECK_THAT(m.err, Catch::Contains("tiny.yaml:6:17"));
+}
+
+TEST_CASE("a probability of 1e-400 is reported by query and by export without --exact, never silently 0 (issue 12, item 4)", "[cli][underflow]") {
+  Scratch s("mrsc-long-runs");
+  const std::string tiny = quote(s.file("tiny.yaml", kTiny));
+  auto q = run_mrsc("query " + tiny + " 'P>=1 [ F success ]'");
+  CHECK(q.code == 1);  // the double verdict stays false (P = 0 in doubles), but it is no longer silent
+  CHECK_THAT(q.err, Catch::Contains("tiny.yaml:6:17: O(S0, <x>) = 1e-400") && Catch::Contains("--solver rational"));
+  auto qj = run_mrsc("query --json " + tiny + " 'P>=1 [ F success ]'");
+  auto j = nlohmann::json::parse(qj.out);
+  CHECK(j["underflow"] == true);
+  CHECK_THAT(j["underflow_source"].get<std::string>(), Catch::Contains("tiny.yaml:6:17: O(S0, <x>) = 1e-400"));
+  auto qr = run_mrsc("query --json --solver rational " + tiny + " 'P>=1 [ F success ]'");
+  CHECK(qr.code == 0);
+  auto jr = nlohmann::json::parse(qr.out);
+  CHECK(jr["underflow"] == false);
+  CHECK(jr["properties"][0]["verdict"] == true);
+  CHECK(qr.err.empty());
+
+  const std::string prefix = quote(s.path("t"));
+  auto e = run_mrsc("export " + tiny + " --prism " + prefix);
+  CHECK(e.code == 0);
+  CHECK_THAT(e.err, Catch::Contains("tiny.yaml:6:17: O(S0, <x>) = 1e-400") && Catch::Contains("--exact"));
+  auto ej = nlohmann::json::parse(run_mrsc("export --json " + tiny + " --prism " + prefix).out);
+  CHECK(ej["underflow"] == true);
+  CHECK_THAT(ej["underflow_source"].get<std::string>(), Catch::Contains("tiny.yaml:6:17"));
+  auto x = run_mrsc("export --json --exact " + tiny + " --prism " + prefix);
+  CHECK(x.code == 0);
+  CHECK(x.err.empty());
+  CHECK(nlohmann::json::parse(x.out)["underflow"] == false);
+  std::ifstream tra(s.path("t.tra"));
+  std::string text((std::istreambuf_iterator<char>(tra)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("\n0 1 1/1" + std::string(400, '0') + "\n"));  // --exact keeps the fraction
 }
 
 TEST_CASE("the input limit is overridden by --max-input-bytes, the input limit, for model and layout files alike (defect 6)", "[cli][input]") {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cfenv>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -363,6 +364,8 @@ QueryResult run(const Model& model, const std::vector<Property>& properties, con
     for (MessageId c : p.messages_sent())  // sent(c): the chain records whether each round sent c
       if (std::find(b.track_sent.begin(), b.track_sent.end(), c) == b.track_sent.end()) b.track_sent.push_back(c);
   }
+  // The floating-point underflow flag over the build and the checks, as analyze's (Analysis.cpp).
+  if constexpr (std::is_same_v<Scalar, double>) std::feclearexcept(FE_UNDERFLOW);
   AbsorbingChain<Scalar> chain = build_chain<Scalar>(model, b);
   auto t0 = std::chrono::steady_clock::now();
   MomentChain<Scalar> mc = build_moment_chain(chain);
@@ -376,6 +379,12 @@ QueryResult run(const Model& model, const std::vector<Property>& properties, con
   out.solver = std::is_same_v<Scalar, mpq_class> ? "rational" : std::string(solver::to_string(options.solver.kind));
   out.residual = checker.residual;
   out.exact = std::is_same_v<Scalar, mpq_class>;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // A probability the file states below the normal range became 0 or lost digits when it was read,
+    // before the flag was cleared: it is found from its exact value.
+    out.tiny_probability = first_tiny_probability(model);
+    out.underflow = std::fetestexcept(FE_UNDERFLOW) != 0 || out.tiny_probability.has_value();
+  }
   out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return out;
 }

@@ -33,6 +33,10 @@ struct QueryResult {
   std::string solver;
   double residual = 0.0;              // largest ‖A x − b‖∞ of the solves (0 and exact for rational)
   bool exact = false;
+  // Doubles only, as AnalysisResult's: some probability fell below the smallest normal double (about
+  // 2e-308) while the chain was built or checked, or the model states one (tiny_probability).
+  bool underflow = false;
+  std::optional<TinyProbability> tiny_probability;
   double build_seconds = 0.0, check_seconds = 0.0;
 };
 
