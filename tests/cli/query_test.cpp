@@ -6,8 +6,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 using mrsc::test::example;
 using mrsc::test::quote;
@@ -150,5 +154,69 @@ TEST_CASE("sent(c) is answered exactly, refused at its column for an unknown mes
   auto unknown = run_mrsc("export " + example("aliasing/communication.yaml") + " --mid-round --sent c9 --prism " + quote(prefix));
   CHECK(unknown.code == 2);
   CHECK_THAT(unknown.err, Catch::Contains("--sent c9: not a message of the controller (its messages: c0)"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("export --prism writes every row with a self-loop so that it sums to exactly 1 in file order when a double can", "[cli][export]") {
+  auto dir = std::filesystem::temp_directory_path() / "mrsc-export-rowsum";
+  std::filesystem::create_directories(dir);
+  const std::string prefix = (dir / "x").string();
+  auto in_order = [](const std::vector<double>& row, std::size_t self, double x) {  // as a reader adds the file
+    double sum = 0;
+    for (std::size_t k = 0; k < row.size(); ++k) sum += k == self ? x : row[k];
+    return sum;
+  };
+  // The first is the issue's row (0.9999999999999998 before); the second had 1138 such rows of 3255,
+  // of which 58 no self-loop can close (a rounding tie to even in an earlier addition makes the
+  // partial sums skip every other double, so the sum jumps from 1 - 2^-53 to 1 + 2^-52).
+  struct Case {
+    const char* file;
+    const char* options;
+    int unclosable;
+  };
+  for (const Case& c : {Case{"construction/reproduction/task1-synth-pact-nois-nocomm-gradient.yaml", "", 0},
+                        Case{"construction/reproduction/task2-synth-dact-is-nocomm.yaml", "", 58},
+                        Case{"aliasing/internal-state.yaml", " --robots 6", 0}}) {
+    INFO(c.file);
+    REQUIRE(run_mrsc("export " + example(c.file) + c.options + " --prism " + quote(prefix)).code == 0);
+    std::ifstream tra(prefix + ".tra");
+    long long states = 0, transitions = 0;
+    REQUIRE(tra >> states >> transitions);
+    std::vector<std::vector<double>> rows(static_cast<std::size_t>(states));  // each row in file order
+    std::vector<std::size_t> self(static_cast<std::size_t>(states), SIZE_MAX);
+    for (long long k = 0; k < transitions; ++k) {
+      long long a = 0, b = 0;
+      std::string p;
+      REQUIRE(tra >> a >> b >> p);
+      auto& row = rows[static_cast<std::size_t>(a)];
+      if (a == b) self[static_cast<std::size_t>(a)] = row.size();
+      row.push_back(std::strtod(p.c_str(), nullptr));
+    }
+    int closed = 0, unclosable = 0;
+    for (std::size_t a = 0; a < rows.size(); ++a) {
+      const std::size_t i = self[a];
+      if (i == SIZE_MAX) continue;
+      const double x = rows[a][i];
+      if (in_order(rows[a], i, x) == 1.0) {
+        ++closed;
+        continue;
+      }
+      // Not 1: then no double can be. The sum only grows with the self-loop, so it suffices that it
+      // is below 1 64 doubles down, above 1 64 doubles up, and never 1 between.
+      INFO("row " << a);
+      double lo = x, hi = x;
+      for (int k = 0; k < 64; ++k) {
+        lo = std::nextafter(lo, 0.0), hi = std::nextafter(hi, 2.0);
+        CHECK(in_order(rows[a], i, lo) != 1.0);
+        CHECK(in_order(rows[a], i, hi) != 1.0);
+      }
+      CHECK(in_order(rows[a], i, lo) < 1.0);
+      CHECK(in_order(rows[a], i, hi) > 1.0);
+      CHECK(std::abs(in_order(rows[a], i, x) - 1.0) <= 0x1p-52);  // the side of the jump nearer 1
+      ++unclosable;
+    }
+    CHECK(closed > 3);
+    CHECK(unclosable == c.unclosable);
+  }
   std::filesystem::remove_all(dir);
 }

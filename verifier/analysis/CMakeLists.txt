@@ -4,6 +4,7 @@ add_library(mrsc_analysis STATIC
   ChainSolution.cpp
   Analysis.cpp
   Export.cpp
+  SelfLoop.cpp
   PrismMomentExport.cpp
   Explain.cpp
   TaskFlow.cpp

@@ -4,9 +4,12 @@
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/analysis/ExportFile.hpp"
+#include "mrsc/verifier/analysis/SelfLoop.hpp"
 #include "mrsc/verifier/analysis/TransientSystem.hpp"
 
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 namespace mrsc {
 
@@ -34,22 +37,30 @@ PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, 
       write_probability(f, p);
       std::fputc('\n', f);
     };
+    std::vector<int> dst;  // one row's entries in file order, reused
+    std::vector<Scalar> prob;
     for (int i = 0; i < n; ++i) {
       const auto u = static_cast<std::size_t>(i);
       const std::int64_t b = chain.transitions.begin[u], e = chain.transitions.begin[u + 1];
+      dst.clear();
+      prob.clear();
+      std::size_t self = SIZE_MAX;
       // PRISM's solvers divide by 1 - (self-loop); mrsc's by the row's exit plus its other
       // transitions (SparseSystem.hpp). Writing the self-loop as 1 - (the others) makes them one
-      // number and the row sum 1 in doubles. If rounding left nothing positive, the chain's own value stays.
+      // number; moved by a few doubles where needed, the row summed in file order is then exactly 1
+      // (SelfLoop.hpp). If rounding left nothing positive, the chain's own value is the start.
       Scalar others = chain.to_success[u] + chain.to_failure[u];
-      for (std::int64_t k = b; k < e; ++k)
-        if (chain.transitions.index[static_cast<std::size_t>(k)] != i) others += chain.transitions.value[static_cast<std::size_t>(k)];
       for (std::int64_t k = b; k < e; ++k) {
         const int j = chain.transitions.index[static_cast<std::size_t>(k)];
-        Scalar self = Scalar(1) - others;
-        row(i, j, j == i && is_positive(self) ? self : chain.transitions.value[static_cast<std::size_t>(k)]);
+        if (j == i) self = dst.size();
+        else others += chain.transitions.value[static_cast<std::size_t>(k)];
+        dst.push_back(j);
+        prob.push_back(chain.transitions.value[static_cast<std::size_t>(k)]);
       }
-      if (is_positive(chain.to_success[u])) row(i, success, chain.to_success[u]);
-      if (is_positive(chain.to_failure[u])) row(i, failure, chain.to_failure[u]);
+      if (is_positive(chain.to_success[u])) dst.push_back(success), prob.push_back(chain.to_success[u]);
+      if (is_positive(chain.to_failure[u])) dst.push_back(failure), prob.push_back(chain.to_failure[u]);
+      if (self != SIZE_MAX) prob[self] = closing_self_loop(prob, self, others);
+      for (std::size_t k = 0; k < dst.size(); ++k) row(i, dst[k], prob[k]);
     }
     std::fprintf(f, "%d %d 1\n%d %d 1\n", success, success, failure, failure);
   }

@@ -21,11 +21,12 @@ struct PrismFiles {
 // The round chain: states 0..n-1 are the chain's transient states in build order (the initial state
 // is 0), n is success and n+1 is failure, both with a self-loop. Labels: init, success, failure, stuck
 // (the chain states from which the trial cannot end: analyze's stuck_states). A row's self-loop is
-// written as 1 - (the sum of the row's other entries), the exit rate mrsc solves with, so that the
-// row sums to 1 in doubles and PRISM's 1 - (self-loop) is that exit; with rationals (export --exact)
-// every entry is the exact fraction. Each file is written whole or not at all (model/Files.hpp):
-// InputError when one cannot be created, ResourceError when writing fails (a full disk); all are
-// written before any is committed, so a failure while writing replaces none of them.
+// written as 1 - (the sum of the row's other entries), the exit rate mrsc solves with, so that PRISM's
+// 1 - (self-loop) is that exit, moved by a few doubles where needed so that the row, added left to
+// right in file order, sums to exactly 1.0 when some double does that (SelfLoop.hpp); with rationals
+// (export --exact) every entry is the exact fraction. Each file is written whole or not at all
+// (model/Files.hpp): InputError when one cannot be created, ResourceError when writing fails (a full
+// disk); all are written before any is committed, so a failure while writing replaces none of them.
 template <class Scalar>
 PrismFiles write_prism(const Model& model, const AbsorbingChain<Scalar>& chain, const std::string& prefix);
 

@@ -4,10 +4,13 @@
 #include "support/RandomModel.hpp"
 #include "mrsc/verifier/analysis/Analysis.hpp"
 #include "mrsc/verifier/analysis/Export.hpp"
+#include "mrsc/verifier/analysis/SelfLoop.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -31,10 +34,14 @@ double prism_like_success(const std::string& prefix) {
     REQUIRE(tra >> a >> b >> p);
     rows[static_cast<std::size_t>(a)].emplace_back(b, p);
   }
-  for (const auto& r : rows) {
+  // Summed left to right in file order, a row with a self-loop is exactly 1 (SelfLoop.hpp); one
+  // without is as the chain has it.
+  for (std::size_t a = 0; a < rows.size(); ++a) {
     double s = 0;
-    for (const auto& e : r) s += e.second;
-    CHECK(s == Approx(1.0).margin(1e-12));
+    bool loop = false;
+    for (const auto& e : rows[a]) s += e.second, loop = loop || e.first == static_cast<int>(a);
+    if (loop) CHECK(s == 1.0);
+    else CHECK(s == Approx(1.0).margin(1e-12));
   }
   std::string header;
   std::getline(lab, header);
@@ -91,4 +98,72 @@ TEST_CASE("the Graphviz export refuses chains that are too large to draw", "[exp
   auto chain = build_chain<double>(m, {});
   REQUIRE(chain.size() > 10);
   CHECK_THROWS_WITH(write_dot(m, chain, "/tmp/never.dot", 10), Catch::Contains("--dot draws chains of at most 10"));
+}
+
+TEST_CASE("the export's self-loop makes its row sum to exactly 1 in file order when a double can, a few doubles from 1 - (the others)", "[export]") {
+  auto in_order = [](const std::vector<double>& row) {  // the test's own sum, as a reader adds the file
+    double s = 0;
+    for (double p : row) s += p;
+    return s;
+  };
+  // Row 1 of task1-synth-pact-nois-nocomm-gradient.yaml (the issue's): with 1 - (the others), the
+  // chain's order (failure first), it summed to 0.9999999999999998 in file order.
+  std::vector<double> row = {0.0, 0.66829584448042578, 0.04054873631316197, 0.00011780163679974964, 2.4933059619890649e-07,
+                             0.25688021865600846};
+  const double others = row[5] + row[1] + row[2] + row[3] + row[4];
+  row[0] = 1.0 - others;
+  REQUIRE(row[0] == 0.034157149583007751);
+  REQUIRE(in_order(row) == 0.9999999999999998);
+  const double plain = row[0];
+  row[0] = closing_self_loop(row, 0, others);
+  CHECK(in_order(row) == 1.0);
+  CHECK(row[0] == 0.034157149583007806);
+  CHECK(std::abs(row[0] - plain) <= 4 * 0x1p-53);
+
+  // Random rows, the self-loop anywhere, within a few units of 2^-53 per entry of 1 - (the others):
+  // each sums to 1, or no double can make it (checked here by the sum's growth with the self-loop:
+  // below 1 64 doubles down, above 1 64 doubles up, never 1 between) and it is off by at most 2^-52.
+  std::mt19937_64 gen(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int moved = 0, unclosable = 0;
+  const int trials = 3000;
+  for (int t = 0; t < trials; ++t) {
+    const std::size_t k = 2 + gen() % 6, self = gen() % (k + 1);
+    std::vector<double> rest(k);
+    double total = 0;
+    for (double& p : rest) total += p = u(gen);
+    const double mass = 0.05 + 0.9 * u(gen);  // the others' share of the row
+    for (double& p : rest) p = p / total * mass;
+    std::vector<double> r = rest;
+    r.insert(r.begin() + static_cast<std::ptrdiff_t>(self), 0.0);
+    double o = 0;
+    for (double p : rest) o += p;
+    r[self] = 1.0 - o;
+    const double x = closing_self_loop(r, self, o);
+    INFO("trial " << t);
+    CHECK(std::abs(x - r[self]) <= static_cast<double>(k + 1) * 0x1p-53);
+    CHECK(row_sum_in_order(r, self, x) == [&] { auto c = r; c[self] = x; return in_order(c); }());
+    if (x != r[self]) ++moved;
+    r[self] = x;
+    if (in_order(r) == 1.0) continue;
+    ++unclosable;
+    CHECK(std::abs(in_order(r) - 1.0) <= 0x1p-52);
+    std::vector<double> lo = r, hi = r;
+    for (int d = 0; d < 64; ++d) {
+      lo[self] = std::nextafter(lo[self], 0.0), hi[self] = std::nextafter(hi[self], 2.0);
+      CHECK(in_order(lo) != 1.0);
+      CHECK(in_order(hi) != 1.0);
+    }
+    CHECK(in_order(lo) < 1.0);
+    CHECK(in_order(hi) > 1.0);
+  }
+  INFO(unclosable << " of " << trials << " random rows cannot sum to exactly 1; " << moved << " were moved");
+  CHECK(moved > trials / 20);          // 1 - (the others) alone would have left those rows off (344 here)
+  CHECK(unclosable < trials / 10);     // rounding ties make some rows unclosable, few (97 here)
+
+  // Others already at 1 or more: nothing positive closes the row, the chain's own value stays.
+  CHECK(closing_self_loop(std::vector<double>{0.25, 1.25}, 0, 1.25) == 0.25);
+  // Rationals: the exact 1 - (the others).
+  const std::vector<mpq_class> q = {mpq_class(1, 3), mpq_class(1, 6), mpq_class(1, 2)};
+  CHECK(closing_self_loop(q, 1, mpq_class(5, 6)) == mpq_class(1, 6));
 }
