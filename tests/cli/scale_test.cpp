@@ -54,3 +54,16 @@ TEST_CASE("a time limit stops a chain build that never ends, in about the limit,
   }
 }
 
+TEST_CASE("--max-states stops the one huge round of a million robots from inside it, at once (defect 8)", "[cli][max-states]") {
+  // Task 1's round from S3 walks 1e6 robots whose internal states are counted: ~1e12 key updates
+  // before its 1e6 + 1 successors exist. The guard counts the successors the walk's keys lead to.
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = run_mrsc("analyze " + kHuge + " --max-states 50 --time-limit 120");  // the limit: a backstop, not the test
+  CHECK(seconds_since(t0) < 10.0);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.err, Catch::Contains("the chain has more than --max-states 50 states: stopped after reaching 3 states (2 explored)"));
+  CHECK_THAT(r.err, Catch::Contains("in a round from task state 'S3' that alone leads to more states than that "
+                                    "(stopped inside the round after finding 51 distinct successors)"));
+  CHECK(r.err.find("time limit") == std::string::npos);
+}
+

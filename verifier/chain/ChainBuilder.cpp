@@ -132,25 +132,27 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
   // The --max-states message, with what was reached so far; `round_from` names the task state of a
-  // single round that alone leads to more states than that (the kernel's guard).
-  auto too_many = [&](std::optional<StateId> round_from) {
+  // single round that alone leads to more states than that (the kernel's guard), which had found
+  // `found` distinct successors when it stopped.
+  auto too_many = [&](std::optional<StateId> round_from, std::uint64_t found) {
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream o;
     o << "the chain has more than --max-states " << options.max_states << " states: stopped after reaching "
       << chain.size() << " states (" << chain.transitions.begin.size() - 1 << " explored) in " << secs << " s";
-    if (round_from) o << ", in a round from task state '" << model.state_name(*round_from) << "' that alone leads to more states than that";
+    if (round_from)
+      o << ", in a round from task state '" << model.state_name(*round_from)
+        << "' that alone leads to more states than that (stopped inside the round after finding " << found
+        << " distinct successors)";
     o << ". States so far per task state:";
     for (StateId t = 0; t < model.state_count(); ++t)
       if (per_task_state[static_cast<std::size_t>(t)] > 0) o << " " << model.state_name(t) << " " << per_task_state[static_cast<std::size_t>(t)];
     o << ". Raise --max-states (memory is about 200 bytes per state plus transitions), lower --robots, or use mrsc simulate.";
     throw LimitError(o.str());
   };
-  // Inside a round the kernel knows its distinct successors; each is a chain state of its own unless
-  // lumping merges count vectors or moves are recorded per segment, so only then do they bound it.
-  if (lumping.representative.empty() && !options.track_rules)
-    kernel.set_guard(options.stop, options.max_states, [&](StateId s) { too_many(s); });
-  else
-    kernel.set_guard(options.stop, 0, nullptr);
+  // Inside a round the kernel counts its distinct successors by the chain's own keys (lumped counts,
+  // segments of moves merged), so each one it counts is a chain state of its own.
+  kernel.set_guard(options.stop, options.max_states, lumping.trivial() ? nullptr : &lumping,
+                   [&](StateId s, std::uint64_t found) { too_many(s, found); });
 
   auto intern = [&](StateId s, const std::uint32_t* n, std::uint32_t sent) -> int {
     key[0] = static_cast<std::uint32_t>(s);
@@ -158,7 +160,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     lumping.canonicalize(s, n, key.data() + head, M);
     int& slot = index[key];
     if (slot == 0) {
-      if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) too_many(std::nullopt);
+      if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) too_many(std::nullopt, 0);
       slot = chain.size() + 1;
       chain.task_state.push_back(s);
       if (track_sent) chain.sent.push_back(sent);

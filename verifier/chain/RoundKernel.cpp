@@ -14,6 +14,7 @@
 #include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <span>
 
@@ -71,7 +72,7 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
   key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
-    if (max_targets_ > 0 && out.target_p.size() >= max_targets_) too_many_(round_state_);
+    if (max_targets_ > 0) count_successor(s, counts);
     slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
@@ -80,6 +81,88 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
     out.target_p.push_back(p);
   } else {
     out.target_p[slot - 1] += p;
+  }
+}
+
+template <class Scalar>
+void RoundKernel<Scalar>::count_successor(StateId s, const std::vector<std::uint32_t>& counts) {
+  // The chain's own key of that state (ChainBuilder.cpp, intern): different segments of moves are
+  // one chain state, and lumping adds up the robots of internal states that act alike.
+  successor_key_.assign(2 + counts.size(), 0u);
+  successor_key_[0] = static_cast<std::uint32_t>(s);
+  successor_key_[1] = round_sent_;  // 0 unless the chain records the messages sent
+  if (lumping_) lumping_->canonicalize(s, counts.data(), successor_key_.data() + 2, counts.size());
+  else std::copy(counts.begin(), counts.end(), successor_key_.begin() + 2);
+  char& seen = successors_[successor_key_];
+  if (seen) return;
+  seen = 1;
+  if (successors_.size() > max_targets_) too_many_(round_state_, successors_.size());
+}
+
+// The guard inside the walk of one class (issue 12, defect 8). The walk's keys only become targets
+// after its last robot, and with a million robots whose internal states are counted the walk does
+// ~1e12 key updates before then, so the end-of-round count comes far too late. Each key of the
+// layer after j robots with all of S sent (Q = full) is, though, the start of a genuine successor:
+// let the remaining `left` robots all take outcome types that do not act (they keep s_cur, Q and
+// the segment), in a fixed composition d over those types. The round then ends in
+// (s_cur, counts of the key + counts of d) with probability at least mass * P(d), every term of
+// the chain being non-negative; and distinct keys give distinct successors, because adding the same
+// d (and canonicalizing, a linear map) keeps them apart. So the distinct successors of these keys
+// are a lower bound on the round's, and past --max-states the round can stop now. Only keys whose
+// bound mass * P(d) is clearly representable (> 1e-300, far above where double underflows, so the
+// rounding of the walk cannot make the true end state's probability 0 and drop it) are counted: a
+// key that is not counted only weakens the bound. P(d) = left! / prod d_t! * prod p_t^d_t is taken
+// in logarithms at d near the mode of the non-acting types, where it is largest (about
+// 1/sqrt(left) when no robot acts, as in Task 1's S3); if every type acts there is no bound and
+// the round is bounded by --time-limit alone.
+template <class Scalar>
+void RoundKernel<Scalar>::count_walk_successors(const FlatKeyMap<Scalar>& layer, const std::vector<RobotOutcome<Scalar>>& types,
+                                                IStateId m, std::uint32_t left, const std::uint32_t* n,
+                                                const std::vector<IStateId>& next_values, const std::vector<std::size_t>& next_slot,
+                                                bool track_counts, std::uint32_t full) {
+  std::vector<std::size_t> quiet;  // types that do not act, with a positive probability
+  double total = 0.0;
+  for (std::size_t i = 0; i < types.size(); ++i)
+    if (types[i].act == kNoAct && to_double(types[i].p) > 0.0) {
+      quiet.push_back(i);
+      total += to_double(types[i].p);
+    }
+  if (quiet.empty()) return;
+  // d: floor(left * p_t / total) each, the rest to the most probable type.
+  std::vector<std::uint32_t> d(quiet.size(), 0u);
+  std::uint64_t given = 0;
+  std::size_t most = 0;
+  for (std::size_t k = 0; k < quiet.size(); ++k) {
+    d[k] = static_cast<std::uint32_t>(static_cast<double>(left) * to_double(types[quiet[k]].p) / total);
+    d[k] = std::min(d[k], left);
+    given += d[k];
+    if (to_double(types[quiet[k]].p) > to_double(types[quiet[most]].p)) most = k;
+  }
+  if (given > left) return;  // cannot happen (floors), but never count a composition that is not one
+  d[most] += left - static_cast<std::uint32_t>(given);
+  double log_pd = std::lgamma(static_cast<double>(left) + 1.0);
+  std::vector<std::uint32_t> added(next_values.size(), 0u);  // d as counts of the new internal states
+  for (std::size_t k = 0; k < quiet.size(); ++k) {
+    log_pd += static_cast<double>(d[k]) * std::log(to_double(types[quiet[k]].p)) - std::lgamma(static_cast<double>(d[k]) + 1.0);
+    if (!added.empty()) added[next_slot[quiet[k]]] += d[k];
+  }
+  const double floor_log = std::log(1e-300);
+  const std::uint32_t robots = n[m];
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(classes()));
+  for (const auto& entry : layer.entries()) {
+    poll_work();
+    const auto key = layer.key(entry);
+    if (key[1] != full) continue;
+    const double mass = to_double(entry.value);
+    if (!(mass > 0.0) || std::log(mass) + log_pd < floor_log) continue;
+    for (int k = 0; k < classes(); ++k) counts[static_cast<std::size_t>(k)] = (k == m && robots > 0) ? 0 : n[k];
+    if (track_counts) {
+      for (std::size_t v = 0; v < next_values.size(); ++v)
+        counts[static_cast<std::size_t>(next_values[v])] += key[3 + v] + added[v];
+    } else if (!next_values.empty()) {
+      counts[static_cast<std::size_t>(next_values[0])] += robots;
+    }
+    count_successor(static_cast<StateId>(key[0]), counts);
   }
 }
 
@@ -118,6 +201,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   out.failures.clear();
   out.failure = Scalar(0);
   target_index_.clear();
+  successors_.clear();
   round_state_ = s;
 
   const auto& rules = outcomes_.rules(s);
@@ -202,6 +286,7 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
   layer[start] = Scalar(1);
   using EK = typename Effect<Scalar>::Kind;
   std::vector<std::uint32_t> key2;
+  std::size_t next_check = max_targets_ + 1;  // layer sizes at which to count its successors: doubling
   for (std::uint32_t j = 0; j < robots; ++j) {
     const Scalar* completion = &R[(robots - j - 1) * width];
     next_layer.clear();
@@ -252,6 +337,10 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
       }
     }
     layer.swap(next_layer);
+    if (max_targets_ > 0 && layer.size() >= next_check) {
+      count_walk_successors(layer, types, m, robots - j - 1, n, next_values, next_slot, track_counts, full);
+      next_check = 2 * layer.size();
+    }
   }
 
   // Every class is counted (the walk has no robots at all when every class is inert, also where

@@ -54,13 +54,17 @@ public:
               const WorldFunctions* world = nullptr);
 
   // The guards inside one round (issue 12, defect 8): a round with more distinct successors than
-  // max_targets throws LimitError (the chain could not hold them: --max-states), and `stop` is polled
-  // while compositions are enumerated and convolved (--time-limit, Ctrl-C), so that one huge round
-  // (a million robots) stops like the states between rounds do.
-  // too_many(s) reports it (it must throw).
-  void set_guard(const StopCondition* stop, std::uint64_t max_targets, std::function<void(StateId)> too_many) {
+  // max_successors throws (the chain could not hold them: --max-states), and `stop` is polled while
+  // compositions are enumerated and convolved (--time-limit, Ctrl-C), so that one huge round (a
+  // million robots) stops like the states between rounds do. Successors are counted as the chain
+  // keys them: (task state, tracked messages sent, count vector canonicalized by `lumping`, which
+  // may be null); so distinct ones are distinct chain states. The walk of one class counts them
+  // before its end (count_walk_successors). too_many(s, found) reports it (it must throw).
+  void set_guard(const StopCondition* stop, std::uint64_t max_successors, const IStateLumping* lumping,
+                 std::function<void(StateId, std::uint64_t)> too_many) {
     stop_ = stop;
-    max_targets_ = max_targets;
+    max_targets_ = max_successors;
+    lumping_ = lumping;
     too_many_ = std::move(too_many);
   }
 
@@ -93,6 +97,10 @@ private:
   void add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
+  void count_successor(StateId s, const std::vector<std::uint32_t>& counts);
+  void count_walk_successors(const FlatKeyMap<Scalar>& layer, const std::vector<RobotOutcome<Scalar>>& types, IStateId m,
+                             std::uint32_t left, const std::uint32_t* n, const std::vector<IStateId>& next_values,
+                             const std::vector<std::size_t>& next_slot, bool track_counts, std::uint32_t full);
 
   const Model& model_;
   std::unique_ptr<WorldFunctions> owned_world_;
@@ -113,13 +121,16 @@ private:
   KernelStats stats_;
   const StopCondition* stop_ = nullptr;
   std::uint64_t max_targets_ = 0;  // 0: no bound
+  const IStateLumping* lumping_ = nullptr;
+  FlatKeyMap<char> successors_;   // per round: the distinct successor chain keys found so far
+  std::vector<std::uint32_t> successor_key_;
   std::uint64_t work_ = 0;         // enumeration steps, for polling stop_ every few thousand
   StateId round_state_ = 0;
   std::uint32_t round_sent_ = 0;  // the tracked messages of the message set S being summed over
   void poll_work() {
     if (stop_ && (++work_ & 0x3fff) == 0) stop_->check("building the chain (inside one round)");
   }
-  std::function<void(StateId)> too_many_;
+  std::function<void(StateId, std::uint64_t)> too_many_;
 };
 
 }  // namespace mrsc

@@ -177,6 +177,30 @@ TEST_CASE("the guards work inside one round: --max-states on its successors, the
     // Not a timing test: without the poll inside the round this would not return for hours.
     CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::minutes(5));
   }
+  SECTION("the guard inside a lumped round counts chain states: exactly enough states is never refused") {
+    // Task 1 is lumped (internal states that act alike), so the kernel counts successors by the
+    // chain's lumped keys; with 1000 robots S3's walk counts its internal states, 1001 successors.
+    const AbsorbingChain<double> full = build_chain<double>(m, BuildOptions{});
+    BuildOptions o;
+    o.max_states = static_cast<std::uint64_t>(full.size());
+    CHECK(build_chain<double>(m, o).size() == full.size());
+    m.robots = 1000;
+    o.max_states = 1000;
+    try {
+      build_chain<double>(m, o);
+      FAIL("no LimitError");
+    } catch (const LimitError& e) {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("in a round from task state 'S3' that alone leads to more states than that "
+                                                        "(stopped inside the round after finding 1001 distinct successors)"));
+    }
+    o.max_states = 1001;  // the round's successors fit: the chain goes on until its own states pass 1001
+    try {
+      build_chain<double>(m, o);
+      FAIL("no LimitError");
+    } catch (const LimitError& e) {
+      CHECK(std::string(e.what()).find("in a round from task state 'S3'") == std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("a chain that would not fit in memory stops with a LimitError that says how big it got", "[chain]") {
