@@ -179,25 +179,27 @@ TEST_CASE("the guards work inside one round: --max-states on its successors, the
   }
   SECTION("the guard inside a lumped round counts chain states: exactly enough states is never refused") {
     // Task 1 is lumped (internal states that act alike), so the kernel counts successors by the
-    // chain's lumped keys; with 1000 robots S3's walk counts its internal states, 1001 successors.
+    // chain's lumped keys. With 1000 robots S3's walk counts its internal states: 1001 count vectors,
+    // of which ~800 keep a probability that double does not round to 0 (the others are not states).
     const AbsorbingChain<double> full = build_chain<double>(m, BuildOptions{});
     BuildOptions o;
     o.max_states = static_cast<std::uint64_t>(full.size());
     CHECK(build_chain<double>(m, o).size() == full.size());
     m.robots = 1000;
-    o.max_states = 1000;
+    o.max_states = 700;
     try {
       build_chain<double>(m, o);
       FAIL("no LimitError");
     } catch (const LimitError& e) {
       CHECK_THAT(std::string(e.what()), Catch::Contains("in a round from task state 'S3' that alone leads to more states than that "
-                                                        "(stopped inside the round after finding 1001 distinct successors)"));
+                                                        "(stopped inside the round after finding 701 distinct successors)"));
     }
-    o.max_states = 1001;  // the round's successors fit: the chain goes on until its own states pass 1001
+    o.max_states = 1000;  // more than the round's real successors: the chain goes on until its own states pass it
     try {
       build_chain<double>(m, o);
       FAIL("no LimitError");
     } catch (const LimitError& e) {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("stopped after reaching 1000 states (3 explored)"));
       CHECK(std::string(e.what()).find("in a round from task state 'S3'") == std::string::npos);
     }
   }
