@@ -122,6 +122,10 @@ RatFunParameters parametric_parameters(const Model& model, const std::vector<std
     out.free.push_back(k);
   }
   if (out.free.empty()) throw InputError(SourceLoc{model.file, 0, 0}, "--parametric needs at least one parameter name");
+  // An expression that is identically constant as a function of the free parameters, as
+  // (1 - place_flush) + place_flush, does not depend on them whatever its text: it is that constant at
+  // every point, so it cannot change the chain's shape. Its normal form (RatFun) says so exactly.
+  RatFunScope scope(out);
   for_each_probability(model, [&](const Probability& p) {
     const Expression* e = p.expression();
     if (!e) return;
@@ -130,6 +134,7 @@ RatFunParameters parametric_parameters(const Model& model, const std::vector<std
     for (int k : out.free)
       if (std::find(used.begin(), used.end(), k) != used.end()) named = out.names[static_cast<std::size_t>(k)];
     if (named.empty() || !(p.is_zero() || p.is_one())) return;
+    if (ratfun_of(p).is_constant()) return;
     throw InputError(SourceLoc{model.file, 0, 0}, "the probability '" + e->text() + "' depends on " + named + " and is " + (p.is_zero() ? "0" : "1") +
                               " at the current point: there the chain has fewer transitions than at the points next to it, so "
                               "no one rational function describes P(success) around it; give the parameters other values (--param)");

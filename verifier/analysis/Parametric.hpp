@@ -40,7 +40,8 @@ struct ParametricResult {
 // indices of those named. Throws InputError (exit 2) for a name the model does not declare, listing
 // the declared ones, for a repeated name, or for a probability that depends on a named parameter and
 // is 0 or 1 at the current point (there the chain has fewer transitions than next to it, so one
-// function could not describe P(success) around it).
+// function could not describe P(success) around it). An expression that is identically constant in
+// the named parameters (its normal form is a number, as (1 - p) + p) does not depend on them.
 RatFunParameters parametric_parameters(const Model& model, const std::vector<std::string>& names);
 
 // The chain in rational functions of the named parameters (the other parameters at their values).

@@ -104,8 +104,8 @@ inline RatFun binomial<RatFun>(unsigned n, unsigned k) {
 // The value at the scope's current point (for the double-valued side checks and messages).
 double to_double(const RatFun& x);
 // Structural tests, as for Dual: a term is zero only when it is the zero function. Probabilities of
-// the free parameters are never 0 or 1 at the current point (analyze --parametric checks that first),
-// so the chain's shape is the one it has at every point near it.
+// the free parameters are never 0 or 1 at the current point unless they are that constant everywhere
+// (analyze --parametric checks that first), so the chain's shape is the one it has at every point near it.
 inline bool is_zero(const RatFun& x) { return x.is_zero_function(); }
 inline bool is_positive(const RatFun& x) { return !x.is_zero_function() && (!x.is_constant() || sgn(x.constant()) > 0); }
 

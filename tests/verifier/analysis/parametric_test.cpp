@@ -4,6 +4,7 @@
 #include "mrsc/verifier/analysis/Parametric.hpp"
 #include "mrsc/model/Expression.hpp"
 #include "mrsc/model/Parameters.hpp"
+#include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
 
 #include <catch2/catch.hpp>
@@ -126,6 +127,81 @@ TEST_CASE("the parametric analysis refuses unknown names, repeats and a probabil
   set_parameter_values(m, {mpq_class(1), mpq_class(3, 5)});  // the rules written `a` are 1 here
   o.parameters = {"a"};
   CHECK_THROWS_WITH(parametric_analysis(m, o), Catch::Contains("is 1 at the current point"));
+}
+
+TEST_CASE("a probability identically constant in the free parameters is not refused; one that varies is", "[parametric]") {
+  // (1 - a) + a is the number 1 as a function of a: it changes no transition whatever a is. But
+  // (1 - a) + a*a is 1 only at a = 0 and a = 1, so at a = 1 it is refused like `a` itself.
+  Model m;
+  const std::vector<std::string> names{"a", "b"};
+  auto rewrite_first_one = [&](const std::string& text) {
+    // The first probability that is a literal 1 becomes `text` (an expression that is 1 there).
+    std::string why;
+    auto e = Expression::parse(text, names, &why);
+    REQUIRE(e);
+    bool done = false;
+    for_each_probability(m, [&](Probability& p) {
+      if (done || p.expression() || !p.is_one()) return;
+      p = Probability::from_expression(std::make_shared<const Expression>(*e), mpq_class(1));
+      done = true;
+    });
+    return done;
+  };
+  std::uint64_t seed = 1;  // the first random model with a literal 1 somewhere
+  for (; seed <= 40; ++seed) {
+    m = parametrized(seed, mpq_class(2, 7), mpq_class(3, 5));
+    if (rewrite_first_one("(1 - a) + a")) break;
+  }
+  REQUIRE(seed <= 40);
+  CAPTURE(seed);
+  ParametricOptions o;
+  o.parameters = {"a"};
+  const ParametricResult f = parametric_analysis(m, o);  // not refused, and checked at the point
+  REQUIRE(f.checked);
+  for (const mpq_class& a : {mpq_class(1, 3), mpq_class(5, 11)}) {
+    set_parameter_values(m, {a, mpq_class(3, 5)});
+    CHECK(f.p_success.evaluate(f.parameters, {a}) == *exact(m).p_success.exact);
+  }
+  // Now a varying expression that is 1 where the model stands: refused, naming it.
+  m = parametrized(seed, mpq_class(2, 7), mpq_class(3, 5));
+  REQUIRE(rewrite_first_one("(1 - b) + b*b + a - a"));
+  set_parameter_values(m, {mpq_class(2, 7), mpq_class(1)});
+  o.parameters = {"b"};
+  CHECK_THROWS_WITH(parametric_analysis(m, o), Catch::Contains("(1 - b) + b*b") && Catch::Contains("is 1 at the current point"));
+  o.parameters = {"a"};  // as a function of a alone (b held at 1) it is the constant 1: not refused
+  CHECK_NOTHROW(parametric_analysis(m, o));
+}
+
+TEST_CASE("a construction example's P(success) in place_flush equals the rational solver at random points", "[parametric]") {
+  // The construction front end writes a placement that fails either way as
+  // "(1 - place_flush) + place_flush": the number 1, so place_flush can be symbolic.
+  Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/construction/task1-dact-nois-nocomm.yaml").model;
+  m.robots = 2;
+  for (const char* name : {"place_flush", "place_corner"}) {
+    CAPTURE(name);
+    ParametricOptions o;
+    o.parameters = {name};
+    REQUIRE_NOTHROW(parametric_analysis(m, o));
+  }
+  ParametricOptions o;
+  o.parameters = {"place_flush"};
+  const ParametricResult f = parametric_analysis(m, o);
+  REQUIRE(f.checked);
+  CHECK_FALSE(f.p_success.is_constant());
+  const auto id = find_parameter(m, "place_flush");
+  REQUIRE(id);
+  std::uint64_t state = 777;
+  for (int trial = 0; trial < 4; ++trial) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const mpq_class p(static_cast<long>(500 + (state >> 33) % 499), 1000);  // in [0.5, 0.999), inside the declared range
+    CAPTURE(p.get_str());
+    std::vector<mpq_class> point = current_point(m);
+    point[static_cast<std::size_t>(*id)] = p;
+    Model at = m;
+    set_parameter_values(at, point);
+    CHECK(f.p_success.evaluate(f.parameters, {p}) == *exact(at).p_success.exact);
+    CHECK(f.p_failure.evaluate(f.parameters, {p}) == *exact(at).p_failure.exact);
+  }
 }
 
 TEST_CASE("the sympy text of a rational function", "[parametric]") {
