@@ -80,12 +80,12 @@ std::optional<std::pair<std::string, std::string>> observation_name(const std::s
 
 LoadedModel load_model(const std::string& path, std::uint64_t max_input_bytes) {
   ReadResult r = read_model_file(path, max_input_bytes);
-  return LoadedModel{path, std::move(r.model), std::move(r.warnings)};
+  return LoadedModel{path, std::move(r.model), std::move(r.warnings), {}};
 }
 
 LoadedModel load_model_text(const std::string& yaml, const std::string& name) {
   ReadResult r = read_model_string(yaml, name);
-  return LoadedModel{name, std::move(r.model), std::move(r.warnings)};
+  return LoadedModel{name, std::move(r.model), std::move(r.warnings), {}};
 }
 
 LoadedModel load_construction(const std::string& layout_path, const ConstructionOptions& options, std::uint64_t max_input_bytes) {
@@ -132,15 +132,17 @@ std::vector<std::string> parameter_names(const LoadedModel& lm) {
   return out;
 }
 
-void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settings) { apply_parameter_settings(lm.model, settings); }
+void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settings) {
+  apply_parameter_settings(lm.model, settings);  // refuses a name given twice among `settings`
+  for (const ParameterSetting& s : settings)
+    if (std::find(lm.parameters_set.begin(), lm.parameters_set.end(), s.name) == lm.parameters_set.end()) lm.parameters_set.push_back(s.name);
+}
 
-void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
+namespace {
+
+// Sets the probability named `name` (not a declared parameter) to p, and validates the model again.
+void set_named_probability(LoadedModel& lm, const std::string& name, const Probability& p) {
   Model& m = lm.model;
-  if (find_parameter(m, name)) {  // a declared parameter (docs/model-format.md, "Parameters") comes first
-    set_parameters(lm, {parse_parameter_setting(name + "=" + value)});
-    return;
-  }
-  const Probability p = parse_value(name, value);
   bool done = false;
   if (auto o = observation_name(name)) {
     const auto s = m.world.states.find(o->first);
@@ -166,6 +168,25 @@ void set_parameter(LoadedModel& lm, const std::string& name, const std::string& 
   std::vector<Diagnostic> warnings;
   validate_model(m, warnings);  // the sums and the rules, as when the file is read
   lm.warnings = std::move(warnings);
+}
+
+}  // namespace
+
+void set_parameter(LoadedModel& lm, const std::string& name, const std::string& value) {
+  if (find_parameter(lm.model, name)) {  // a declared parameter (docs/model-format.md, "Parameters") comes first
+    set_parameters(lm, {parse_parameter_setting(name + "=" + value)});
+    return;
+  }
+  set_named_probability(lm, name, parse_value(name, value));
+}
+
+void set_parameter(LoadedModel& lm, const std::string& name, const mpq_class& value) {
+  if (find_parameter(lm.model, name)) {
+    set_parameters(lm, {ParameterSetting{name, value}});
+    return;
+  }
+  if (value < 0 || value > 1) throw InputError("parameter " + name + ": " + exact_text(value) + " is not between 0 and 1");
+  set_named_probability(lm, name, Probability(value));
 }
 
 const Controller& require_controller(const Model& model) {
@@ -227,12 +248,22 @@ namespace {
 
 // The bounds of --param NAME=LOW:HIGH: the names resolved, the box checked against the declared
 // ranges and every expression's range over it against [0, 1], then branch and bound.
-void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& request, AnalysisOptions a) {
+void bound_parameters(AnalyzeReport& rep, const LoadedModel& lm, const AnalyzeRequest& request, AnalysisOptions a) {
+  const Model& m = lm.model;
   ParameterBox box;
   std::vector<int> ids;
+  // The same name twice, or a name --param NAME=VALUE already set: refused, the last would win.
+  require_parameters_once(request.param_ranges, lm.parameters_set);
+  std::vector<std::pair<std::string, ParameterInterval>> intervals;  // the text messages quote, the interval
   for (const std::string& text : request.param_ranges) {
     const auto iv = parse_parameter_interval(text);
     if (!iv) throw InputError("--param '" + text + "': expected NAME=LOW:HIGH");
+    intervals.emplace_back(text, *iv);
+  }
+  for (const ParameterInterval& iv : request.param_intervals)
+    intervals.emplace_back(iv.name + "=" + exact_text(iv.low) + ":" + exact_text(iv.high), iv);
+  for (const auto& [text, given] : intervals) {
+    const ParameterInterval* iv = &given;
     struct {
       std::string name;
       double low, high;
@@ -244,11 +275,11 @@ void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& 
       throw InputError("--param " + r.name + ": " + m.file + " declares no parameter of that name (" +
                        (known.empty() ? "it has no parameters section" : "it declares " + known) + ")");
     }
-    if (std::find(ids.begin(), ids.end(), *id) != ids.end()) throw InputError("--param " + r.name + " is given twice");
+    if (std::find(ids.begin(), ids.end(), *id) != ids.end()) throw InputError("--param " + r.name + " is given twice; give each parameter once");
     const Parameter& p = m.parameters[static_cast<std::size_t>(*id)];
     if (p.low && p.high && (iv->low < *p.low || iv->high > *p.high))
-      throw InputError("--param " + text + ": outside the range [" + exact_text(*p.low) + ", " + exact_text(*p.high) + "] that " +
-                       m.file + ":" + std::to_string(p.loc.line) + " declares for " + r.name + " (the model is valid only there)");
+      throw InputError(p.loc, "--param " + text + ": outside the range [" + exact_text(*p.low) + ", " + exact_text(*p.high) +
+                                  "] the model declares for " + r.name + " (the model is valid only there)");
     ids.push_back(*id);
     box.low.push_back(r.low);
     box.high.push_back(r.high);
@@ -261,19 +292,26 @@ void bound_parameters(AnalyzeReport& rep, const Model& m, const AnalyzeRequest& 
     all.named.push_back(ParamInterval{x.lo, x.hi});
   }
   for (std::size_t k = 0; k < ids.size(); ++k) all.named[static_cast<std::size_t>(ids[k])] = ParamInterval{box.low[k], box.high[k]};
+  // A probability that breaks it is named as the NAME=VALUE check names it: where the file writes it.
+  auto site_of = [&](const Probability& p) {
+    if (auto s = probability_site(m, &p)) return *s;
+    return ProbabilitySite{SourceLoc{m.file, 0, 0}, "the probability"};
+  };
   for_each_probability(m, [&](const Probability& p) {
     if (!p.expression()) return;
     ParamInterval r{0, 1};
     try {
       r = p.expression()->range(all.named);
     } catch (const std::domain_error&) {
-      throw InputError("--param: the probability '" + p.expression()->text() + "' may divide by zero over the box");
+      const ProbabilitySite s = site_of(p);
+      throw InputError(s.loc, "--param: " + s.what + " (written '" + p.expression()->text() + "') may divide by zero over the box");
     }
     if (r.low < -1e-12 || r.high > 1 + 1e-12) {
+      const ProbabilitySite s = site_of(p);
       std::ostringstream o;
-      o << "--param: over the box, the probability '" << p.expression()->text() << "' of " << m.file << " ranges over [" << r.low
-        << ", " << r.high << "], outside [0, 1]; narrow the box";
-      throw InputError(o.str());
+      o << "--param: over the box, " << s.what << " (written '" << p.expression()->text() << "') ranges over [" << r.low << ", "
+        << r.high << "], outside [0, 1]; narrow the box";
+      throw InputError(s.loc, o.str());
     }
   });
   // The inner analyses run whole; the search polls the time limit between its steps.
@@ -311,7 +349,7 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
     rep.parametric = parametric_analysis(m, p);
   }
   rep.result = analyze(m, a);
-  if (!request.param_ranges.empty()) bound_parameters(rep, m, request, a);
+  if (!request.param_ranges.empty() || !request.param_intervals.empty()) bound_parameters(rep, model, request, a);
   if (!rep.properties.empty()) {
     QueryOptions q;
     q.solver = a.solver;

@@ -35,6 +35,9 @@ struct LoadedModel {
   std::string source;
   Model model;
   std::vector<Diagnostic> warnings;
+  // The declared parameters set_parameters set (--param NAME=VALUE): analyze refuses a NAME=LOW:HIGH
+  // of one of them (the same name given twice on one command line), rather than prefer one silently.
+  std::vector<std::string> parameters_set = {};
 };
 
 // An mrsc/1 model file (docs/model-format.md). Throws InputError (file:line:column).
@@ -72,6 +75,8 @@ std::vector<std::string> parameter_names(const LoadedModel& model);
 // Sets one to `value` (a probability literal: "0.115", "23/200"), then validates the model again as
 // the reader does (sums, ranges). Throws InputError naming the parameter.
 void set_parameter(LoadedModel& model, const std::string& name, const std::string& value);
+// The same with an exact value (sweep's grid points: no text, so 1e-400 stays short).
+void set_parameter(LoadedModel& model, const std::string& name, const mpq_class& value);
 // Sets declared parameters (--param NAME=VALUE), re-evaluates and re-validates; InputError naming an
 // unknown name (with the declared ones) or a value outside the declared range.
 void set_parameters(LoadedModel& model, const std::vector<ParameterSetting>& settings);
@@ -126,6 +131,7 @@ struct AnalyzeRequest {
   // E[rounds] over that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to
   // bound_gap (P(success), absolute) and rounds_gap (E[rounds], relative).
   std::vector<std::string> param_ranges;
+  std::vector<ParameterInterval> param_intervals;  // more of the box, given exactly (sweep's cells)
   double bound_gap = 1e-3;
   double rounds_gap = 1e-2;
   bool refine_rounds = true;  // false: no second pass for E[rounds] (sweep's cells report P(success) only)

@@ -3,6 +3,7 @@
 #include "mrsc/api/Sweep.hpp"
 
 #include "mrsc/api/Json.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/model/Probability.hpp"
 #include "mrsc/model/StopCondition.hpp"
@@ -60,12 +61,10 @@ SweepGrid parse_sweep_grid(const std::string& text) {
   grid.from = grid_number(rest.substr(0, c1), text, "FROM");
   grid.to = grid_number(rest.substr(c1 + 1, c2 - c1 - 1), text, "TO");
   const std::string steps = rest.substr(c2 + 1);
-  bool digits = !steps.empty() && steps.size() <= 6;
-  for (char ch : steps) digits = digits && ch >= '0' && ch <= '9';
-  const long n = digits ? std::stol(steps) : 0;
-  if (n < 1 || n > kMaxSweepSteps)
-    throw InputError("--param " + text + ": STEPS must be a whole number from 1 to " + std::to_string(kMaxSweepSteps) + ", got '" + steps + "'");
-  grid.steps = static_cast<int>(n);
+  const auto n = parse_whole_number(steps);  // the rule of every integer option: 1000 or 1e3
+  if (!n || *n < 1 || *n > static_cast<std::uint64_t>(kMaxSweepSteps))
+    throw InputError("--param " + text + ": STEPS must be a whole number from 1 to " + std::to_string(kMaxSweepSteps) + " (as 1000 or 1e3), got '" + steps + "'");
+  grid.steps = static_cast<int>(*n);
   if (grid.from > grid.to) throw InputError("--param " + text + ": FROM must not be above TO");
   return grid;
 }
@@ -92,7 +91,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
       poll(request.stop, "sweep");
       LoadedModel at = model;
       const mpq_class v = request.grid.at(i);
-      set_parameter(at, request.grid.parameter, exact_text(v));
+      set_parameter(at, request.grid.parameter, v);  // exactly: the text of 1e-400 would be 401 digits
       AnalyzeRequest a;
       a.robots = n;
       a.solver = request.solver;
@@ -115,7 +114,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
         // The cell to the right of this point, bounded over its whole width.
         LoadedModel cell_model = model;
         AnalyzeRequest b = a;
-        b.param_ranges = {request.grid.parameter + "=" + exact_text(v) + ":" + exact_text(request.grid.at(i + 1))};
+        b.param_intervals = {ParameterInterval{request.grid.parameter, v, request.grid.at(i + 1)}};
         b.bound_gap = request.bound_gap;
         b.refine_rounds = false;  // a cell reports P(success) only
         const AnalyzeReport cr = analyze(std::move(cell_model), b);

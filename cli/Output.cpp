@@ -40,30 +40,9 @@ void apply_robots(Model& model, std::optional<long long> robots) {
 
 std::uint64_t parse_integer(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
                             const std::string& expected) {
-  std::size_t i = 0;
-  std::uint64_t value = 0;
-  bool overflow = false;
-  while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
-    const std::uint64_t digit = static_cast<std::uint64_t>(text[i] - '0');
-    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) overflow = true;
-    value = value * 10 + digit;
-    ++i;
-  }
-  if (i == 0) bad_option(option, expected, text);
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    std::size_t j = i + 1;
-    int exponent = 0;
-    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && exponent < 100) exponent = exponent * 10 + (text[j++] - '0');
-    if (j == i + 1 || j != text.size()) bad_option(option, expected, text);
-    for (int e = 0; e < exponent && value != 0; ++e) {
-      if (value > std::numeric_limits<std::uint64_t>::max() / 10) overflow = true;
-      value *= 10;
-    }
-    i = j;
-  }
-  if (i != text.size()) bad_option(option, expected, text);
-  if (overflow || value < min || value > max) bad_option(option, expected, text);
-  return value;
+  const auto value = parse_whole_number(text);  // the rule is api/ParameterArgs.hpp's, shared with sweep's STEPS
+  if (!value || *value < min || *value > max) bad_option(option, expected, text);
+  return *value;
 }
 
 double parse_real(const std::string& option, const std::string& text, const std::string& expected) {

@@ -5,6 +5,7 @@
 #include "Output.hpp"
 #include "RunControl.hpp"
 
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/api/Sweep.hpp"
 #include "mrsc/api/SweepShare.hpp"
 #include "mrsc/model/Errors.hpp"
@@ -56,6 +57,19 @@ std::vector<long long> parse_robots_list(const std::string& text) {
   return out;
 }
 
+// A grid value for the table: 8 significant digits of the exact value (1e-400 is 0 as a double), and
+// the exact text in the heading when it is short.
+std::string sweep_value_text(const mpq_class& v) {
+  const mpf_class f(v, 128);
+  char buf[64];
+  gmp_snprintf(buf, sizeof buf, "%.8Fg", f.get_mpf_t());
+  return buf;
+}
+std::string sweep_heading_value(const mpq_class& v) {
+  const std::string exact = exact_text(v);
+  return exact.size() <= 40 ? exact : sweep_value_text(v);
+}
+
 bool is_grid(const std::string& text) {
   const auto eq = text.find('=');
   return eq != std::string::npos && text.find(':', eq) != std::string::npos;
@@ -84,6 +98,7 @@ int run_sweep(const SweepArgs& opt) {
   SweepRequest request;
   int grids = 0;
   std::vector<std::pair<std::string, std::string>> held;
+  require_parameters_once(opt.params);  // the grid and the held values: each name once
   for (const auto& p : opt.params) {
     if (is_grid(p)) {
       request.grid = parse_sweep_grid(p);
@@ -139,17 +154,17 @@ int run_sweep(const SweepArgs& opt) {
     return 0;
   }
   std::printf("%s%s\n", rep.source.c_str(), rep.model_name.empty() ? "" : (" \"" + rep.model_name + "\"").c_str());
-  std::printf("  sweep of %s from %s to %s in %d steps, solver %s\n\n", rep.grid.parameter.c_str(), exact_text(rep.grid.from).c_str(),
-              exact_text(rep.grid.to).c_str(), rep.grid.steps, rep.solver.c_str());
+  std::printf("  sweep of %s from %s to %s in %d steps, solver %s\n\n", rep.grid.parameter.c_str(), sweep_heading_value(rep.grid.from).c_str(),
+              sweep_heading_value(rep.grid.to).c_str(), rep.grid.steps, rep.solver.c_str());
   std::printf("  %6s  %-14s %-14s %-14s %-14s %s\n", "robots", "value", "P(success)", "P(failure)", "P(stuck)", "E[rounds]");
   for (const auto& p : rep.points)
-    std::printf("  %6lld  %-14.8g %-14.10g %-14.10g %-14.10g %s\n", p.robots, p.value.get_d(), p.p_success.value, p.p_failure.value,
+    std::printf("  %6lld  %-14s %-14.10g %-14.10g %-14.10g %s\n", p.robots, sweep_value_text(p.value).c_str(), p.p_success.value, p.p_failure.value,
                 p.p_stuck.value, p.expected_rounds ? fixed(p.expected_rounds->value, 4).c_str() : "infinite");
   if (!rep.cells.empty()) {
     std::printf("\n  guaranteed P(success) over each cell (interval chain, IMC relaxation, branch and bound to gap %g)\n", request.bound_gap);
     std::printf("  %6s  %-29s %s\n", "robots", "cell", "P(success) in");
     for (const auto& c : rep.cells)
-      std::printf("  %6lld  [%-12.8g, %-12.8g]  [%.10g, %.10g]%s\n", c.robots, c.from.get_d(), c.to.get_d(), c.low, c.high,
+      std::printf("  %6lld  [%-12s, %-12s]  [%.10g, %.10g]%s\n", c.robots, sweep_value_text(c.from).c_str(), sweep_value_text(c.to).c_str(), c.low, c.high,
                   c.reached ? "" : "  (gap not reached)");
   }
   for (const auto& f : files) std::printf("\nwrote %s", f["path"].get<std::string>().c_str());

@@ -409,6 +409,12 @@ std::string point_text(const Model& m, const std::vector<mpq_class>& point, cons
   return out;
 }
 
+std::optional<ProbabilitySite> probability_site(const Model& m, const Probability* p) {
+  for (const Site& s : sites(m))
+    if (s.p == p) return ProbabilitySite{s.loc, s.what};
+  return std::nullopt;
+}
+
 void check_probabilities_at_point(const Model& m) {
   const auto x = current_point(m);
   for (const Site& s : sites(m)) {
@@ -440,6 +446,7 @@ void validate_parameter_ranges(const Model& m, std::vector<Diagnostic>& warnings
 void apply_parameter_settings(Model& m, const std::vector<ParameterSetting>& settings) {
   if (settings.empty()) return;
   auto point = current_point(m);
+  std::vector<int> set;
   for (const auto& s : settings) {
     auto id = find_parameter(m, s.name);
     if (!id) {
@@ -449,10 +456,15 @@ void apply_parameter_settings(Model& m, const std::vector<ParameterSetting>& set
                        (names.empty() ? std::string("it declares no parameters") : "declared: " + names) + ")");
     }
     const Parameter& p = m.parameters[static_cast<std::size_t>(*id)];
+    // The last of two values would silently win: a typo in a script, most likely.
+    if (std::find(set.begin(), set.end(), *id) != set.end())
+      throw InputError(p.loc, "--param " + s.name + " is given twice (" + s.name + "=" + exact_text(point[static_cast<std::size_t>(*id)]) +
+                                  " and " + s.name + "=" + exact_text(s.value) + "); give each parameter one value");
     if ((p.low && s.value < *p.low) || (p.high && s.value > *p.high))
-      throw InputError("--param " + s.name + "=" + exact_text(s.value) + " lies outside the range [" + exact_text(*p.low) + ", " +
-                       exact_text(*p.high) + "] declared at " + p.loc.str());
+      throw InputError(p.loc, "--param " + s.name + "=" + exact_text(s.value) + " lies outside the range [" + exact_text(*p.low) + ", " +
+                                  exact_text(*p.high) + "] the model declares for it");
     point[static_cast<std::size_t>(*id)] = s.value;
+    set.push_back(*id);
   }
   set_parameter_values(m, point);
   try {

@@ -7,6 +7,8 @@
 
 #include <gmpxx.h>
 
+#include <optional>
+
 #include <string>
 #include <vector>
 
@@ -22,14 +24,22 @@ void check_probabilities_at_point(const Model& model);
 // that breaks it; appends a warning when neither a proof nor a counterexample was found.
 void validate_parameter_ranges(const Model& model, std::vector<Diagnostic>& warnings);
 
+// Where the file writes the probability `p` (a pointer into `model`, as for_each_probability gives it)
+// and the name messages give it, "O(S1, <FLUSH B R>)"; nullopt for a probability no file line holds.
+struct ProbabilitySite {
+  SourceLoc loc;
+  std::string what;
+};
+std::optional<ProbabilitySite> probability_site(const Model& model, const Probability* p);
+
 // One --param NAME=VALUE setting.
 struct ParameterSetting {
   std::string name;
   mpq_class value;
 };
 
-// Sets the named parameters (unknown name, or a value outside the declared range: InputError naming
-// it), re-evaluates every expression and re-validates the model at the new point.
+// Sets the named parameters (unknown name, a name given twice, or a value outside the declared range:
+// InputError naming it), re-evaluates every expression and re-validates the model at the new point.
 void apply_parameter_settings(Model& model, const std::vector<ParameterSetting>& settings);
 
 // "misread=0.3, p_slip=1/50": a parameter point as messages show it (only the ids listed).

@@ -41,8 +41,44 @@ TEST_CASE("a sweep grid has STEPS+1 exact points, both ends included") {
   CHECK(g.at(2) == mpq_class(1, 3));
   CHECK(g.at(3) == mpq_class(1, 2));
   CHECK(mrsc::parse_sweep_grid("p=0.1:0.3:2").at(1) == mpq_class(1, 5));  // decimals are exact: 0.2, not 0.2000000000000000111
-  for (const char* bad : {"p=0:1", "p=0:1:0", "p=0:1:x", "p=1:0:4", "=0:1:2", "p=a:1:2", "p=0:1:2:3", "p0:1:2"})
+  for (const char* bad : {"p=0:1", "p=0:1:0", "p=0:1:x", "p=1:0:4", "=0:1:2", "p=a:1:2", "p=0:1:2:3", "p0:1:2", "p=0:1:2e5", "p=0:1:1.5e1",
+                          "p=0:1:-3", "p=0:1:1e"})
     CHECK_THROWS_AS(mrsc::parse_sweep_grid(bad), mrsc::InputError);
+  // STEPS follows the rule of every integer option (README): 1e3 is 1000; the ends read as model
+  // files read numbers, 1e-400 exactly.
+  CHECK(mrsc::parse_sweep_grid("p=0:1:1e3").steps == 1000);
+  CHECK(mrsc::parse_sweep_grid("p=0:1:1E5").steps == 100000);
+  const mrsc::SweepGrid tiny = mrsc::parse_sweep_grid("p=1e-400:1e-399:3");
+  mpz_class ten400;
+  mpz_ui_pow_ui(ten400.get_mpz_t(), 10, 400);
+  const mpq_class e400(mpz_class(1), ten400);
+  CHECK(tiny.at(0) == e400);
+  CHECK(tiny.at(3) == e400 * 10);
+  CHECK(tiny.at(1) == e400 * 4);
+}
+
+TEST_CASE("a sweep over values whose decimals are hundreds of digits long equals the model file with them written in") {
+  // 1e-400 is a number of the model format; its decimal text has 401 digits, more than a literal may
+  // have, so the sweep must set the points exactly, not through their text.
+  const std::string path = source("examples/aliasing/internal-state.yaml");
+  const std::string text = read_text(path);
+  mrsc::SweepRequest r;
+  r.grid = mrsc::parse_sweep_grid("O(S0, <y>)=1e-400:1e-399:1");
+  r.robots = {2};
+  r.solver = "rational";
+  const mrsc::SweepReport rep = mrsc::sweep(mrsc::load_model(path), r);
+  REQUIRE(rep.points.size() == 2);
+  for (const auto& [k, written] : std::vector<std::pair<int, std::string>>{{0, "1e-400"}, {1, "1e-399"}}) {
+    const std::string edited = replaced(text, "{\"<y>\": 0.5,", "{\"<y>\": " + written + ",");
+    mrsc::AnalyzeRequest a;
+    a.robots = 2;
+    a.solver = "rational";
+    const auto want = mrsc::analyze(mrsc::load_model_text(edited, "edited"), a).result;
+    REQUIRE(rep.points[static_cast<std::size_t>(k)].p_success.exact);
+    CHECK(*rep.points[static_cast<std::size_t>(k)].p_success.exact == *want.p_success.exact);
+  }
+  const auto run = run_mrsc("sweep " + example("aliasing/internal-state.yaml") + " --param 'O(S0, <y>)=1e-400:1e-399:1' --robots 2 --json");
+  CHECK(run.code == 0);
 }
 
 TEST_CASE("each point of a sweep equals the model file rewritten with that value") {
@@ -143,6 +179,19 @@ TEST_CASE("sweep --bounds: each cell's guaranteed range holds the exact values i
   CHECK(nlohmann::json::parse(run.out)["cells"].size() == 4);
   CHECK(run_mrsc("sweep " + example("aliasing/internal-state.yaml") + " --param 'O(S0, <y>)=0.1:0.5:4' --bounds").code == 2);
   CHECK(run_mrsc("sweep " + example("parametric/aliasing-noisy.yaml") + " --param alias=0.1:0.9:4 --bound-gap 1e-3").code == 2);
+}
+
+TEST_CASE("mrsc sweep: STEPS takes 1e1, and a parameter given twice is exit 2 naming it") {
+  const std::string model = example("parametric/aliasing-noisy.yaml");
+  const auto e1 = run_mrsc("sweep " + model + " --param alias=0.1:0.9:1e1 --json");
+  REQUIRE(e1.code == 0);
+  CHECK(nlohmann::json::parse(e1.out)["points"].size() == 11);
+  for (const std::string& twice : {std::string(" --param alias=0.1:0.9:4 --param alias=0.3"), std::string(" --param place=0.6 --param alias=0.1:0.9:4 --param place=0.7"),
+                                   std::string(" --param alias=0.3 --param alias=0.1:0.9:4")}) {
+    const auto r = run_mrsc("sweep " + model + twice);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("is given twice"));
+  }
 }
 
 TEST_CASE("a sweep split into shares and put back together is the single sweep, byte for byte") {

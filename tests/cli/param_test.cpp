@@ -79,6 +79,46 @@ TEST_CASE("option --param: errors are exit 2 naming the parameter", "[cli][param
   CHECK(malformed.code == 2);
 }
 
+TEST_CASE("option --param: a parameter given twice is exit 2 naming it, whatever the forms", "[cli][param]") {
+  // The last value silently winning would hide a typo in a script.
+  const std::string with = write("with.yaml", model("seen", "place", false));
+  for (const std::string& args : {"analyze " + with + " --param seen=1/5 --param seen=0.3", "check " + with + " --param place=1 --param place=0.5",
+                                  "simulate " + with + " --param seen=0.3 --param place=1 --param seen=0.3",
+                                  "analyze " + with + " --param seen=0.3 --param seen=0.2:0.4",
+                                  "analyze " + with + " --param seen=0.2:0.4 --param seen=0.3",
+                                  "analyze " + with + " --param seen=0.2:0.3 --param seen=0.2:0.4"}) {
+    CAPTURE(args);
+    const auto r = run_mrsc(args);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--param seen is given twice") || Catch::Contains("--param place is given twice"));
+  }
+}
+
+TEST_CASE("option --param LOW:HIGH: a box a probability leaves [0, 1] in is named at its file:line, as a value is", "[cli][param]") {
+  const std::string with = write("with.yaml", model("seen", "place", false));
+  // place has no declared range: at 1.5 (a value) and over [0, 1.5] (a box) the outcomes of <a> in S0
+  // (place, 1 - place, written on one line) leave [0, 1].
+  const auto value = run_mrsc("analyze " + with + " --param place=1.5 --json");
+  const auto box = run_mrsc("analyze " + with + " --param place=0:1.5 --json");
+  REQUIRE(value.code == 2);
+  REQUIRE(box.code == 2);
+  const auto v = nlohmann::json::parse(value.out)["error"], b = nlohmann::json::parse(box.out)["error"];
+  CHECK(b["file"] == with);
+  REQUIRE(b["line"].is_number());
+  CHECK(b["line"] == v["line"]);  // the act line of S0, where both outcomes are written
+  CHECK(b["line"].get<int>() > 0);
+  CHECK_THAT(b["message"].get<std::string>(), Catch::Contains("P(S0, <a>, ") && Catch::Contains("narrow the box"));
+  const auto text = run_mrsc("analyze " + with + " --param place=0:1.5");
+  CHECK_THAT(text.err, Catch::StartsWith(with + ":" + std::to_string(b["line"].get<int>()) + ":"));
+  // A box outside the declared range names the declaration (seen: line 4 of the file).
+  const auto declared = run_mrsc("analyze " + with + " --param seen=0:0.5 --json");
+  REQUIRE(declared.code == 2);
+  const auto d = nlohmann::json::parse(declared.out)["error"];
+  CHECK(d["file"] == with);
+  CHECK(d["line"] == 4);
+  CHECK_THAT(d["message"].get<std::string>(), Catch::Contains("outside the range [0.1, 0.9]"));
+}
+
 TEST_CASE("option --param is listed by every command that reads a model, and construction models carry the noise", "[cli][param]") {
   for (const char* c : {"check", "analyze", "simulate", "crosscheck", "export", "query", "synth", "color", "curves"}) {
     auto h = run_mrsc(std::string(c) + " --help");

@@ -130,4 +130,11 @@ TEST_CASE("parameter settings check names and ranges", "[parameters]") {
   CHECK_THROWS_WITH(apply_parameter_settings(m, {{"misread", mpq_class(3, 10)}}), Catch::Contains("outside the range [0.05, 0.2]"));
   // Unranged: any value, but the probabilities must stay in [0, 1] at the point.
   CHECK_THROWS_WITH(apply_parameter_settings(m, {{"p_slip", mpq_class(3)}}), Catch::Contains("outside [0, 1]") && Catch::Contains("p_slip=3"));
+  // The same name twice: refused, naming both values (the last would otherwise silently win), and
+  // the model is left as it was.
+  const mpq_class before = m.parameters[0].value;
+  CHECK_THROWS_WITH(apply_parameter_settings(m, {{"misread", mpq_class(1, 10)}, {"p_slip", mpq_class(1, 50)}, {"misread", mpq_class(3, 20)}}),
+                    Catch::Contains("--param misread is given twice (misread=0.1 and misread=0.15)"));
+  CHECK(m.parameters[0].value == before);
+  CHECK_NOTHROW(apply_parameter_settings(m, {{"misread", mpq_class(1, 10)}, {"p_slip", mpq_class(1, 50)}}));
 }
