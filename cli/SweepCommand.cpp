@@ -180,8 +180,9 @@ void register_sweep(CLI::App& app, Runner& run) {
                                      "points and print, from rank 0, exactly what one process prints (docs/scaling.md)");
   cmd->add_option("model", opt->model, "Model file (mrsc/1 YAML)")->required();
   cmd->add_option("--param", opt->params,
-                  "NAME=FROM:TO:STEPS: the parameter to sweep, STEPS equal steps (STEPS+1 points, both ends included); "
-                  "NAME=VALUE: a parameter held at VALUE. NAME is a declared parameter or a probability by name (O(S, x), act[K], ...); repeatable")
+                  "NAME=FROM:TO:STEPS: the parameter to sweep, STEPS equal steps (STEPS+1 points, both ends included; STEPS as 1000 or 1e3, "
+                  "FROM and TO exact as in a model file, 0.1, 1/3, 1e-400); NAME=VALUE: a parameter held at VALUE. NAME is a declared "
+                  "parameter or a probability by name (O(S, x), act[K], ...); repeatable, each NAME once")
       ->required()
       ->type_name("NAME=...");
   cmd->add_option("--robots", opt->robots, "Numbers of robots: a list and ranges, e.g. 2 or 1,2,5 or 2:6 (default: the file's)")->type_name("LIST");
