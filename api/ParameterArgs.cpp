@@ -18,7 +18,7 @@ std::pair<std::string, std::string> split(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-mpq_class number(const std::string& text, const std::string& part, const std::string& whole) {
+mpq_class number(const std::string& part, const std::string& whole) {
   std::string why;
   auto p = Probability::parse(part, &why);
   if (!p) throw InputError("--param '" + whole + "': '" + part + "' is not a number (" + why + ")");
@@ -76,14 +76,14 @@ ParameterSetting parse_parameter_setting(const std::string& text) {
   if (value.find(':') != std::string::npos)
     throw InputError("--param '" + text + "': NAME=LOW:HIGH gives an interval; intervals are for analyze --param (bounds), "
                      "here give one value, NAME=VALUE");
-  return ParameterSetting{name, number(value, value, text)};
+  return ParameterSetting{name, number(value, text)};
 }
 
 std::optional<ParameterInterval> parse_parameter_interval(const std::string& text) {
   auto [name, value] = split(text);
   const auto colon = value.find(':');
   if (colon == std::string::npos) return std::nullopt;
-  ParameterInterval out{name, number(value.substr(0, colon), value.substr(0, colon), text), number(value.substr(colon + 1), value.substr(colon + 1), text)};
+  ParameterInterval out{name, number(value.substr(0, colon), text), number(value.substr(colon + 1), text)};
   if (out.low > out.high) throw InputError("--param '" + text + "': the interval is empty (LOW > HIGH)");
   return out;
 }
