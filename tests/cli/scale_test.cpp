@@ -54,7 +54,7 @@ TEST_CASE("a time limit stops a chain build that never ends, in about the limit,
   }
 }
 
-TEST_CASE("--max-states stops the one huge round of a million robots from inside it, at once (defect 8)", "[cli][max-states]") {
+TEST_CASE("the --max-states guard stops the one huge round of a million robots from inside it, at once (defect 8)", "[cli][max-states]") {
   // Task 1's round from S3 walks 1e6 robots whose internal states are counted: ~1e12 key updates
   // before its 1e6 + 1 successors exist. The guard counts the successors the walk's keys lead to.
   const auto t0 = std::chrono::steady_clock::now();

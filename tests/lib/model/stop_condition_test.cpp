@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <csignal>
 #include <thread>
 
@@ -46,6 +47,11 @@ TEST_CASE("SIGINT and SIGTERM, once the handlers are installed, stop every poll 
   } catch (const StoppedError& e) {
     CHECK(e.why() == StoppedError::Why::Signal);
   }
+  // A second signal within 100 ms of the first is the same request delivered twice (GNU timeout
+  // signals the child, then its group); one later counts as a second request.
+  std::raise(SIGTERM);
+  CHECK(StopCondition::signals_received() == 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
   std::raise(SIGTERM);
   CHECK(StopCondition::signals_received() == 2);
   StopCondition::reset_signals();
