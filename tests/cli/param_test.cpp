@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <unistd.h>
+
 using mrsc::test::example;
 using mrsc::test::run_mrsc;
 
@@ -28,7 +30,9 @@ std::string model(const std::string& seen, const std::string& place, bool litera
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  auto dir = std::filesystem::temp_directory_path() / "mrsc-param-test";
+  // Per process: ctest runs each test case of this file as a process of its own, in parallel, and
+  // two of them writing one with.yaml read each other's half-written file.
+  auto dir = std::filesystem::temp_directory_path() / ("mrsc-param-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto path = (dir / name).string();
   std::FILE* f = std::fopen(path.c_str(), "w");

@@ -72,27 +72,32 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
   key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
-    if (max_targets_ > 0) count_successor(s, counts);
     slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
     out.target_sent.push_back(round_sent_);
     out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
     out.target_p.push_back(p);
+    if (max_targets_ > 0 && !counting_targets_ && (out.target_p.size() > max_targets_ || !successors_.empty())) {
+      counting_targets_ = true;  // catch up with the targets before this one
+      for (std::size_t i = 0; i + 1 < out.target_p.size(); ++i)
+        count_successor(out.target_state[i], out.target_counts.data() + i * counts.size(), counts.size(), out.target_sent[i]);
+    }
+    if (counting_targets_) count_successor(s, counts.data(), counts.size(), round_sent_);
   } else {
     out.target_p[slot - 1] += p;
   }
 }
 
 template <class Scalar>
-void RoundKernel<Scalar>::count_successor(StateId s, const std::vector<std::uint32_t>& counts) {
+void RoundKernel<Scalar>::count_successor(StateId s, const std::uint32_t* counts, std::size_t classes, std::uint32_t sent) {
   // The chain's own key of that state (ChainBuilder.cpp, intern): different segments of moves are
   // one chain state, and lumping adds up the robots of internal states that act alike.
-  successor_key_.assign(2 + counts.size(), 0u);
+  successor_key_.assign(2 + classes, 0u);
   successor_key_[0] = static_cast<std::uint32_t>(s);
-  successor_key_[1] = round_sent_;  // 0 unless the chain records the messages sent
-  if (lumping_) lumping_->canonicalize(s, counts.data(), successor_key_.data() + 2, counts.size());
-  else std::copy(counts.begin(), counts.end(), successor_key_.begin() + 2);
+  successor_key_[1] = sent;  // 0 unless the chain records the messages sent
+  if (lumping_) lumping_->canonicalize(s, counts, successor_key_.data() + 2, classes);
+  else std::copy(counts, counts + classes, successor_key_.begin() + 2);
   char& seen = successors_[successor_key_];
   if (seen) return;
   seen = 1;
@@ -162,7 +167,7 @@ void RoundKernel<Scalar>::count_walk_successors(const FlatKeyMap<Scalar>& layer,
     } else if (!next_values.empty()) {
       counts[static_cast<std::size_t>(next_values[0])] += robots;
     }
-    count_successor(static_cast<StateId>(key[0]), counts);
+    count_successor(static_cast<StateId>(key[0]), counts.data(), counts.size(), round_sent_);
   }
 }
 
@@ -202,6 +207,7 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   out.failure = Scalar(0);
   target_index_.clear();
   successors_.clear();
+  counting_targets_ = false;
   round_state_ = s;
 
   const auto& rules = outcomes_.rules(s);

@@ -97,7 +97,7 @@ private:
   void add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
-  void count_successor(StateId s, const std::vector<std::uint32_t>& counts);
+  void count_successor(StateId s, const std::uint32_t* counts, std::size_t classes, std::uint32_t sent);
   void count_walk_successors(const FlatKeyMap<Scalar>& layer, const std::vector<RobotOutcome<Scalar>>& types, IStateId m,
                              std::uint32_t left, const std::uint32_t* n, const std::vector<IStateId>& next_values,
                              const std::vector<std::size_t>& next_slot, bool track_counts, std::uint32_t full);
@@ -123,6 +123,10 @@ private:
   std::uint64_t max_targets_ = 0;  // 0: no bound
   const IStateLumping* lumping_ = nullptr;
   FlatKeyMap<char> successors_;   // per round: the distinct successor chain keys found so far
+  // Per round: every target so far is in successors_. Until a round has more targets than the guard
+  // (or its walk has counted successors), they are not counted: there are at most as many distinct
+  // successors as targets, so the guard cannot be passed, and the usual round pays nothing for it.
+  bool counting_targets_ = false;
   std::vector<std::uint32_t> successor_key_;
   std::uint64_t work_ = 0;         // enumeration steps, for polling stop_ every few thousand
   StateId round_state_ = 0;
