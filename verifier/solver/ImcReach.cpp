@@ -3,6 +3,7 @@
 #include "mrsc/verifier/solver/ImcReach.hpp"
 
 #include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/ImcGreedy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,14 +17,12 @@ struct Entry {
   int self;  // 1 for the row's own state
 };
 
-// One ulp outward after a round-to-nearest operation encloses its exact result (as in
-// verifier/chain/Interval.hpp); exact zeros and ones stay exact.
-double down(double x) { return x == 0.0 ? x : std::nextafter(x, -std::numeric_limits<double>::infinity()); }
-double up(double x) { return x == 0.0 ? x : std::nextafter(x, std::numeric_limits<double>::infinity()); }
-double mul_down(double a, double b) { return a == 0.0 || b == 0.0 || a == 1.0 || b == 1.0 ? a * b : down(a * b); }
-double mul_up(double a, double b) { return a == 0.0 || b == 0.0 || a == 1.0 || b == 1.0 ? a * b : up(a * b); }
-double add_down(double a, double b) { return b == 0.0 ? a : a == 0.0 ? b : down(a + b); }
-double add_up(double a, double b) { return b == 0.0 ? a : a == 0.0 ? b : up(a + b); }
+using imc::add_down;
+using imc::add_up;
+using imc::down;
+using imc::mul_down;
+using imc::mul_up;
+using imc::up;
 
 // The row as (value, low, high), lows and highs clamped to [0, 1] (every true entry is a probability).
 void row_entries(const IntervalChain& c, int i, const std::vector<double>& v, std::vector<Entry>& out) {
@@ -41,31 +40,9 @@ void row_entries(const IntervalChain& c, int i, const std::vector<double>& v, st
   push(0.0, c.rest_lo[static_cast<std::size_t>(i)], c.rest_hi[static_cast<std::size_t>(i)], 0);
 }
 
-// The greedy optimum over {l <= p <= u, sum p = 1} of sum p v, rounded so that the result is <= the
-// true minimum (maximize = false) or >= the true maximum. For the min: every product and sum rounded
-// down, the remaining mass 1 - sum l rounded down and the room u - l of each entry rounded up; the
-// filling lowest-first is increasing in the mass and non-increasing in the room, so each rounding
-// only lowers the result. The max mirrors it.
+// The greedy optimum of the row (ImcGreedy.hpp), within [0, 1] where every value is a probability.
 double greedy_value(std::vector<Entry>& row, bool maximize) {
-  if (maximize)
-    std::sort(row.begin(), row.end(), [](const Entry& a, const Entry& b) { return a.v > b.v; });
-  else
-    std::sort(row.begin(), row.end(), [](const Entry& a, const Entry& b) { return a.v < b.v; });
-  double value = 0.0, low_sum = 0.0;
-  for (const Entry& e : row) {
-    value = maximize ? add_up(value, mul_up(e.l, e.v)) : add_down(value, mul_down(e.l, e.v));
-    low_sum = maximize ? add_down(low_sum, e.l) : add_up(low_sum, e.l);
-  }
-  double left = maximize ? up(1.0 - low_sum) : down(1.0 - low_sum);
-  if (low_sum == 0.0) left = 1.0;
-  for (const Entry& e : row) {
-    if (!(left > 0.0)) break;
-    const double room = e.u == e.l ? 0.0 : up(e.u - e.l);
-    const double take = std::min(room, left);
-    if (take <= 0.0) continue;
-    value = maximize ? add_up(value, mul_up(take, e.v)) : add_down(value, mul_down(take, e.v));
-    left = take == left ? 0.0 : (maximize ? up(left - take) : down(left - take));
-  }
+  const double value = imc::greedy_value(row, maximize);
   return maximize ? std::min(value, 1.0) : std::max(value, 0.0);
 }
 
@@ -82,10 +59,7 @@ double closed_form_candidate(std::vector<Entry> row, bool maximize) {
     else
       others.push_back(e);
   }
-  if (maximize)
-    std::sort(others.begin(), others.end(), [](const Entry& a, const Entry& b) { return a.v > b.v; });
-  else
-    std::sort(others.begin(), others.end(), [](const Entry& a, const Entry& b) { return a.v < b.v; });
+  imc::order(others, maximize);
   double best = maximize ? 0.0 : 1.0;
   bool any = false;
   std::vector<double> p(others.size());

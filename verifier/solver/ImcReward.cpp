@@ -3,6 +3,7 @@
 #include "mrsc/verifier/solver/ImcReward.hpp"
 
 #include "mrsc/verifier/solver/Components.hpp"
+#include "mrsc/verifier/solver/ImcGreedy.hpp"
 
 #include <Eigen/Dense>
 
@@ -13,7 +14,6 @@
 namespace mrsc::solver {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // How far a candidate is moved (relatively) before its check: moving x by d gains an absolute margin
 // of about d in the check, which must beat the rounding, about 1e-16 x per term and the cancellation in
 // the row's remaining mass 1 - sum(lows); so a large E (a slow self-loop) needs a larger d.
@@ -24,22 +24,14 @@ struct Entry {
   int to;  // the transient successor, or -1 for the goal and the rest (value 0)
 };
 
-// Outward rounding by one ulp after a round-to-nearest operation (as in ImcReach.cpp), here on values
-// in [0, +inf]: an infinity stays one, and 0 * inf is 0 (an entry that carries no mass adds nothing).
-double down(double x) { return x == 0.0 || std::isinf(x) ? x : std::nextafter(x, -kInf); }
-double up(double x) { return x == 0.0 || std::isinf(x) ? x : std::nextafter(x, kInf); }
-double mul_down(double a, double b) {
-  if (a == 0.0 || b == 0.0) return 0.0;
-  if (std::isinf(a) || std::isinf(b)) return kInf;
-  return a == 1.0 || b == 1.0 ? a * b : down(a * b);
-}
-double mul_up(double a, double b) {
-  if (a == 0.0 || b == 0.0) return 0.0;
-  if (std::isinf(a) || std::isinf(b)) return kInf;
-  return a == 1.0 || b == 1.0 ? a * b : up(a * b);
-}
-double add_down(double a, double b) { return b == 0.0 ? a : a == 0.0 ? b : down(a + b); }
-double add_up(double a, double b) { return b == 0.0 ? a : a == 0.0 ? b : up(a + b); }
+using imc::add_down;
+using imc::add_up;
+using imc::down;
+using imc::kInf;
+using imc::mul_down;
+using imc::mul_up;
+using imc::order;
+using imc::up;
 
 void row_entries(const IntervalChain& c, int i, const std::vector<double>& v, std::vector<Entry>& out) {
   out.clear();
@@ -57,35 +49,8 @@ void row_entries(const IntervalChain& c, int i, const std::vector<double>& v, st
   push(0.0, c.rest_lo[s], c.rest_hi[s], -1);
 }
 
-void order(std::vector<Entry>& row, bool maximize) {
-  if (maximize)
-    std::stable_sort(row.begin(), row.end(), [](const Entry& a, const Entry& b) { return a.v > b.v; });
-  else
-    std::stable_sort(row.begin(), row.end(), [](const Entry& a, const Entry& b) { return a.v < b.v; });
-}
-
-// The greedy optimum of sum p v over {l <= p <= u, sum p = 1}, rounded below the true minimum or
-// above the true maximum exactly as ImcReach.cpp's greedy_value argues (values >= 0, so less mass
-// lowers the filling and more room for the lowest-valued entries lowers it too).
-double greedy_value(std::vector<Entry>& row, bool maximize) {
-  order(row, maximize);
-  double value = 0.0, low_sum = 0.0;
-  for (const Entry& e : row) {
-    value = maximize ? add_up(value, mul_up(e.l, e.v)) : add_down(value, mul_down(e.l, e.v));
-    low_sum = maximize ? add_down(low_sum, e.l) : add_up(low_sum, e.l);
-  }
-  double left = maximize ? up(1.0 - low_sum) : down(1.0 - low_sum);
-  if (low_sum == 0.0) left = 1.0;
-  for (const Entry& e : row) {
-    if (!(left > 0.0)) break;
-    const double room = e.u == e.l ? 0.0 : up(e.u - e.l);
-    const double take = std::min(room, left);
-    if (take <= 0.0) continue;
-    value = maximize ? add_up(value, mul_up(take, e.v)) : add_down(value, mul_down(take, e.v));
-    left = take == left ? 0.0 : (maximize ? up(left - take) : down(left - take));
-  }
-  return value;
-}
+// The greedy optimum of the row (ImcGreedy.hpp; values >= 0, +inf allowed).
+double greedy_value(std::vector<Entry>& row, bool maximize) { return imc::greedy_value(row, maximize); }
 
 // The same greedy distribution in plain doubles (a policy for the candidate's linear solve), aligned
 // with the row as ordered.
