@@ -34,14 +34,36 @@ double prism_like_success(const std::string& prefix) {
     REQUIRE(tra >> a >> b >> p);
     rows[static_cast<std::size_t>(a)].emplace_back(b, p);
   }
-  // Summed left to right in file order, a row with a self-loop is exactly 1 (SelfLoop.hpp); one
-  // without is as the chain has it.
+  // Summed left to right in file order, a row with a self-loop is exactly 1 (SelfLoop.hpp), or no
+  // double in the self-loop's place makes it 1 (a rounding tie earlier in the row): proved here, the
+  // sum growing with the self-loop, by 64 doubles either side. A row without one is as the chain has it.
   for (std::size_t a = 0; a < rows.size(); ++a) {
-    double s = 0;
+    double s = 0, self = -1;
     bool loop = false;
-    for (const auto& e : rows[a]) s += e.second, loop = loop || e.first == static_cast<int>(a);
-    if (loop) CHECK(s == 1.0);
-    else CHECK(s == Approx(1.0).margin(1e-12));
+    for (const auto& e : rows[a]) {
+      s += e.second;
+      if (e.first == static_cast<int>(a)) loop = true, self = e.second;
+    }
+    if (!loop) {
+      CHECK(s == Approx(1.0).margin(1e-12));
+      continue;
+    }
+    if (s == 1.0) continue;
+    auto with = [&](double x) {
+      double t = 0;
+      for (const auto& e : rows[a]) t += e.first == static_cast<int>(a) ? x : e.second;
+      return t;
+    };
+    INFO("row " << a << " sums to " << s);
+    CHECK(std::abs(s - 1.0) <= 0x1p-52);
+    double lo = self, hi = self;
+    for (int k = 0; k < 64; ++k) {
+      lo = std::nextafter(lo, 0.0), hi = std::nextafter(hi, 2.0);
+      CHECK(with(lo) != 1.0);
+      CHECK(with(hi) != 1.0);
+    }
+    CHECK(with(lo) < 1.0);
+    CHECK(with(hi) > 1.0);
   }
   std::string header;
   std::getline(lab, header);
