@@ -193,27 +193,35 @@ IntervalChain to_chain(const Case& c) {
 
 }  // namespace
 
+// The brute force: min and max of solve(n, rows, policy) per state over every vertex policy (one
+// vertex of each row's polytope per state), by enumerating them all like an odometer.
+template <class Solve>
+std::pair<std::vector<double>, std::vector<double>> vertex_extremes(const Case& c, Solve solve) {
+  std::vector<std::vector<std::vector<double>>> verts;
+  for (const Row& r : c.rows) verts.push_back(vertices(r));
+  std::vector<double> lo(c.n, std::numeric_limits<double>::infinity()), hi(c.n, -1.0);
+  std::vector<std::size_t> pick(c.n, 0);
+  for (;;) {
+    std::vector<std::vector<double>> p;
+    for (int i = 0; i < c.n; ++i) p.push_back(verts[i][pick[i]]);
+    const auto x = solve(c.n, c.rows, p);
+    for (int i = 0; i < c.n; ++i) {
+      lo[i] = std::min(lo[i], x[i]);
+      hi[i] = std::max(hi[i], x[i]);
+    }
+    int k = 0;
+    while (k < c.n && ++pick[k] == verts[k].size()) pick[k++] = 0;
+    if (k == c.n) break;
+  }
+  return {lo, hi};
+}
+
 TEST_CASE("imc_reach_bounds equals min and max over every vertex policy", "[imc]") {
   std::mt19937 g(20260105);
   int tight = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Case c = random_case(g);
-    std::vector<std::vector<std::vector<double>>> verts;
-    for (const Row& r : c.rows) verts.push_back(vertices(r));
-    std::vector<double> lo(c.n, 2.0), hi(c.n, -1.0);
-    std::vector<std::size_t> pick(c.n, 0);
-    for (;;) {
-      std::vector<std::vector<double>> p;
-      for (int i = 0; i < c.n; ++i) p.push_back(verts[i][pick[i]]);
-      const auto x = reach(c.n, c.rows, p);
-      for (int i = 0; i < c.n; ++i) {
-        lo[i] = std::min(lo[i], x[i]);
-        hi[i] = std::max(hi[i], x[i]);
-      }
-      int k = 0;
-      while (k < c.n && ++pick[k] == verts[k].size()) pick[k++] = 0;
-      if (k == c.n) break;
-    }
+    const auto [lo, hi] = vertex_extremes(c, reach);
     const ImcBounds b = imc_reach_bounds(to_chain(c));
     INFO("trial " << trial << " states " << c.n);
     for (int i = 0; i < c.n; ++i) {
@@ -255,23 +263,7 @@ TEST_CASE("imc_rounds_bounds equals min and max of E[steps] over every vertex po
   int finite_max = 0, infinite_max = 0, infinite_min = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Case c = random_case(g);
-    std::vector<std::vector<std::vector<double>>> verts;
-    for (const Row& r : c.rows) verts.push_back(vertices(r));
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> lo(c.n, inf), hi(c.n, -1.0);
-    std::vector<std::size_t> pick(c.n, 0);
-    for (;;) {
-      std::vector<std::vector<double>> p;
-      for (int i = 0; i < c.n; ++i) p.push_back(verts[i][pick[i]]);
-      const auto x = steps(c.n, c.rows, p);
-      for (int i = 0; i < c.n; ++i) {
-        lo[i] = std::min(lo[i], x[i]);
-        hi[i] = std::max(hi[i], x[i]);
-      }
-      int k = 0;
-      while (k < c.n && ++pick[k] == verts[k].size()) pick[k++] = 0;
-      if (k == c.n) break;
-    }
+    const auto [lo, hi] = vertex_extremes(c, steps);
     const ImcRoundsBounds b = imc_rounds_bounds(to_chain(c));
     INFO("trial " << trial << " states " << c.n);
     for (int i = 0; i < c.n; ++i) {
