@@ -6,7 +6,11 @@
 #include "mrsc/verifier/solver/RationalSolver.hpp"
 #include "mrsc/verifier/solver/SolverFactory.hpp"
 
+#include <future>
 #include <memory>
+#include <thread>
+#include <utility>
+#include <variant>
 #include <sstream>
 
 namespace mrsc {
@@ -19,17 +23,41 @@ struct Solver;
 
 template <>
 struct Solver<double> {
-  explicit Solver(const solver::SolverOptions& o) : impl(solver::make_solver(o)) {}
-  solver::SolveResult forward(const TransientSystem<double>& s, const Columns<double>& B, Columns<double>& X) {
-    return impl->solve(s.Q, s.exit, s.components, B, X);
+  explicit Solver(const solver::SolverOptions& o) : options(o), impl(solver::make_solver(o)) {}
+  // Both solves of one system: checked once (check_system), then the forward solve here and the
+  // adjoint on a second solver of its own, side by side on a second thread when the machine has one
+  // (each solver keeps its own workspaces; the answers are those of one thread, bit for bit).
+  std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<double>& s, const Columns<double>& B,
+                                                           Columns<double>& X, const Columns<double>& C,
+                                                           Columns<double>& Y) {
+    auto checked = solver::check_system(s.Q, s.exit, s.components, options);
+    if (auto* refused = std::get_if<solver::SolveResult>(&checked)) return {*refused, *refused};
+    const solver::CheckedSystem& system = std::get<solver::CheckedSystem>(checked);
+    std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);
+    if (!side_by_side()) {
+      solver::SolveResult r = impl->solve(system, B, X);
+      return {r, r.ok() ? second->solve_transposed(system, C, Y) : r};
+    }
+    // std::async: an exception of the adjoint (StoppedError from --time-limit) reaches this thread.
+    auto adjoint = std::async(std::launch::async, [&] { return second->solve_transposed(system, C, Y); });
+    solver::SolveResult r;
+    try {
+      r = impl->solve(system, B, X);
+    } catch (...) {
+      adjoint.wait();
+      throw;
+    }
+    return {r, adjoint.get()};
   }
-  solver::SolveResult adjoint(const TransientSystem<double>& s, const Columns<double>& C, Columns<double>& Y) {
-    return impl->solve_transposed(s.Q, s.exit, s.components, C, Y);
+  bool side_by_side() const {
+    if (options.threads == 1) return false;
+    return options.threads > 1 || std::thread::hardware_concurrency() > 1;
   }
   solver::SolveResult adjoint(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& C, Columns<double>& Y) {
     return impl->solve_transposed(Q, exit, C, Y);
   }
   std::string name() const { return std::string(impl->name()); }
+  solver::SolverOptions options;
   std::unique_ptr<solver::LinearSolver> impl;
 };
 
@@ -41,11 +69,12 @@ struct Solver<mpq_class> {
     return o;
   }
   explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
-  solver::SolveResult forward(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& B, Columns<mpq_class>& X) {
-    return impl.solve(s.own, s.exit, s.components, B, X);
-  }
-  solver::SolveResult adjoint(const TransientSystem<mpq_class>& s, const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
-    return impl.solve_transposed(s.own, s.exit, s.components, C, Y);
+  // Rationals one after the other: each solve checks the system exactly itself.
+  std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<mpq_class>& s,
+                                                           const Columns<mpq_class>& B, Columns<mpq_class>& X,
+                                                           const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
+    solver::SolveResult r = impl.solve(s.own, s.exit, s.components, B, X);
+    return {r, r.ok() ? impl.solve_transposed(s.own, s.exit, s.components, C, Y) : r};
   }
   std::string name() const { return "rational"; }
   solver::RationalSolver impl;
@@ -82,13 +111,12 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
     B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
     B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
   }
-  // One solver for both solves, and the components of the chain's own search (TransientSystem.cpp):
-  // the chain is searched once, and the solver's scratch serves the adjoint solve again.
-  auto r = solver.forward(sys, B, out.forward);
-  require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
+  // Both solves take the components of the chain's own search (TransientSystem.cpp): the chain is
+  // searched once, and in doubles checked once for both.
   Columns<Scalar> C(1, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0))), Y;
   C[0][static_cast<std::size_t>(out.start)] = Scalar(1);
-  auto r2 = solver.adjoint(sys, C, Y);
+  const auto [r, r2] = solver.both(sys, B, out.forward, C, Y);
+  require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
   require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
   out.visits = std::move(Y[0]);
   out.residual = std::max(r.residual, r2.residual);

@@ -26,10 +26,32 @@ bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int
   double d = exit[i];
   const std::int64_t begin = Q.row_begin[i], end = Q.row_begin[i + 1];
   if (transposed) {
+    // x_i holds its right-hand side plus what its predecessors pushed: divide, then push x_i on to
+    // the successors' right-hand sides (the row again, now in cache).
     for (std::int64_t e = begin; e < end; ++e)
       if (Q.col[e] != i) d += Q.val[e];
     if (d == 0) return false;
-    for (std::size_t r = 0; r < columns; ++r) p.x[r][i] /= d;
+    if constexpr (K > 0) {
+      double xi[K];
+      double* x[K];
+      for (std::size_t r = 0; r < K; ++r) {
+        x[r] = p.x[r];
+        xi[r] = x[r][i] /= d;
+      }
+      for (std::int64_t e = begin; e < end; ++e) {
+        const int j = Q.col[e];
+        if (j == i) continue;
+        const double q = Q.val[e];
+        for (std::size_t r = 0; r < K; ++r) x[r][j] += q * xi[r];
+      }
+    } else {
+      for (std::size_t r = 0; r < columns; ++r) p.x[r][i] /= d;
+      for (std::int64_t e = begin; e < end; ++e) {
+        const int j = Q.col[e];
+        if (j == i) continue;
+        for (std::size_t r = 0; r < columns; ++r) p.x[r][j] += Q.val[e] * p.x[r][i];
+      }
+    }
     return true;
   }
   if constexpr (K > 0) {
@@ -163,11 +185,11 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
       ++(m <= kDenseLimit ? counts.dense : counts.sparse);
     }
 
-    if (transposed)  // push the solved values into the successors' right-hand sides
+    if (transposed && m > 1)  // push the solved values into the successors' right-hand sides (a single state pushed its own)
       for (const int i : members)
         for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
           const int j = Q.col[e];
-          if (j != i && (m == 1 || scc.component[j] != c))
+          if (j != i && scc.component[j] != c)
             for (std::size_t r = 0; r < columns; ++r) p.x[r][j] += Q.val[e] * p.x[r][i];
         }
   }

@@ -40,14 +40,14 @@ CsrMatrix<double> off_diagonal(const CsrView<double>& Q, bool transposed) {
 
 SolveResult IterativeSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                  const SccResult* components, const Columns<double>& B, Columns<double>& X,
-                                 bool transposed) {
+                                 bool transposed, const CheckedSystem* checked) {
   if (!(options_.tolerance >= 0) || !std::isfinite(options_.tolerance) || options_.max_iterations < 0) {
     X.clear();
     return SolveResult{SolveStatus::InvalidInput, 0.0, 0,
                        "the iterative solver needs a tolerance >= 0 and an iteration limit >= 0"};
   }
   SolveComponents found;
-  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, checked, found, X)) return *refused;
   X.assign(B.size(), std::vector<double>(static_cast<std::size_t>(Q.n), 0.0));
   if (Q.n == 0) return finish_solve(SolveStatus::Converged, "empty system", 0, Q, exit, B, X, transposed, options_);
 

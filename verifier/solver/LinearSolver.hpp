@@ -4,6 +4,7 @@
 
 #include "mrsc/verifier/solver/Components.hpp"
 #include "mrsc/verifier/solver/SolveResult.hpp"
+#include "mrsc/verifier/solver/SolveSteps.hpp"
 #include "mrsc/verifier/solver/SparseSystem.hpp"
 #include "mrsc/verifier/solver/SystemChecks.hpp"
 
@@ -59,11 +60,28 @@ public:
     return run(Q, exit, &components, C, Y, true);
   }
 
+  // The same two solves of a system checked once by check_system (SolveSteps.hpp): only the
+  // right-hand sides are checked, and each solve still has its residual verdict. Analyze's forward
+  // and adjoint solves take this, each on its own solver so that they can run side by side.
+  SolveResult solve(const CheckedSystem& system, const Columns<double>& B, Columns<double>& X) {
+    return run(system.Q(), system.exit(), &system.components(), B, X, false, &system);
+  }
+  SolveResult solve_transposed(const CheckedSystem& system, const Columns<double>& C, Columns<double>& Y) {
+    return run(system.Q(), system.exit(), &system.components(), C, Y, true, &system);
+  }
+
 private:
   // What each backend implements: A X = B, or Aᵀ X = B when transposed; components is null when the
-  // caller does not know them. A backend may keep workspaces between calls (not for concurrent use).
+  // caller does not know them; checked is the CheckedSystem of Q when it was checked already (then
+  // check_before_solve checks only B). A backend may keep workspaces between calls (not for
+  // concurrent use).
   virtual SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
-                          const Columns<double>& B, Columns<double>& X, bool transposed) = 0;
+                          const Columns<double>& B, Columns<double>& X, bool transposed,
+                          const CheckedSystem* checked) = 0;
+  SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
+                  const Columns<double>& B, Columns<double>& X, bool transposed) {
+    return run(Q, exit, components, B, X, transposed, nullptr);
+  }
 
   // A matrix is viewed only once its arrays are known to fit (find_structure_problem).
   SolveResult checked(const CsrMatrix<double>& Q, const std::vector<double>& exit, const SccResult* components,

@@ -12,9 +12,9 @@
 namespace mrsc::solver {
 
 SolveResult LuSolver::run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
-                          const Columns<double>& B, Columns<double>& X, bool transposed) {
+                          const Columns<double>& B, Columns<double>& X, bool transposed, const CheckedSystem* checked) {
   SolveComponents found;
-  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, checked, found, X)) return *refused;
   X.assign(B.size(), std::vector<double>(Q.n, 0.0));
   if (Q.n == 0) return finish_solve(SolveStatus::Converged, "empty system", 0, Q, exit, B, X, transposed, options_);
 

@@ -15,7 +15,8 @@ public:
 
 private:
   SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
-                  const Columns<double>& B, Columns<double>& X, bool transposed) override;
+                  const Columns<double>& B, Columns<double>& X, bool transposed,
+                  const CheckedSystem* checked) override;
   SolverOptions options_;
 };
 

@@ -28,9 +28,9 @@ double nearest(const mpq_class& q) {
 
 SolveResult RationalDoubleSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                       const SccResult* components, const Columns<double>& B, Columns<double>& X,
-                                      bool transposed) {
+                                      bool transposed, const CheckedSystem* checked) {
   SolveComponents found;  // the double checks first: NaN and infinity have no rational value
-  if (auto refused = check_before_solve(Q, exit, B, options_, components, found, X)) return *refused;
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, checked, found, X)) return *refused;
 
   const auto nnz = static_cast<std::size_t>(Q.nonzeros());
   CsrMatrix<mpq_class> exact_Q{Q.n, std::vector<std::int64_t>(Q.row_begin, Q.row_begin + (Q.n > 0 ? Q.n + 1 : 0)),

@@ -9,37 +9,66 @@
 
 namespace mrsc::solver {
 
+namespace {
+
+SolveResult refused(SolveStatus status, std::string why, Columns<double>& X) {
+  X.clear();
+  return SolveResult{status, 0.0, 0, std::move(why)};
+}
+
+std::optional<SolveResult> residual_limit_problem(const SolverOptions& options, Columns<double>& X) {
+  if (!(options.residual_limit >= 0))
+    return refused(SolveStatus::InvalidInput, "the residual limit must be a number >= 0", X);
+  return std::nullopt;
+}
+
+// The closed-class test on components known to be Q's.
+std::optional<SolveResult> closed_class_problem(const CsrView<double>& Q, const std::vector<double>& exit,
+                                                const SccResult& scc, Columns<double>& X) {
+  if (const int c = find_closed_component(Q, exit, scc); c >= 0)
+    return refused(SolveStatus::Singular,
+                   "I - Q is singular: " + describe_component(scc, c) +
+                       " never leave (exit 0 and no transition out): a closed class, not transient",
+                   X);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& B, const SolverOptions& options,
                                               const SccResult* given, SolveComponents& components,
                                               Columns<double>& X) {
-  if (!(options.residual_limit >= 0)) {
-    X.clear();
-    return SolveResult{SolveStatus::InvalidInput, 0.0, 0, "the residual limit must be a number >= 0"};
-  }
-  if (auto problem = find_input_problem(Q, exit, B, options.row_sum_tolerance)) {
-    X.clear();
-    return SolveResult{SolveStatus::InvalidInput, 0.0, 0, *problem};
-  }
+  if (auto problem = residual_limit_problem(options, X)) return problem;
+  if (auto problem = find_input_problem(Q, exit, B, options.row_sum_tolerance))
+    return refused(SolveStatus::InvalidInput, *problem, X);
   // Any successors-first numbering serves the sweep and the closed-class test: a chain already in
   // topological order is recognised by one look at its columns, without a search.
   if (given) {
-    if (auto misfit = components_misfit(Q, *given)) {
-      X.clear();
-      return SolveResult{SolveStatus::InvalidInput, 0.0, 0, "the components given are wrong: " + *misfit};
-    }
+    if (auto misfit = components_misfit(Q, *given))
+      return refused(SolveStatus::InvalidInput, "the components given are wrong: " + *misfit, X);
     components.used = given;
   } else {
     solve_order_components(Q, components.found, components.workspace);
     components.used = &components.found;
   }
-  const SccResult& scc = *components.used;
-  if (const int c = find_closed_component(Q, exit, scc); c >= 0) {
-    X.clear();
-    return SolveResult{SolveStatus::Singular, 0.0, 0,
-                       "I - Q is singular: " + describe_component(scc, c) +
-                           " never leave (exit 0 and no transition out): a closed class, not transient"};
-  }
+  return closed_class_problem(Q, exit, *components.used, X);
+}
+
+std::variant<CheckedSystem, SolveResult> check_system(const CsrView<double>& Q, const std::vector<double>& exit,
+                                                      const SccResult& components, const SolverOptions& options) {
+  SolveComponents used;
+  Columns<double> none;
+  if (auto problem = check_before_solve(Q, exit, Columns<double>{}, options, &components, used, none)) return *problem;
+  return CheckedSystem(Q, exit, components);
+}
+
+std::optional<SolveResult> check_before_solve(const CheckedSystem& system, const Columns<double>& B,
+                                              const SolverOptions& options, SolveComponents& components,
+                                              Columns<double>& X) {
+  if (auto problem = residual_limit_problem(options, X)) return problem;
+  if (auto problem = find_rhs_problem(system.Q().n, B)) return refused(SolveStatus::InvalidInput, *problem, X);
+  components.used = &system.components();
   return std::nullopt;
 }
 

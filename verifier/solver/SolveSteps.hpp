@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace mrsc::solver {
@@ -21,6 +22,32 @@ struct SolveComponents {
   const SccResult* used = nullptr;  // the caller's components, or &found
 };
 
+// A system (Q, exit, its components) that passed every check a solve makes of it: the input check,
+// the exact check that the components are Q's, and the closed-class test. Solves of it
+// (LinearSolver::solve(const CheckedSystem&, ...)) check only their right-hand sides, so that
+// analyze's forward and adjoint solves do not check one million transitions twice. Made only by
+// check_system; it views its arguments, which must outlive it unchanged.
+class CheckedSystem {
+public:
+  const CsrView<double>& Q() const { return Q_; }
+  const std::vector<double>& exit() const { return *exit_; }
+  const SccResult& components() const { return *components_; }
+
+private:
+  CheckedSystem(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& components)
+      : Q_(Q), exit_(&exit), components_(&components) {}
+  friend std::variant<CheckedSystem, SolveResult> check_system(const CsrView<double>&, const std::vector<double>&,
+                                                               const SccResult&, const SolverOptions&);
+  CsrView<double> Q_;
+  const std::vector<double>* exit_;
+  const SccResult* components_;
+};
+
+// The checks of check_before_solve on a system with its components given, once for every solve of
+// it: the CheckedSystem, or the InvalidInput or Singular result every solve of it would give.
+std::variant<CheckedSystem, SolveResult> check_system(const CsrView<double>& Q, const std::vector<double>& exit,
+                                                      const SccResult& components, const SolverOptions& options);
+
 // InvalidInput or Singular (with X cleared) when the system cannot be solved, else nullopt, with
 // components.used pointing to Q's components: `given` after an exact check that they are Q's
 // (components_misfit: a misfit is InvalidInput), or, when given is null, found here.
@@ -28,6 +55,19 @@ std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const st
                                               const Columns<double>& B, const SolverOptions& options,
                                               const SccResult* given, SolveComponents& components,
                                               Columns<double>& X);
+// The same for a CheckedSystem: the residual limit and the right-hand sides only.
+std::optional<SolveResult> check_before_solve(const CheckedSystem& system, const Columns<double>& B,
+                                              const SolverOptions& options, SolveComponents& components,
+                                              Columns<double>& X);
+// What a backend calls: the second form when the system was checked already (checked not null, and
+// then Q, exit and given are its own), else the first.
+inline std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
+                                                     const Columns<double>& B, const SolverOptions& options,
+                                                     const SccResult* given, const CheckedSystem* checked,
+                                                     SolveComponents& components, Columns<double>& X) {
+  return checked ? check_before_solve(*checked, B, options, components, X)
+                 : check_before_solve(Q, exit, B, options, given, components, X);
+}
 
 // The result of a backend's attempt: measures ‖A X − B‖∞ (transposed: ‖Aᵀ X − B‖∞) and turns
 // Converged into ResidualTooLarge when it exceeds options.residual_limit or is not finite.

@@ -71,6 +71,21 @@ std::optional<std::string> structure_problem(const CsrMatrix<Scalar>& Q) {
   return std::nullopt;
 }
 
+// Every right-hand side of length n with entries rhs_problem accepts.
+template <class Scalar>
+std::optional<std::string> rhs_columns_problem(int n, const Columns<Scalar>& rhs) {
+  for (std::size_t k = 0; k < rhs.size(); ++k) {
+    if (rhs[k].size() != static_cast<std::size_t>(n))
+      return "right-hand side " + std::to_string(k) + " has " + std::to_string(rhs[k].size()) +
+             " entries, expected n = " + std::to_string(n);
+    for (int i = 0; i < n; ++i)
+      if (!plain_rhs(rhs[k][i]))
+        if (auto why = rhs_problem(rhs[k][i]))
+          return "right-hand side " + std::to_string(k) + ", entry " + std::to_string(i) + " " + *why;
+  }
+  return std::nullopt;
+}
+
 // Everything else, on a view: offsets, column range, entries, row sums, right-hand sides.
 template <class Scalar>
 std::optional<std::string> value_problem(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit,
@@ -109,16 +124,7 @@ std::optional<std::string> value_problem(const CsrView<Scalar>& Q, const std::ve
              ", not 1 (Q must be substochastic with exit_i = 1 - sum_j Q_ij)";
   }
 
-  for (std::size_t k = 0; k < rhs.size(); ++k) {
-    if (rhs[k].size() != static_cast<std::size_t>(n))
-      return "right-hand side " + std::to_string(k) + " has " + std::to_string(rhs[k].size()) +
-             " entries, expected n = " + std::to_string(n);
-    for (int i = 0; i < n; ++i)
-      if (!plain_rhs(rhs[k][i]))
-        if (auto why = rhs_problem(rhs[k][i]))
-        return "right-hand side " + std::to_string(k) + ", entry " + std::to_string(i) + " " + *why;
-  }
-  return std::nullopt;
+  return rhs_columns_problem(n, rhs);
 }
 
 template <class Scalar>
@@ -214,6 +220,8 @@ std::optional<std::string> find_input_problem(const CsrView<double>& Q, const st
 
 std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q) { return structure_problem(Q); }
 
+std::optional<std::string> find_rhs_problem(int n, const Columns<double>& rhs) { return rhs_columns_problem(n, rhs); }
+
 std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
                                               const std::vector<mpq_class>& exit,
                                               const Columns<mpq_class>& rhs, double row_sum_tolerance) {
@@ -264,8 +272,8 @@ double forward_residual(const CsrView<double>& Q, const std::vector<double>& exi
 }  // namespace
 
 // The double residual without a matrix of residuals: A X − B row by row (forward_residual); for
-// Aᵀ X − B, whose rows gather from every row of Q, one scratch vector per column, with the arithmetic
-// of system_residual: (A_ii x_i − b_i) − Σ_{j≠i} Q_ij x_j in entry order.
+// Aᵀ X − B, whose rows gather from every row of Q, one scratch vector per column filled in one pass
+// over Q (the same terms as system_residual's, summed in another order).
 double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed, std::vector<double>& scratch) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -287,17 +295,26 @@ double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, c
     if (!std::isfinite(v)) worst = kInfinity;
     else worst = std::max(worst, std::fabs(v));
   };
-  scratch.resize(columns * n);
-  for (int i = 0; i < Q.n; ++i) {
-    const double d = system_diagonal(Q, exit, i);
-    for (std::size_t k = 0; k < columns; ++k) scratch[k * n + i] = d * X[k][i] - B[k][i];
-  }
-  for (int i = 0; i < Q.n; ++i)
-    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
-      const int j = Q.col[e];
-      if (j == i) continue;
-      for (std::size_t k = 0; k < columns; ++k) scratch[k * n + j] -= Q.val[e] * X[k][i];
+  // One pass over Q: row i gives its diagonal (summed as system_diagonal does) and pushes
+  // −Q_ij x_i to every r_j, then adds A_ii x_i − b_i to r_i.
+  scratch.assign(columns * n, 0.0);
+  for (std::size_t k = 0; k < columns; ++k) {  // a column at a time: plain arrays in the inner loop
+    double* r = scratch.data() + k * n;
+    const double* x = X[k].data();
+    const double* b = B[k].data();
+    for (int i = 0; i < Q.n; ++i) {
+      double d = exit[i];
+      const double xi = x[i];
+      for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+        const int j = Q.col[e];
+        if (j == i) continue;
+        const double q = Q.val[e];
+        d += q;
+        r[j] -= q * xi;
+      }
+      r[i] += d * xi - b[i];
     }
+  }
   for (double v : scratch) take(v);
   return worst;
 }

@@ -26,6 +26,9 @@ std::optional<std::string> find_input_problem(const CsrView<double>& Q, const st
 // Only the sizes and offsets of Q's arrays, the part a view takes for granted: nullopt when Q can be
 // viewed (CsrView), else find_input_problem's sentence about them.
 std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q);
+// Only the right-hand sides: each of length n with finite entries (find_input_problem's sentence),
+// for a system whose Q and exit were checked already (CheckedSystem, SolveSteps.hpp).
+std::optional<std::string> find_rhs_problem(int n, const Columns<double>& rhs);
 // The row sums are checked in exact arithmetic against the exact value of row_sum_tolerance.
 std::optional<std::string> find_input_problem(const CsrMatrix<mpq_class>& Q,
                                               const std::vector<mpq_class>& exit,

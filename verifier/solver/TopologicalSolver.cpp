@@ -6,8 +6,8 @@ namespace mrsc::solver {
 
 SolveResult TopologicalSolver::run(const CsrView<double>& Q, const std::vector<double>& exit,
                                    const SccResult* components, const Columns<double>& B, Columns<double>& X,
-                                   bool transposed) {
-  if (auto refused = check_before_solve(Q, exit, B, options_, components, components_, X)) return *refused;
+                                   bool transposed, const CheckedSystem* checked) {
+  if (auto refused = check_before_solve(Q, exit, B, options_, components, checked, components_, X)) return *refused;
   std::string why;
   SweepCounts counts;
   const SolveStatus status =
