@@ -9,6 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <variant>
 #include <random>
 #include <string>
 
@@ -223,4 +226,96 @@ TEST_CASE("A dense block solves a small system and reports a zero pivot as Singu
     REQUIRE(block.solve(why) == SolveStatus::Converged);
     CHECK(block.rhs(kDenseLimit - 1, 0) == Approx(0.5));
   }
+}
+
+TEST_CASE("A system checked once (check_system) solves as a solve that checks it, and still refuses what it must") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(4, 5));
+  const TestSystem s = testing::random_blocks(sizes_across_the_threshold(seed), seed, seed * 17);
+  const SccResult scc = transient_components(s.Q);
+  const CsrView<double> Q(s.Q);
+  const SolverKind kind = GENERATE(SolverKind::Topological, SolverKind::Lu, SolverKind::Iterative);
+  SolverOptions options;
+  options.kind = kind;
+  auto checked = check_system(Q, s.exit, scc, options);
+  REQUIRE(std::holds_alternative<CheckedSystem>(checked));
+  const CheckedSystem& system = std::get<CheckedSystem>(checked);
+  const Columns<double> B = columns_of(s.Q.n, 3, seed), C = columns_of(s.Q.n, 1, seed + 7);
+
+  SECTION("the answers and residuals are those of a solve that checks everything itself, bit for bit") {
+    Columns<double> X, X_checked, Y, Y_checked;
+    const SolveResult full = solver_of(kind)->solve(s.Q, s.exit, scc, B, X);
+    const SolveResult once = solver_of(kind)->solve(system, B, X_checked);
+    REQUIRE(full.ok());
+    REQUIRE(once.ok());
+    REQUIRE(X_checked == X);
+    REQUIRE(once.residual == full.residual);
+    const SolveResult full_t = solver_of(kind)->solve_transposed(s.Q, s.exit, scc, C, Y);
+    const SolveResult once_t = solver_of(kind)->solve_transposed(system, C, Y_checked);
+    REQUIRE(full_t.ok());
+    REQUIRE(once_t.ok());
+    REQUIRE(Y_checked == Y);
+    REQUIRE(once_t.residual == full_t.residual);
+  }
+  SECTION("a right-hand side that is not finite, or of the wrong length, is still refused") {
+    Columns<double> bad = B, X;
+    bad[1][3] = std::numeric_limits<double>::quiet_NaN();
+    SolveResult r = solver_of(kind)->solve(system, bad, X);
+    REQUIRE(r.status == SolveStatus::InvalidInput);
+    CHECK_THAT(r.detail, Catch::Contains("right-hand side 1, entry 3 is not finite"));
+    CHECK(X.empty());
+    bad = C;
+    bad[0].pop_back();
+    r = solver_of(kind)->solve_transposed(system, bad, X);
+    REQUIRE(r.status == SolveStatus::InvalidInput);
+    CHECK_THAT(r.detail, Catch::Contains("right-hand side 0 has"));
+  }
+}
+
+TEST_CASE("check_system refuses what a solve would refuse: a closed class, wrong components, a bad row") {
+  // States 0 and 1 send everything to each other (a closed class); state 2 leaves.
+  CsrMatrix<double> Q{3, {0, 1, 2, 3}, {1, 0, 0}, {1.0, 1.0, 0.5}};
+  const std::vector<double> exit{0.0, 0.0, 0.5};
+  const SccResult scc = transient_components(Q);
+  auto checked = check_system(CsrView<double>(Q), exit, scc, SolverOptions{});
+  REQUIRE(std::holds_alternative<SolveResult>(checked));
+  CHECK(std::get<SolveResult>(checked).status == SolveStatus::Singular);
+
+  Q.val[2] = 0.25;  // row 2 now sums to 0.75 with its exit
+  auto bad_row = check_system(CsrView<double>(Q), exit, scc, SolverOptions{});
+  REQUIRE(std::holds_alternative<SolveResult>(bad_row));
+  CHECK(std::get<SolveResult>(bad_row).status == SolveStatus::InvalidInput);
+  CHECK_THAT(std::get<SolveResult>(bad_row).detail, Catch::Contains("row 2 of Q"));
+
+  CsrMatrix<double> dag{2, {0, 1, 1}, {1}, {0.5}};
+  const std::vector<double> dag_exit{0.5, 1.0};
+  SccResult wrong = transient_components(dag);
+  std::swap(wrong.component[0], wrong.component[1]);  // predecessors first: not a sweep order
+  auto misfit = check_system(CsrView<double>(dag), dag_exit, wrong, SolverOptions{});
+  REQUIRE(std::holds_alternative<SolveResult>(misfit));
+  CHECK_THAT(std::get<SolveResult>(misfit).detail, Catch::Contains("the components given are wrong"));
+}
+
+TEST_CASE("The transposed residual is the largest entry of A^T x - b computed densely") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(1, 2, 3));
+  const TestSystem s = testing::random_blocks(sizes_across_the_threshold(seed), seed, seed * 13);
+  const int n = s.Q.n;
+  const Columns<double> X = columns_of(n, 2, seed + 3), B = columns_of(n, 2, seed + 9);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    std::vector<long double> r(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) r[i] = -static_cast<long double>(B[k][i]);
+    for (int i = 0; i < n; ++i) {
+      long double d = s.exit[i];
+      for (std::int64_t e = s.Q.row_begin[i]; e < s.Q.row_begin[i + 1]; ++e)
+        if (s.Q.col[e] != i) {
+          d += s.Q.val[e];
+          r[s.Q.col[e]] -= static_cast<long double>(s.Q.val[e]) * X[k][i];
+        }
+      r[i] += d * X[k][i];
+    }
+    for (long double v : r) worst = std::max(worst, static_cast<double>(std::fabs(v)));
+  }
+  const double measured = residual_inf(CsrView<double>(s.Q), s.exit, X, B, true);
+  REQUIRE(measured > 0.1);  // random X: far from a solution
+  REQUIRE(std::fabs(measured - worst) <= 1e-12 * worst);
 }
