@@ -80,9 +80,11 @@ TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
     Q.val.reserve(T.value.size());
     Q.row_begin.push_back(0);
   }
+  // The whole chain (no closed class, doubles): nothing is trapped (x + 0 is x) and nothing copied,
+  // so the pass over the transitions is skipped.
   for (int i : sys.chain_of) {
     Scalar trapped(0);
-    for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; k < T.begin[static_cast<std::size_t>(i) + 1]; ++k) {
+    for (std::int64_t k = T.begin[static_cast<std::size_t>(i)]; !whole_chain && k < T.begin[static_cast<std::size_t>(i) + 1]; ++k) {
       int j = sys.block_of[static_cast<std::size_t>(T.index[static_cast<std::size_t>(k)])];
       if (j < 0) {
         trapped += T.value[static_cast<std::size_t>(k)];
