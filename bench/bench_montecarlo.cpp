@@ -95,6 +95,16 @@ void BM_Chain(benchmark::State& state) {
 }
 BENCHMARK(BM_Chain)->ArgsProduct({{1, 4, 16, 64}, {1, 0}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// BM_Chain with 16 times the trials per simulate() call, for the thread scaling: at 64 robots a
+// BM_Chain call is under a millisecond of work, so what one call costs besides its trials (starting
+// the threads, their runners and counts, joining, the summary) weighs on the comparison.
+void BM_ChainScaling(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  const int threads = state.range(1) == 0 ? all_threads() : static_cast<int>(state.range(1));
+  run(state, chain(50, robots), 16 * (2000 / static_cast<std::uint64_t>(robots) + 20), threads);
+}
+BENCHMARK(BM_ChainScaling)->ArgsProduct({{1, 4, 16, 64}, {1, 0}})->UseRealTime()->Unit(benchmark::kMillisecond);
+
 void BM_AliasingInternalState(benchmark::State& state) {
   Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/aliasing/internal-state.yaml").model;
   m.robots = static_cast<int>(state.range(0));

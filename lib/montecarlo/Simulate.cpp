@@ -21,30 +21,6 @@
 namespace mrsc::mc {
 namespace {
 
-// One finished trial into the counts.
-void add_trial(TrialCounts& c, const TrialRunner::Summary& s, const std::vector<StateId>& reached_states) {
-  ++c.trials;
-  c.rounds_simulated += static_cast<std::uint64_t>(s.rounds_simulated);
-  switch (s.outcome) {
-    case TrialOutcome::Success:
-      ++c.successes;
-      ++c.ended_in[static_cast<std::size_t>(s.terminal)];
-      break;
-    case TrialOutcome::Failure: ++c.failures; break;
-    case TrialOutcome::Timeout:
-      ++c.timeouts;
-      if (s.stuck) ++c.stuck;
-      break;
-  }
-  if (s.outcome != TrialOutcome::Timeout) {
-    ++c.ended;
-    const auto r = static_cast<u128>(s.rounds);
-    c.rounds_sum += r;
-    c.rounds_squares += r * r;
-  }
-  for (StateId u : reached_states) ++c.reached[static_cast<std::size_t>(u)];
-}
-
 long double to_long_double(u128 x) {
   return static_cast<long double>(static_cast<std::uint64_t>(x >> 64)) * 18446744073709551616.0L +
          static_cast<long double>(static_cast<std::uint64_t>(x));
@@ -142,10 +118,13 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
                                     : std::clamp<std::uint64_t>(range.size() / (static_cast<std::uint64_t>(threads) * 16), 1, 4096);
   const std::uint64_t block_count = (range.size() + block - 1) / block;
 
-  std::atomic<std::uint64_t> next_block{0};
-  std::atomic<bool> stop{false};
-  std::atomic<bool> interrupted{false};  // stop was asked from outside (stop_condition): keep what was done
-  std::atomic<std::uint64_t> done{0}, done_successes{0};
+  // Each on its own cache line: `interrupted` is read before every trial and `next_block`, `done`
+  // written after every block, by every worker.
+  alignas(64) std::atomic<std::uint64_t> next_block{0};
+  alignas(64) std::atomic<bool> stop{false};
+  alignas(64) std::atomic<bool> interrupted{false};  // stop was asked from outside (stop_condition): keep what was done
+  alignas(64) std::atomic<std::uint64_t> done{0};
+  alignas(64) std::atomic<std::uint64_t> done_successes{0};
   std::mutex mutex;
   std::condition_variable wake;
   int running = 0;  // workers started and not yet finished
@@ -161,21 +140,26 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         const std::uint64_t b = next_block.fetch_add(1);
         if (b >= block_count) break;
         const std::uint64_t first = range.first + b * block, last = std::min(range.last, first + block);
-        TrialCounts t(model.state_count);
-        for (std::uint64_t i = first; i < last; ++i) {
-          // A stop finishes the trial under way only: a block can be long.
-          if (interrupted.load(std::memory_order_relaxed)) break;
-          const TrialRunner::Summary s = runner.run(options.seed, i, options.max_rounds);
-          add_trial(t, s, runner.reached());
-        }
-        done.fetch_add(t.trials, std::memory_order_relaxed);
-        done_successes.fetch_add(t.successes, std::memory_order_relaxed);
-        if (paper && !interrupted) {
-          std::lock_guard lock(mutex);
-          pending.emplace(b, std::move(t));
-          wake.notify_all();
+        // The paper rule takes each block's counts in order; otherwise they go straight into this
+        // thread's (sums of integers: the same whatever the order). A stop finishes the trial under
+        // way only: a block can be long.
+        if (paper) {
+          TrialCounts t(model.state_count);
+          runner.run_block(options.seed, first, last, options.max_rounds, t, &interrupted);
+          done.fetch_add(t.trials, std::memory_order_relaxed);
+          done_successes.fetch_add(t.successes, std::memory_order_relaxed);
+          if (!interrupted) {
+            std::lock_guard lock(mutex);
+            pending.emplace(b, std::move(t));
+            wake.notify_all();
+          } else {
+            mine.add(t);  // an interrupted run keeps every trial done, in order or not
+          }
         } else {
-          mine.add(t);  // an interrupted run keeps every trial done, in order or not
+          const std::uint64_t successes = mine.successes;
+          const std::uint64_t n = runner.run_block(options.seed, first, last, options.max_rounds, mine, &interrupted);
+          done.fetch_add(n, std::memory_order_relaxed);
+          done_successes.fetch_add(mine.successes - successes, std::memory_order_relaxed);
         }
       }
       std::lock_guard lock(mutex);
@@ -203,9 +187,13 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         if (t.joinable()) t.join();
     }
   } joiner{pool, stop};
+  // With nothing to watch (no progress report, no stop condition, not the paper rule) the calling
+  // thread is one of the workers: a thread fewer to start and to wake, none at all for one thread,
+  // which is what a short run (a few milliseconds of trials) loses most time to.
+  const bool caller_works = !options.progress && !options.stop_condition && !paper;
   pool.reserve(static_cast<std::size_t>(threads));
   int started_threads = 0;
-  for (int t = 0; t < threads; ++t) {
+  for (int t = caller_works ? 1 : 0; t < threads; ++t) {
     {
       std::lock_guard lock(mutex);
       ++running;
@@ -219,10 +207,19 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
         std::lock_guard lock(mutex);
         --running;
       }
-      if (started_threads == 0)
+      if (started_threads == 0 && !caller_works)
         throw ResourceError(std::string("could not start a worker thread for the simulation: ") + e.what() + " (lower --threads)");
       break;
     }
+  }
+
+  if (caller_works) {
+    {
+      std::lock_guard lock(mutex);
+      ++running;
+    }
+    worker();
+    ++started_threads;
   }
 
   // The calling thread: takes the paper rule's blocks in index order and reports progress.

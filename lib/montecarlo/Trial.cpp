@@ -70,40 +70,97 @@ TrialRunner::TrialRunner(const CompiledModel& model)
       acts_(static_cast<std::size_t>(model.robots)),
       waiting_(static_cast<std::size_t>(model.robots)),
       act_tables_(model),
-      reached_flag_(static_cast<std::size_t>(model.state_count), 0) {
+      reached_mark_(static_cast<std::size_t>(model.state_count), 0) {
   if (model.roles_matter && !model.world) throw InputError("the compiled model has no world functions");
   reached_.reserve(static_cast<std::size_t>(model.state_count));
 }
 
 inline __attribute__((always_inline)) void TrialRunner::reach(StateId s) {
-  char& flag = reached_flag_[static_cast<std::size_t>(s)];
-  if (!flag) {
-    flag = 1;
+  std::uint32_t& mark = reached_mark_[static_cast<std::size_t>(s)];
+  if (mark != mark_) {
+    mark = mark_;
     reached_.push_back(s);  // within the reserved capacity: each state is reached once per trial
   }
 }
 
-// Forgets the states reached by the last trial.
+// Forgets the states reached by the last trial: a new mark (the marks are cleared once in 2^32 trials).
 inline __attribute__((always_inline)) void TrialRunner::new_trial() {
-  for (StateId u : reached_) reached_flag_[static_cast<std::size_t>(u)] = 0;
+  if (++mark_ == 0) {
+    std::fill(reached_mark_.begin(), reached_mark_.end(), 0);
+    mark_ = 1;
+  }
   reached_.clear();
+}
+
+inline void TrialRunner::use_seed(std::uint64_t seed) {
+  if (seed != seed_ || seed_word_ == 0) {
+    seed_ = seed;
+    seed_word_ = seed_word(seed);
+  }
+}
+
+// A trial's Summary into the counts (the states it reached are counted apart).
+static inline __attribute__((always_inline)) void count_summary(TrialCounts& c, const TrialRunner::Summary& s) {
+  ++c.trials;
+  c.rounds_simulated += static_cast<std::uint64_t>(s.rounds_simulated);
+  switch (s.outcome) {
+    case TrialOutcome::Success:
+      ++c.successes;
+      ++c.ended_in[static_cast<std::size_t>(s.terminal)];
+      break;
+    case TrialOutcome::Failure: ++c.failures; break;
+    case TrialOutcome::Timeout:
+      ++c.timeouts;
+      if (s.stuck) ++c.stuck;
+      break;
+  }
+  if (s.outcome != TrialOutcome::Timeout) {
+    ++c.ended;
+    const auto r = static_cast<u128>(s.rounds);
+    c.rounds_sum += r;
+    c.rounds_squares += r * r;
+  }
+}
+
+void add_trial(TrialCounts& c, const TrialRunner::Summary& s, const std::vector<StateId>& reached) {
+  count_summary(c, s);
+  for (StateId u : reached) ++c.reached[static_cast<std::size_t>(u)];
+}
+
+std::uint64_t TrialRunner::run_block(std::uint64_t seed, std::uint64_t first, std::uint64_t last, int max_rounds, TrialCounts& counts,
+                                     const std::atomic<bool>* stop) {
+  const CompiledModel& c = *model_;
+  if (c.folded && !c.roles_matter && !c.terminal[static_cast<std::size_t>(c.start)]) {
+    use_seed(seed);
+    return c.deferred.empty() ? run_folded<false, true>(first, last, max_rounds, &counts, nullptr, stop)
+                              : run_folded<true, true>(first, last, max_rounds, &counts, nullptr, stop);
+  }
+  std::uint64_t i = first;
+  for (; i < last; ++i) {
+    if (stop && stop->load(std::memory_order_relaxed)) break;
+    add_trial(counts, run(seed, i, max_rounds), reached_);
+  }
+  return i - first;
 }
 
 TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run) {
   if (model_->roles_matter) return run_population(seed, trial, max_rounds, observer, free_run);
   const CompiledModel& c = *model_;
-  new_trial();
-
-  if (seed != seed_ || seed_word_ == 0) {
-    seed_ = seed;
-    seed_word_ = seed_word(seed);
+  use_seed(seed);
+  if (c.folded && !c.terminal[static_cast<std::size_t>(c.start)]) {
+    Summary summary;
+    if (c.deferred.empty())
+      run_folded<false, false>(trial, trial + 1, max_rounds, nullptr, &summary, nullptr);
+    else
+      run_folded<true, false>(trial, trial + 1, max_rounds, nullptr, &summary, nullptr);
+    return summary;
   }
+  new_trial();
   StateId s = c.start;
   reach(s);
   if (c.terminal[static_cast<std::size_t>(s)]) return {TrialOutcome::Success, 0, s, false, 0};
   std::fill(istate_.begin(), istate_.end(), c.initial_istate);
   Xoshiro256 rng = trial_stream_of_word(seed_word_, trial);
-  if (c.folded) return c.deferred.empty() ? run_folded<false>(rng, max_rounds) : run_folded<true>(rng, max_rounds);
   const int n = c.robots;
 
   for (int round = 1; round <= max_rounds; ++round) {
@@ -155,11 +212,14 @@ TrialRunner::Summary TrialRunner::run(std::uint64_t seed, std::uint64_t trial, i
   return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
 }
 
-// run() on a folded model (CompiledModel::folded), from the start state after its checks: the same
-// rounds with every table read through local pointers, which the compiler may keep in registers.
-// `Waits`: the model has deferred contexts (some step 4 reads Cr); without them the loop keeps no list.
-template <bool Waits>
-TrialRunner::Summary TrialRunner::run_folded(Xoshiro256 rng, int max_rounds) {
+// Folded trials (CompiledModel::folded) from a start state that is not terminal: the rounds of run()
+// with every table read through local pointers, which the compiler may keep in registers across the
+// trials of a block. `Waits`: the model has deferred contexts (some step 4 reads Cr); without them
+// the loop keeps no list. `Count`: each trial goes into *counts, a state reached counted when first
+// reached (no list to walk afterwards); else the last trial's Summary and reached() are kept.
+template <bool Waits, bool Count>
+std::uint64_t TrialRunner::run_folded(std::uint64_t first, std::uint64_t last, int max_rounds, TrialCounts* counts, Summary* summary,
+                                      const std::atomic<bool>* stop) {
   const CompiledModel& c = *model_;
   const int n = c.robots;
   const auto M = static_cast<std::size_t>(c.istate_count);
@@ -168,60 +228,104 @@ TrialRunner::Summary TrialRunner::run_folded(Xoshiro256 rng, int max_rounds) {
   const CompiledModel::RoundOutcome* const outcomes = c.round_outcomes.data();
   const char* const dead = c.dead.data();
   const char* const terminal = c.terminal.data();
+  // Step 5's tables: P(s, a, .) through the direct (s, a) index when there is one.
+  const std::uint32_t* const effect_index = c.effect_index.empty() ? nullptr : c.effect_index.data();
+  const CompiledModel::Effect* const effects = c.effects.data();
+  const CompiledModel::AliasCell* const outcome_alias = c.outcome_alias.data();
+  const auto A = static_cast<std::size_t>(c.action_count);
   std::int32_t* const istate = istate_.data();
   std::int32_t* const acts = acts_.data();
   std::int32_t* const waiting_on = waiting_.data();
+  std::uint32_t* const marks = reached_mark_.data();
+  std::uint64_t* const reached_count = Count ? counts->reached.data() : nullptr;
+  const StateId start = c.start;
+  const std::int32_t initial = c.initial_istate;
+  const std::uint64_t word = seed_word_;
 
-  StateId s = c.start;
-  if (dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, 0};
-  const std::uint32_t* tables = round_begin + static_cast<std::size_t>(s) * M;  // of (s, m) for each m
-  for (int round = 1; round <= max_rounds; ++round) {
-    // Each robot's steps 1-3, and step 4 unless it needs Cr, are one draw from its (s, m) table;
-    // appends are unconditional writes with a counter that moves or not (no branch to mispredict).
-    std::uint64_t cr = 0;
-    int acting = 0, waiting = 0;
-    for (int r = 0; r < n; ++r) {
-      const auto m = static_cast<std::size_t>(istate[r]);
-      const std::uint32_t b = tables[m];
-      const CompiledModel::RoundOutcome& o = outcomes[draw(rng, round_alias + b, tables[m + 1] - b)];
-      istate[r] = o.next;
-      cr |= o.bit;
-      acts[acting] = o.act;
-      acting += o.act >= 0;
-      if constexpr (Waits) {
-        waiting_on[waiting] = CompiledModel::kDeferred - o.act;
-        waiting += o.act <= CompiledModel::kDeferred;
+  std::uint64_t trial = first;
+  for (; trial < last; ++trial) {
+    if (Count && stop && stop->load(std::memory_order_relaxed)) break;
+    if (++mark_ == 0) {  // as new_trial()
+      std::fill(reached_mark_.begin(), reached_mark_.end(), 0);
+      mark_ = 1;
+    }
+    const std::uint32_t mark = mark_;
+    if constexpr (!Count) reached_.clear();
+    // A state first reached by this trial: counted at once (Count) or listed.
+    auto reach_state = [&](StateId u) __attribute__((always_inline)) {
+      if (marks[u] != mark) {
+        marks[u] = mark;
+        if constexpr (Count)
+          ++reached_count[u];
+        else
+          reached_.push_back(u);
       }
-    }
-    if (Waits && waiting > 0) {
-      // Step 4 of the robots whose rules read Cr, in robot order, from the tables of this Cr.
-      const std::uint32_t* begin = act_tables_.for_messages(cr);
-      const CompiledModel::AliasCell* act_cells = act_tables_.cells();
-      for (int i = 0; i < waiting; ++i) {
-        const auto k = static_cast<std::size_t>(waiting_on[i]);
-        const std::int32_t a = draw(rng, act_cells + begin[k], begin[k + 1] - begin[k]);
-        acts[acting] = a;
-        acting += a >= 0;
+    };
+    reach_state(start);
+    for (int r = 0; r < n; ++r) istate[r] = initial;
+    Xoshiro256 rng = trial_stream_of_word(word, trial);
+
+    // The trial itself: returns its Summary (the early returns of run()).
+    const Summary result = [&]() __attribute__((always_inline)) -> Summary {
+      StateId s = start;
+      if (dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, 0};
+      const std::uint32_t* tables = round_begin + static_cast<std::size_t>(s) * M;  // of (s, m) for each m
+      for (int round = 1; round <= max_rounds; ++round) {
+        // Each robot's steps 1-3, and step 4 unless it needs Cr, are one draw from its (s, m) table;
+        // appends are unconditional writes with a counter that moves or not (no branch to mispredict).
+        std::uint64_t cr = 0;
+        int acting = 0, waiting = 0;
+        for (int r = 0; r < n; ++r) {
+          const auto m = static_cast<std::size_t>(istate[r]);
+          const std::uint32_t b = tables[m];
+          const CompiledModel::RoundOutcome& o = outcomes[draw(rng, round_alias + b, tables[m + 1] - b)];
+          istate[r] = o.next;
+          cr |= o.bit;
+          acts[acting] = o.act;
+          acting += o.act >= 0;
+          if constexpr (Waits) {
+            waiting_on[waiting] = CompiledModel::kDeferred - o.act;
+            waiting += o.act <= CompiledModel::kDeferred;
+          }
+        }
+        if (Waits && waiting > 0) {
+          // Step 4 of the robots whose rules read Cr, in robot order, from the tables of this Cr.
+          const std::uint32_t* begin = act_tables_.for_messages(cr);
+          const CompiledModel::AliasCell* act_cells = act_tables_.cells();
+          for (int i = 0; i < waiting; ++i) {
+            const auto k = static_cast<std::size_t>(waiting_on[i]);
+            const std::int32_t a = draw(rng, act_cells + begin[k], begin[k + 1] - begin[k]);
+            acts[acting] = a;
+            acting += a >= 0;
+          }
+        }
+        // Step 5 as in run(): a uniformly random order, one position at a time.
+        const StateId before = s;
+        for (int i = 0; i < acting; ++i) {
+          if (acting - i > 1) std::swap(acts[i], acts[i + static_cast<int>(rng.below(static_cast<std::uint32_t>(acting - i)))]);
+          const CompiledModel::Effect& e =
+              effect_index ? effects[effect_index[static_cast<std::size_t>(s) * A + static_cast<std::size_t>(acts[i])]] : c.effect(s, acts[i]);
+          const std::int32_t code = draw(rng, outcome_alias + e.first, e.count);
+          if (code == kOutcomeStay) continue;
+          if (code == kOutcomeFail) return {TrialOutcome::Failure, round, -1, false, round};
+          s = code;
+          reach_state(s);
+          if (terminal[s]) return {TrialOutcome::Success, round, s, false, round};
+        }
+        if (s != before) {
+          // What run() finds at the start of the next round, if there is one.
+          if (round < max_rounds && dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, round};
+          tables = round_begin + static_cast<std::size_t>(s) * M;
+        }
       }
-    }
-    // Step 5 as in run(): a uniformly random order, one position at a time.
-    const StateId before = s;
-    for (int i = 0; i < acting; ++i) {
-      if (acting - i > 1) std::swap(acts[i], acts[i + static_cast<int>(rng.below(static_cast<std::uint32_t>(acting - i)))]);
-      const std::int32_t code = apply(rng, c, s, acts[i]);
-      if (code == kOutcomeStay) continue;
-      if (code == kOutcomeFail) return {TrialOutcome::Failure, round, -1, false, round};
-      s = code;
-      reach(s);
-      if (terminal[s]) return {TrialOutcome::Success, round, s, false, round};
-    }
-    if (s != before) {
-      // What run() finds at the start of the next round, if there is one.
-      if (round < max_rounds && dead[s]) return {TrialOutcome::Timeout, max_rounds, -1, true, round};
-      tables = round_begin + static_cast<std::size_t>(s) * M;
-    }
+      return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+    }();
+    if constexpr (Count)
+      count_summary(*counts, result);
+    else
+      *summary = result;
   }
-  return {TrialOutcome::Timeout, max_rounds, -1, false, max_rounds};
+  return trial - first;
 }
 
 std::pair<std::uint32_t, std::uint32_t> TrialRunner::observation_table(StateId s, RoleId own) {

@@ -5,8 +5,10 @@
 #include "mrsc/montecarlo/ActTables.hpp"
 #include "mrsc/montecarlo/CompiledModel.hpp"
 #include "mrsc/montecarlo/Random.hpp"
+#include "mrsc/montecarlo/TrialCounts.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -49,11 +51,22 @@ public:
   };
   Summary run(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
 
+  // Trials [first, last) of a run with `seed`, each added to `counts` (sized for the model) exactly
+  // as run() followed by add_trial() would add it; checks `stop` before each trial and returns the
+  // number run. reached() is not kept. One call per block of trials keeps the per-trial work (no call, no list of reached
+  // states to walk and clear) small where trials are short.
+  std::uint64_t run_block(std::uint64_t seed, std::uint64_t first, std::uint64_t last, int max_rounds, TrialCounts& counts,
+                          const std::atomic<bool>* stop = nullptr);
+
 private:
   void reach(StateId s);
   void new_trial();
-  template <bool Waits>
-  Summary run_folded(Xoshiro256 rng, int max_rounds);  // by value: its own copy can live in registers
+  void use_seed(std::uint64_t seed);
+  // The folded trials [first, last) (CompiledModel::folded, start state not terminal): into `counts`
+  // when Count, else the one trial's Summary into *summary and its reached states into reached().
+  template <bool Waits, bool Count>
+  std::uint64_t run_folded(std::uint64_t first, std::uint64_t last, int max_rounds, TrialCounts* counts, Summary* summary,
+                           const std::atomic<bool>* stop);
   Summary run_population(std::uint64_t seed, std::uint64_t trial, int max_rounds, RoundObserver* observer, bool free_run);
   // The alias cells of O for a robot of role `own` with the current role counts: [first, count).
   std::pair<std::uint32_t, std::uint32_t> observation_table(StateId s, RoleId own);
@@ -65,7 +78,10 @@ private:
   std::vector<std::int32_t> waiting_;  // folded rounds: the deferred contexts of the robots whose step 4 needs Cr
   ActTables act_tables_;
   std::uint64_t seed_ = 0, seed_word_ = 0;  // the seed's half of trial_stream, computed once per seed
-  std::vector<char> reached_flag_;
+  // A state's mark equals mark_ once the current trial has reached it: a new trial is a new mark,
+  // not a pass over the states.
+  std::vector<std::uint32_t> reached_mark_;
+  std::uint32_t mark_ = 0;
   std::vector<StateId> reached_;
   // Population worlds: every robot's role, the counts, and O's alias tables per configuration met
   // (a cache of this runner's own: the contents depend on the model only, so results do not).
@@ -78,6 +94,9 @@ private:
   std::vector<ObservationChance<double>> chances_;
   std::vector<ActionOutcome<double>> outcomes_;
 };
+
+// One finished trial of `runner` (its Summary and reached()) into the counts.
+void add_trial(TrialCounts& counts, const TrialRunner::Summary& s, const std::vector<StateId>& reached);
 
 // A single trial with everything a test wants to look at.
 struct TrialRecord {

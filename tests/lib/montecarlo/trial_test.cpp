@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <set>
 
@@ -173,4 +174,26 @@ TEST_CASE("a controller-less or malformed model is an input error", "[trial]") {
   Model unfinished = test::stateless(1);
   unfinished.task.terminal.clear();
   CHECK_THROWS_AS(compile(unfinished), InputError);
+}
+
+TEST_CASE("a block of trials counts exactly what its trials one by one give", "[trial]") {
+  // run_block's folded loop counts reached states as it goes; run() lists them. Folded models with
+  // and without messages, a dead state (communication(1)), timeouts (max rounds 2) and a terminal start.
+  const Model terminal_start = test::ModelBuilder().state("S0").start("S1").terminal("S1").edge("S0", "S1")
+                                   .observe("S0", "<x>", q("1")).outcome("S0", "<a>", "S1", q("1"))
+                                   .act_rule("<x>", "*", {}, "<a>", q("1")).build();
+  for (const Model& m : {test::stateless(2), test::internal_state(3), test::communication(1), test::communication(2), terminal_start})
+    for (const int max_rounds : {2, 1000}) {
+      const CompiledModel c = compile(m);
+      TrialRunner one(c), block(c);
+      TrialCounts expected(c.state_count), got(c.state_count);
+      for (std::uint64_t i = 10; i < 410; ++i) add_trial(expected, one.run(5, i, max_rounds), one.reached());
+      CHECK(block.run_block(5, 10, 210, max_rounds, got) == 200);
+      CHECK(block.run_block(5, 210, 410, max_rounds, got) == 200);  // the marks carry over between blocks
+      CHECK(got.to_words() == expected.to_words());
+      CHECK(got.trials == 400);
+      const std::atomic<bool> stop{true};
+      CHECK(block.run_block(5, 0, 100, max_rounds, got, &stop) == 0);
+      CHECK(got.trials == 400);
+    }
 }
