@@ -3,6 +3,7 @@
 #include "mrsc/montecarlo/Simulate.hpp"
 
 #include "mrsc/model/Errors.hpp"
+#include "mrsc/montecarlo/WorkerPool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -175,16 +176,15 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
     }
   };
 
-  std::vector<std::thread> pool;
-  // Whatever happens on this thread (a throwing progress callback, a thread that cannot start),
-  // the workers are stopped and joined before the frame is left.
+  // Pooled threads (WorkerPool.hpp): whatever happens on this thread (a throwing progress callback,
+  // a thread that cannot start), the workers are stopped and waited for before the frame is left.
+  std::vector<std::shared_ptr<PooledJob>> pool;
   struct Joiner {
-    std::vector<std::thread>& pool;
+    std::vector<std::shared_ptr<PooledJob>>& pool;
     std::atomic<bool>& stop;
     ~Joiner() {
       stop = true;
-      for (auto& t : pool)
-        if (t.joinable()) t.join();
+      for (auto& job : pool) job->wait();
     }
   } joiner{pool, stop};
   // With nothing to watch (no progress report, no stop condition, not the paper rule) the calling
@@ -199,7 +199,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
       ++running;
     }
     try {
-      pool.emplace_back(worker);
+      pool.push_back(WorkerPool::shared().launch(worker));
       ++started_threads;
     } catch (const std::system_error& e) {
       // The system refuses more threads (a process or memory limit): go on with those that started.
@@ -262,7 +262,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
       }
     }
   }
-  for (auto& t : pool) t.join();
+  for (auto& job : pool) job->wait();
   if (error) std::rethrow_exception(error);
   // Paper rule, interrupted: the blocks done but not yet taken in order count too.
   if (interrupted)

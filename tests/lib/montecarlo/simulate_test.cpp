@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 using namespace mrsc;
 using namespace mrsc::mc;
@@ -164,6 +165,17 @@ TEST_CASE("the same seed gives bit-identical results on 1, 2 and 5 threads", "[s
     require_identical(one, five);
     CHECK(one.trials % kPaperBatch == 0);
     CHECK(one.trials >= 2 * kPaperBatch);
+  }
+  SECTION("runs at the same time share the pooled threads and still give one run's numbers") {
+    // Two simulate() calls on two threads at once take their workers from WorkerPool together.
+    SimulationOptions o = trials(20011, 42, 3);
+    const SimulationResult alone = simulate(m, o);
+    SimulationResult a, b;
+    std::thread other([&] { a = simulate(m, o); });
+    b = simulate(m, o);
+    other.join();
+    require_identical(alone, a);
+    require_identical(alone, b);
   }
 }
 
