@@ -1,5 +1,6 @@
-// Runs the trials of a simulation on worker threads, in blocks of consecutive trial indices, and
-// turns the integer counts into estimates and intervals. The calling thread reports progress.
+// Runs the trials of a simulation on pooled worker threads, in blocks of consecutive trial indices,
+// and turns the integer counts into estimates and intervals. The calling thread reports progress,
+// or runs trials itself when there is nothing to report or watch.
 #include "mrsc/montecarlo/Simulate.hpp"
 
 #include "mrsc/model/Errors.hpp"
