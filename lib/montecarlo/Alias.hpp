@@ -4,6 +4,7 @@
 
 #include "mrsc/montecarlo/Random.hpp"
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -44,7 +45,9 @@ inline std::int32_t draw(Xoshiro256& rng, const AliasCell* cells, std::uint32_t 
   // which a branch predictor cannot learn.
   std::uint64_t pair;
   std::memcpy(&pair, &cell.own, sizeof pair);
-  const unsigned shift = static_cast<unsigned>(low >= cell.threshold) << 5;
+  // On a little-endian machine `own` is the low half of the word, on a big-endian one the high half.
+  const bool take_alias = low >= cell.threshold;
+  const unsigned shift = static_cast<unsigned>(std::endian::native == std::endian::little ? take_alias : !take_alias) << 5;
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(pair >> shift));
 }
 
