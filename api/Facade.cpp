@@ -338,6 +338,7 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   a.solver.stop = request.stop;
   a.build.max_states = request.max_states;
   a.build.lump = !request.no_lumping;
+  a.build.threads = request.threads;
   a.build.stop = request.stop;
   if (request.horizon) a.horizon = *request.horizon;
   if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis

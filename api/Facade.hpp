@@ -126,6 +126,9 @@ struct AnalyzeRequest {
   // on a chain of at most parametric_max_states states (Parametric.hpp).
   std::vector<std::string> parametric;
   std::uint64_t parametric_max_states = kParametricMaxStates;
+  // --threads: threads building the chain (BuildOptions::threads; 0 = every hardware thread). The
+  // results do not depend on it.
+  int threads = 1;
   const StopCondition* stop = nullptr;
   // --param NAME=LOW:HIGH (repeatable, parse_parameter_interval): also bound P(success), P(failure) and
   // E[rounds] over that box of the model's named parameters (verifier/analysis/Bounds.hpp), refined to

@@ -37,6 +37,7 @@ struct AnalyzeArgs {
   long long paths = 5;
   bool json = false;
   bool no_lumping = false;
+  int threads = 0;                       // --threads: building the chain (0 = every hardware thread)
   std::vector<std::string> properties;  // --property, checked as by mrsc query
   std::string dot, svg;                  // --dot FILE, --svg FILE: the task DAG's picture
   std::vector<std::string> param_ranges; // the --param NAME=LOW:HIGH among the run's --param (run_analyze)
@@ -183,6 +184,7 @@ int run_analyze(const AnalyzeArgs& given) {
   request.explain = opt.explain;
   request.paths = static_cast<int>(opt.paths);
   request.no_lumping = opt.no_lumping;
+  request.threads = opt.threads;
   request.properties = opt.properties;
   request.picture = pictures.wanted();
   request.stop = ctx.stop();
@@ -273,6 +275,8 @@ void register_analyze(CLI::App& app, Runner& run) {
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL,
               "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
+  add_integer(cmd, "--threads", opt->threads, 0, 256,
+              "Threads building the chain (default 0: every hardware thread; the chain and results are the same for any number)");
   add_integer(cmd, "--horizon", opt->horizon, 0, 100'000'000, "Also report P(success/failure within K rounds)");
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
   add_integer(cmd, "--paths", opt->paths, 0, 100000, "With --explain: how many failure paths to list");

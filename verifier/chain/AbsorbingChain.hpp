@@ -90,6 +90,10 @@ struct BuildOptions {
   std::vector<MessageId> track_sent;
   // --time-limit and SIGINT/SIGTERM: polled as states are explored (StoppedError), with progress.
   const StopCondition* stop = nullptr;
+  // Threads computing the rounds (0: every hardware thread; 1: this one). The chain is the same for
+  // any number, state for state and bit for bit: rounds are computed ahead in batches and committed
+  // in state order. Chains of rational functions (RatFun) and with track_rules use one thread.
+  int threads = 1;
 };
 
 // Builds the chain of the model's controller with model.robots robots, exploring only states

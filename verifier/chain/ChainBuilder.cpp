@@ -7,57 +7,66 @@
 #include "mrsc/verifier/chain/RatFun.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <deque>
-#include <map>
+#include <exception>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
+#include <type_traits>
 
 namespace mrsc {
 namespace {
 
 // The kernel's own check that a round's distribution is a distribution.
-void check_row_sum(const Model& model, int robots, double sum, const std::string& where) {
+// `where` names the chain state; it is only called when the check fails (a description per state
+// cost more than the rest of the builder's bookkeeping).
+using Where = std::function<std::string()>;
+
+void check_row_sum(const Model& model, int robots, double sum, const Where& where) {
   double tol = 1e-9 * (robots + 1.0) + 1e-12;  // the reader allows 1e-9 per distribution
   if (!(std::fabs(sum - 1.0) <= tol)) {
     std::ostringstream o;
     o.precision(17);
-    o << "internal check failed: one round from " << where << " has total probability " << sum
+    o << "internal check failed: one round from " << where() << " has total probability " << sum
       << " instead of 1 (model " << model.file << "); please report this";
     throw AnalysisError(o.str());
   }
 }
-void check_row_sum(const Model& model, int, const mpq_class& sum, const std::string& where) {
+void check_row_sum(const Model& model, int, const mpq_class& sum, const Where& where) {
   if (sum != 1)
-    throw AnalysisError("internal check failed: one round from " + where + " has exact total probability " + sum.get_str() +
+    throw AnalysisError("internal check failed: one round from " + where() + " has exact total probability " + sum.get_str() +
                         " instead of 1 (model " + model.file + "); please report this");
 }
 
-void check_row_sum(const Model& model, int robots, const Dual& sum, const std::string& where) {
+void check_row_sum(const Model& model, int robots, const Dual& sum, const Where& where) {
   check_row_sum(model, robots, sum.v, where);
   for (double g : sum.d)
     if (!(std::fabs(g) <= 1e-9 * (robots + 1.0)))
-      throw AnalysisError("internal check failed: the derivatives of one round from " + where + " do not sum to 0; please report this");
+      throw AnalysisError("internal check failed: the derivatives of one round from " + where() + " do not sum to 0; please report this");
 }
 
 // An interval round must contain a distribution: its enclosure of the total contains 1 (within the
 // reader's tolerance, as for doubles).
-void check_row_sum(const Model& model, int robots, const Interval& sum, const std::string& where) {
+void check_row_sum(const Model& model, int robots, const Interval& sum, const Where& where) {
   const double tol = 1e-9 * (robots + 1.0) + 1e-12;
   if (!(sum.lo <= 1.0 + tol && sum.hi >= 1.0 - tol)) {
     std::ostringstream o;
     o.precision(17);
-    o << "internal check failed: one round from " << where << " has total probability in [" << sum.lo << ", " << sum.hi
+    o << "internal check failed: one round from " << where() << " has total probability in [" << sum.lo << ", " << sum.hi
       << "], which does not contain 1 (model " << model.file << "); please report this";
     throw AnalysisError(o.str());
   }
 }
 
 // A parametric round sums to the constant function 1, exactly.
-void check_row_sum(const Model& model, int, const RatFun& sum, const std::string& where) {
+void check_row_sum(const Model& model, int, const RatFun& sum, const Where& where) {
   if (!(sum == RatFun(1)))
-    throw AnalysisError("internal check failed: one round from " + where + " has total probability " + sum.sympy() +
+    throw AnalysisError("internal check failed: one round from " + where() + " has total probability " + sum.sympy() +
                         " instead of 1 (model " + model.file + "); please report this");
 }
 
@@ -68,6 +77,50 @@ std::uint64_t scalar_bytes(const mpq_class*, std::size_t) { return sizeof(mpq_cl
 std::uint64_t scalar_bytes(const Dual*, std::size_t parameters) { return sizeof(Dual) + 8 * parameters; }
 std::uint64_t scalar_bytes(const Interval*, std::size_t) { return sizeof(Interval); }
 std::uint64_t scalar_bytes(const RatFun*, std::size_t) { return sizeof(RatFun) + 4 * sizeof(mp_limb_t) + 256; }  // a guess: GiNaC trees
+
+// A kernel's in-round --max-states guard, thrown out of its round (set_guard) and turned into the
+// builder's message when the builder reaches that state.
+struct GuardHit {
+  StateId state;
+  std::uint64_t found;
+};
+
+// One state's round, computed ahead of its commit (maybe by another thread), with its error if any.
+template <class Scalar>
+struct PendingRound {
+  RoundDistribution<Scalar> round;
+  std::optional<GuardHit> guard;
+  std::exception_ptr error;
+
+  void compute(RoundKernel<Scalar>& kernel, StateId s, const std::uint32_t* n) {
+    guard.reset();
+    error = nullptr;
+    try {
+      kernel.round(s, n, round);
+    } catch (const GuardHit& g) {
+      guard = g;
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  std::uint64_t bytes() const {
+    return round.size() * (sizeof(Scalar) + sizeof(StateId) + 8 + 4 * static_cast<std::uint64_t>(round.classes)) +
+           round.success.size() * sizeof(RoundEnd<Scalar>) + round.entries.size() * sizeof(round.entries[0]);
+  }
+};
+
+constexpr std::uint64_t kBatchBytes = 32u << 20;  // round distributions held at a time, about
+constexpr std::uint64_t kMaxBatch = 1024;         // states per batch at most
+
+// The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe),
+// and so do chains that track rules: the kernel numbers the segments of moves as it meets them.
+template <class Scalar>
+int build_threads(const BuildOptions& options, const Scalar*) {
+  if (std::is_same_v<Scalar, RatFun> || options.track_rules) return 1;
+  int t = options.threads;
+  if (t <= 0) t = static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(t, 1, 256);
+}
 
 }  // namespace
 
@@ -111,11 +164,18 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   auto t0 = std::chrono::steady_clock::now();
   AbsorbingChain<Scalar> chain;
   chain.robots = model.robots;
-  RoundKernel<Scalar> kernel(model, options.track_rules, options.iid_path, options.parameters, options.world);
-  const bool track_sent = !options.track_sent.empty();
   if (options.track_sent.size() > 16)
     throw LimitError("the chain can record at most 16 messages for sent(c); " + std::to_string(options.track_sent.size()) + " were asked for");
-  if (track_sent) kernel.track_messages(options.track_sent);
+  const bool track_sent = !options.track_sent.empty();
+  const int threads = build_threads(options, static_cast<const Scalar*>(nullptr));
+  // One kernel per thread (its caches are its own); kernels[0] is the main thread's.
+  std::vector<std::unique_ptr<RoundKernel<Scalar>>> kernels;
+  for (int t = 0; t < threads; ++t) {
+    kernels.push_back(
+        std::make_unique<RoundKernel<Scalar>>(model, options.track_rules, options.iid_path, options.parameters, options.world));
+    if (track_sent) kernels.back()->track_messages(options.track_sent);
+  }
+  RoundKernel<Scalar>& kernel = *kernels[0];
   chain.tracked_messages = options.track_sent;
   const WorldFunctions& world = kernel.world();
   chain.istates = model.controller->istates.size();
@@ -150,9 +210,12 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     throw LimitError(o.str());
   };
   // Inside a round the kernel counts its distinct successors by the chain's own keys (lumped counts,
-  // segments of moves merged), so each one it counts is a chain state of its own.
-  kernel.set_guard(options.stop, options.max_states, lumping.trivial() ? nullptr : &lumping,
-                   [&](StateId s, std::uint64_t found) { too_many(s, found); });
+  // segments of moves merged), so each one it counts is a chain state of its own. A kernel that
+  // finds too many throws GuardHit out of its round; the message is made when the builder reaches
+  // that state, from what the chain holds then, so it is the same for any number of threads.
+  for (auto& k : kernels)
+    k->set_guard(options.stop, options.max_states, lumping.trivial() ? nullptr : &lumping,
+                 [](StateId s, std::uint64_t found) { throw GuardHit{s, found}; });
 
   auto intern = [&](StateId s, const std::uint32_t* n, std::uint32_t sent) -> int {
     key[0] = static_cast<std::uint32_t>(s);
@@ -176,11 +239,10 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     initial[static_cast<std::size_t>(r * chain.istates + model.controller->initial)] = initial_roles[static_cast<std::size_t>(r)];
   chain.initial = intern(model.task.start, initial.data(), 0u);
 
-  RoundDistribution<Scalar> round;
-  std::vector<std::uint32_t> n(M);
   const std::uint64_t bytes_per_p =
       scalar_bytes(static_cast<const Scalar*>(nullptr), options.parameters ? static_cast<std::size_t>(options.parameters->count) : 0);
-  for (int i = 0; i < chain.size(); ++i) {  // states are appended while exploring: breadth first
+  // The checks before each state is explored, in state order whatever the threads.
+  auto before_state = [&](int i) {
     if (options.stop && (i & 15) == 0)
       options.stop->report(Progress{"building the chain", "states explored", static_cast<std::uint64_t>(i), 0,
                                     static_cast<std::uint64_t>(chain.size() - i)});
@@ -201,40 +263,53 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
         throw LimitError(o.str());
       }
     }
-    StateId s = chain.task_state[static_cast<std::size_t>(i)];
-    std::copy(chain.counts_of(i), chain.counts_of(i) + M, n.begin());
-    kernel.round(s, n.data(), round);
+  };
 
+  int current = 0;  // the state being committed, for the row check's message
+  const Where where = [&] { return "chain state " + describe_state(model, chain, current); };
+  // Reused between states: (chain index, target) and (terminal, success entry), sorted to merge
+  // equal indices in target order, as the std::map of each row did (the same sums, bit for bit).
+  std::vector<std::pair<int, std::uint32_t>> row;
+  std::vector<std::pair<StateId, std::uint32_t>> by_terminal;
+  // Appends state i's row from its round distribution: targets interned in target order.
+  auto commit = [&](int i, const RoundDistribution<Scalar>& round) {
     Scalar total(0);
-    // Merge targets by chain index (several (s', n') keys cannot collide, but keep rows sorted).
-    std::map<int, Scalar> row;
+    row.clear();
     for (std::size_t k = 0; k < round.size(); ++k) {
       if (!is_positive(round.target_p[k])) continue;
       int j = intern(round.target_state[k], &round.target_counts[k * M], round.target_sent[k]);
-      row[j] += round.target_p[k];
+      row.emplace_back(j, static_cast<std::uint32_t>(k));
       total += round.target_p[k];
       if (options.track_rules && round.target_segment[k] != 0)
         chain.moves.push_back(typename AbsorbingChain<Scalar>::Move{j, round.target_segment[k], round.target_p[k]});
     }
     chain.move_begin.push_back(static_cast<std::int64_t>(chain.moves.size()));
-    for (const auto& [j, p] : row) {
+    if (!std::is_sorted(row.begin(), row.end())) std::sort(row.begin(), row.end());
+    for (std::size_t a = 0; a < row.size();) {
+      const int j = row[a].first;
+      Scalar p{};
+      for (; a < row.size() && row[a].first == j; ++a) p += round.target_p[row[a].second];
       chain.transitions.index.push_back(j);
-      chain.transitions.value.push_back(p);
+      chain.transitions.value.push_back(std::move(p));
     }
     chain.transitions.begin.push_back(static_cast<std::int64_t>(chain.transitions.value.size()));
 
     // Success per terminal state (the segments merged), and with its moves when tracked.
     Scalar success(0);
-    std::map<StateId, Scalar> by_terminal;
-    for (const auto& e : round.success) {
-      if (!is_positive(e.p)) continue;
-      by_terminal[e.state] += e.p;
-      success += e.p;
-      if (options.track_rules) chain.successes.push_back(e);
+    by_terminal.clear();
+    for (std::size_t e = 0; e < round.success.size(); ++e) {
+      if (!is_positive(round.success[e].p)) continue;
+      by_terminal.emplace_back(round.success[e].state, static_cast<std::uint32_t>(e));
+      success += round.success[e].p;
+      if (options.track_rules) chain.successes.push_back(round.success[e]);
     }
-    for (const auto& [t, p] : by_terminal) {
+    if (!std::is_sorted(by_terminal.begin(), by_terminal.end())) std::sort(by_terminal.begin(), by_terminal.end());
+    for (std::size_t a = 0; a < by_terminal.size();) {
+      const StateId t = by_terminal[a].first;
+      Scalar p{};
+      for (; a < by_terminal.size() && by_terminal[a].first == t; ++a) p += round.success[by_terminal[a].second].p;
       chain.success_at.index.push_back(t);
-      chain.success_at.value.push_back(p);
+      chain.success_at.value.push_back(std::move(p));
     }
     chain.success_at.begin.push_back(static_cast<std::int64_t>(chain.success_at.value.size()));
     chain.success_begin.push_back(static_cast<std::int64_t>(chain.successes.size()));
@@ -253,9 +328,59 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     chain.to_failure.push_back(failure);
     total += success;
     total += failure;
-    check_row_sum(model, model.robots, total, "chain state " + describe_state(model, chain, i));
+    current = i;
+    check_row_sum(model, model.robots, total, where);
+  };
+
+  // States are appended while exploring: breadth first. They are explored in batches [i, end): the
+  // rounds of a batch are computed first (by `threads` kernels, each state by whichever is free),
+  // then committed strictly in state order, so the numbering and every value are those of one
+  // thread. An error of a round is kept with its state and thrown when the commit reaches it.
+  std::vector<PendingRound<Scalar>> pending(1);
+  std::uint64_t round_bytes = 0, rounds_done = 0;  // for the batch size
+  const ParameterBox* box = current_parameter_box();  // Interval chains: the workers' box too
+  for (int i = 0; i < chain.size();) {
+    const int first = i;
+    int end = i + 1;
+    if (threads > 1) {
+      // About kBatchBytes of round distributions at a time (the memory of a batch), at least two
+      // states per thread so that they share the batch.
+      const std::uint64_t avg = rounds_done ? round_bytes / rounds_done + 1 : 1;
+      const std::uint64_t want = std::clamp<std::uint64_t>(kBatchBytes / avg, 2 * static_cast<std::uint64_t>(threads), kMaxBatch);
+      end = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), i + want));
+    }
+    const int count = end - i;
+    if (pending.size() < static_cast<std::size_t>(count)) pending.resize(static_cast<std::size_t>(count));
+    std::atomic<int> next{i};
+    auto work = [&](RoundKernel<Scalar>& k) {
+      for (int x; (x = next.fetch_add(1)) < end;)
+        pending[static_cast<std::size_t>(x - i)].compute(k, chain.task_state[static_cast<std::size_t>(x)], chain.counts_of(x));
+    };
+    const int helpers = std::min(threads, count) - 1;
+    {
+      std::vector<std::jthread> pool;
+      for (int t = 1; t <= helpers; ++t)
+        pool.emplace_back([&, t] {
+          BoxScope scope(box);
+          work(*kernels[static_cast<std::size_t>(t)]);
+        });
+      work(kernel);
+    }  // joined
+    for (; i < end; ++i) {
+      before_state(i);
+      PendingRound<Scalar>& r = pending[static_cast<std::size_t>(i - first)];
+      if (r.guard) too_many(r.guard->state, r.guard->found);
+      if (r.error) std::rethrow_exception(r.error);
+      commit(i, r.round);
+      round_bytes += r.bytes();
+      ++rounds_done;
+    }
   }
-  chain.kernel = kernel.stats();
+  for (const auto& k : kernels) {
+    chain.kernel.iid_rounds += k->stats().iid_rounds;
+    chain.kernel.multinomial_rounds += k->stats().multinomial_rounds;
+    chain.kernel.compositions += k->stats().compositions;
+  }
   if (options.track_rules) chain.segments = kernel.segments().all();
   chain.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return chain;
