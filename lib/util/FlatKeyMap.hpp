@@ -46,10 +46,13 @@ public:
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
 
+  // Reused maps (the round kernel's) keep their table, unless it is far bigger than its last use:
+  // then it goes, so that one big round does not make every later clear() pay for its size.
   void clear() {
+    if (slots_.size() > 1024 && slots_.size() > 16 * entries_.size()) slots_ = {};
+    else std::fill(slots_.begin(), slots_.end(), kEmpty);
     entries_.clear();
     arena_.clear();
-    std::fill(slots_.begin(), slots_.end(), kEmpty);
   }
   void swap(FlatKeyMap& other) noexcept {
     entries_.swap(other.entries_);

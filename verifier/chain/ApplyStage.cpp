@@ -156,8 +156,8 @@ template <class Scalar>
 const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K) {
   const bool with_roles = world_.roles_matter();
   const std::size_t R = with_roles ? static_cast<std::size_t>(world_.role_count()) : 0;
-  std::vector<std::uint32_t> key;
-  key.reserve(1 + R + 2 * K.size());
+  std::vector<std::uint32_t>& key = lookup_;  // most calls find their result: no allocation for them
+  key.clear();
   key.push_back(static_cast<std::uint32_t>(s));
   if (with_roles) key.insert(key.end(), roles, roles + R);
   std::uint32_t total = 0;
@@ -168,6 +168,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
   }
   auto found = memo_.find(key);
   if (found != memo_.end()) return found->second;
+  std::vector<std::uint32_t> own_key = key;  // the recursion below reuses lookup_
 
   ApplyResult<Scalar> r;
   r.failure = Scalar(0);
@@ -229,7 +230,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
       }
     }
   }
-  return memo_.emplace(std::move(key), std::move(r)).first->second;
+  return memo_.emplace(std::move(own_key), std::move(r)).first->second;
 }
 
 template class EffectTable<double>;

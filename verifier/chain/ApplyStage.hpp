@@ -132,6 +132,7 @@ private:
   const ActTypes& types_;
   bool track_failures_;
   std::unordered_map<std::vector<std::uint32_t>, ApplyResult<Scalar>, KeyHash> memo_;
+  std::vector<std::uint32_t> lookup_;  // the key of the current lookup
 };
 
 }  // namespace mrsc

@@ -215,7 +215,10 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   // The role counts: what a robot observes and what an action does may depend on them.
   role_counts_.assign(static_cast<std::size_t>(roles_), 0u);
   for (int c = 0; c < classes(); ++c) role_counts_[static_cast<std::size_t>(c / istates_)] += n[c];
-  std::vector<int> active, contexts;  // active classes and their observation contexts
+  std::vector<int>& active = active_;  // active classes and their observation contexts
+  std::vector<int>& contexts = contexts_;
+  active.clear();
+  contexts.clear();
   for (int c = 0; c < classes(); ++c) {
     if (n[c] == 0) continue;
     const int ctx = outcomes_.context(s, role_counts_.data(), c / istates_);
@@ -257,14 +260,17 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
 
   // Completion weights: R[k][Q] = total weight of k further robots whose messages, joined to Q,
   // make exactly S. Needed wherever the walk ends early (success, failure) or counts an entry.
-  std::vector<Scalar> mu(static_cast<std::size_t>(q) + 1, Scalar(0));  // [0] = no relevant message
-  std::vector<std::uint32_t> type_bit(types.size());
+  std::vector<Scalar>& mu = walk_.mu;  // [0] = no relevant message
+  mu.assign(static_cast<std::size_t>(q) + 1, Scalar(0));
+  std::vector<std::uint32_t>& type_bit = walk_.type_bit;
+  type_bit.resize(types.size());
   for (std::size_t i = 0; i < types.size(); ++i) {
     type_bit[i] = compressed_bit(S, types[i].message);
     int slot = types[i].message < 0 ? 0 : 1 + __builtin_ctz(type_bit[i]);
     mu[static_cast<std::size_t>(slot)] += types[i].p;
   }
-  std::vector<Scalar> R((static_cast<std::size_t>(robots) + 1) * width, Scalar(0));
+  std::vector<Scalar>& R = walk_.R;
+  R.assign((static_cast<std::size_t>(robots) + 1) * width, Scalar(0));
   R[full] = Scalar(1);
   for (std::uint32_t k = 1; k <= robots; ++k) {
     Scalar* row = &R[k * width];
@@ -277,21 +283,25 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
   }
 
   // The distinct new internal states, to count them only when there is more than one.
-  std::vector<IStateId> next_values;
+  std::vector<IStateId>& next_values = walk_.next_values;
+  next_values.clear();
   for (const auto& t : types)
     if (std::find(next_values.begin(), next_values.end(), t.next) == next_values.end()) next_values.push_back(t.next);
   const bool track_counts = next_values.size() > 1;
-  std::vector<std::size_t> next_slot(types.size(), 0);
+  std::vector<std::size_t>& next_slot = walk_.next_slot;
+  next_slot.assign(types.size(), 0);
   for (std::size_t i = 0; i < types.size(); ++i)
     next_slot[i] = static_cast<std::size_t>(std::find(next_values.begin(), next_values.end(), types[i].next) - next_values.begin());
 
   // Walk state key: [s_cur, Q, segment of moves so far, counts of next_values (when tracked)].
-  KeyMap layer, next_layer;
-  std::vector<std::uint32_t> start{static_cast<std::uint32_t>(s), 0u, 0u};
-  if (track_counts) start.resize(3 + next_values.size(), 0u);
-  layer[start] = Scalar(1);
+  KeyMap& layer = walk_.layer;
+  KeyMap& next_layer = walk_.next_layer;
+  layer.clear();
+  std::vector<std::uint32_t>& key2 = walk_.key;
+  key2.assign({static_cast<std::uint32_t>(s), 0u, 0u});
+  if (track_counts) key2.resize(3 + next_values.size(), 0u);
+  layer[key2] = Scalar(1);
   using EK = typename Effect<Scalar>::Kind;
-  std::vector<std::uint32_t> key2;
   std::size_t next_check = max_targets_ + 1;  // layer sizes at which to count its successors: doubling
   for (std::uint32_t j = 0; j < robots; ++j) {
     const Scalar* completion = &R[(robots - j - 1) * width];
@@ -351,7 +361,8 @@ void RoundKernel<Scalar>::iid_path(StateId s, IStateId m, std::uint32_t robots, 
 
   // Every class is counted (the walk has no robots at all when every class is inert, also where
   // roles matter); the walking class m is replaced by its robots' new internal states.
-  std::vector<std::uint32_t> counts(static_cast<std::size_t>(classes()));
+  std::vector<std::uint32_t>& counts = walk_.counts;
+  counts.resize(static_cast<std::size_t>(classes()));
   for (const auto& entry : layer.entries()) {
     const auto key = layer.key(entry);
     const Scalar& mass = entry.value;
@@ -387,7 +398,8 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
   using Acts = std::vector<std::pair<int, std::uint32_t>>;  // (act type, count), ascending
 
   // The multisets of acts whose round can continue (second pass), sorted for lookups.
-  std::vector<Acts> continuing;
+  std::vector<Acts>& continuing = mix_.continuing;
+  continuing.clear();
   // P ⊆ K for some continuing K, P given as the (act, count) pairs of a key from position `from`.
   auto admissible = [&](std::span<const std::uint32_t> key, std::size_t from) {
     for (const Acts& K : continuing) {
@@ -406,7 +418,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
   // (its role at the start of the round, its new internal state).
   auto convolve = [&](bool with_counts, bool filtered, KeyMap& conv) -> bool {
     const std::size_t H = with_counts ? 1 + M : 1;  // where the acts start
-    std::vector<std::uint32_t> k;
+    std::vector<std::uint32_t>& k = mix_.merged;
     auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
       k.clear();
       k.push_back(a[0] | b[0]);
@@ -430,10 +442,11 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       }
       return k;
     };
+    std::vector<std::uint32_t>& key = mix_.key;
+    Acts& acts = mix_.acts;
     conv.clear();
-    conv[std::vector<std::uint32_t>(H, 0u)] = Scalar(1);
-    std::vector<std::uint32_t> key;
-    Acts acts;
+    key.assign(H, 0u);
+    conv[key] = Scalar(1);
     for (std::size_t a = 0; a < active.size(); ++a) {
       const int klass = active[a];
       const std::size_t role_base = static_cast<std::size_t>(klass / istates_) * static_cast<std::size_t>(istates_);
@@ -442,16 +455,20 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       if (types.empty()) return false;  // no outcome of this class is consistent with Cr = S
       const std::size_t T = types.size();
       // Powers p_t^k for k = 0..robots.
-      std::vector<std::vector<Scalar>> power(T);
+      std::vector<std::vector<Scalar>>& power = mix_.power;
+      if (power.size() < T) power.resize(T);
       for (std::size_t t = 0; t < T; ++t) {
         power[t].assign(robots + 1, Scalar(1));
         for (std::uint32_t e = 1; e <= robots; ++e) power[t][e] = power[t][e - 1] * types[t].p;
       }
-      KeyMap cls;
-      std::vector<std::uint32_t> c(T, 0);
+      KeyMap& cls = mix_.cls;
+      cls.clear();
+      std::vector<std::uint32_t>& c = mix_.c;
+      c.assign(T, 0);
       std::uint64_t enumerated = 0;
       // Compositions c_0 + ... + c_{T-1} = robots, with weight robots! / prod c_t! * prod p_t^c_t.
-      std::function<void(std::size_t, std::uint32_t, Scalar)> rec = [&](std::size_t t, std::uint32_t left, Scalar weight) {
+      // (A generic lambda calling itself: std::function's indirect calls cost much of the build.)
+      auto rec = [&](auto& self, std::size_t t, std::uint32_t left, Scalar weight) -> void {
         if (t + 1 == T) {
           c[t] = left;
           weight *= power[t][left];
@@ -487,12 +504,13 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
           if (e > 0) choose = choose * Scalar(left - e + 1) / Scalar(e);
           c[t] = e;
           Scalar w = weight * choose * power[t][e];
-          if (!is_zero(w)) rec(t + 1, left - e, w);
+          if (!is_zero(w)) self(self, t + 1, left - e, w);
         }
       };
-      rec(0, robots, Scalar(1));
+      rec(rec, 0, robots, Scalar(1));
       stats_.compositions += enumerated;
-      KeyMap next;
+      KeyMap& next = mix_.next;
+      next.clear();
       for (const auto& ea : conv.entries())
         for (const auto& eb : cls.entries()) {
           poll_work();
@@ -517,9 +535,9 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
   };
 
   // Pass 1: (messages, acts) only.
-  KeyMap conv;
+  KeyMap& conv = mix_.conv;
   if (!convolve(false, false, conv)) return;
-  Acts K;
+  Acts& K = mix_.K;
   for (const auto& entry : conv.entries()) {
     const auto key = conv.key(entry);
     if (key[0] != full) continue;  // the messages sent were not exactly S
@@ -535,7 +553,9 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
 
   // Pass 2: the full keys of the rounds that can continue.
   convolve(true, true, conv);
-  std::vector<std::uint32_t> counts(M), moved(M);
+  std::vector<std::uint32_t>& counts = mix_.counts;
+  std::vector<std::uint32_t>& moved = mix_.moved;
+  counts.resize(M);
   for (const auto& entry : conv.entries()) {
     const auto key = conv.key(entry);
     const Scalar& P = entry.value;

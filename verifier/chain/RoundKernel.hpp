@@ -135,6 +135,24 @@ private:
     if (stop_ && (++work_ & 0x3fff) == 0) stop_->check("building the chain (inside one round)");
   }
   std::function<void(StateId, std::uint64_t)> too_many_;
+
+  // The buffers of one round, kept between rounds (cleared, their capacity kept) so that a round
+  // allocates next to nothing: malloc and free were a tenth of the chain build (issue 10).
+  std::vector<int> active_, contexts_;
+  struct WalkScratch {  // iid_path
+    std::vector<Scalar> mu, R;
+    std::vector<std::uint32_t> type_bit, key, counts;
+    std::vector<IStateId> next_values;
+    std::vector<std::size_t> next_slot;
+    KeyMap layer, next_layer;
+  } walk_;
+  struct MixScratch {  // multinomial_path
+    std::vector<std::vector<std::pair<int, std::uint32_t>>> continuing;
+    std::vector<std::pair<int, std::uint32_t>> acts, K;
+    std::vector<std::uint32_t> merged, key, c, counts, moved;
+    std::vector<std::vector<Scalar>> power;
+    KeyMap conv, cls, next;
+  } mix_;
 };
 
 }  // namespace mrsc

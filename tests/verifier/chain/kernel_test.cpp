@@ -9,7 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstring>
 #include <map>
+#include <type_traits>
 
 using namespace mrsc;
 
@@ -58,7 +60,97 @@ void require_same_chain(const AbsorbingChain<mpq_class>& a, const AbsorbingChain
   CHECK(canonical(a) == canonical(b));
 }
 
+// Bit for bit: doubles by their bits (== would let 0.0 and -0.0 pass), other scalars by ==.
+template <class Scalar>
+bool same_values(const std::vector<Scalar>& a, const std::vector<Scalar>& b) {
+  if constexpr (std::is_same_v<Scalar, double>)
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  else
+    return a == b;
+}
+
+// The same chain in the same build order: states, counts, rows (index and value), ends.
+template <class Scalar>
+void require_identical(const AbsorbingChain<Scalar>& a, const AbsorbingChain<Scalar>& b) {
+  REQUIRE(a.size() == b.size());
+  CHECK(a.initial == b.initial);
+  CHECK(a.task_state == b.task_state);
+  CHECK(a.counts == b.counts);
+  for (auto [x, y] : {std::pair{&a.transitions, &b.transitions}, {&a.success_at, &b.success_at}, {&a.entries, &b.entries}}) {
+    CHECK(x->begin == y->begin);
+    CHECK(x->index == y->index);
+    CHECK(same_values(x->value, y->value));
+  }
+  CHECK(same_values(a.to_success, b.to_success));
+  CHECK(same_values(a.to_failure, b.to_failure));
+  CHECK(a.kernel.iid_rounds == b.kernel.iid_rounds);
+  CHECK(a.kernel.multinomial_rounds == b.kernel.multinomial_rounds);
+  CHECK(a.kernel.compositions == b.kernel.compositions);
+}
+
+// A LimitError's message without its time ("in 0.0123 s"), which no two runs share.
+std::string untimed_limit(const Model& m, BuildOptions o) {
+  try {
+    build_chain<double>(m, o);
+  } catch (const LimitError& e) {
+    std::string w = e.what();
+    const auto at = w.find(" in ");
+    const auto end = w.find(" s", at);
+    return at == std::string::npos || end == std::string::npos ? w : w.erase(at, end + 2 - at);
+  }
+  return "no LimitError";
+}
+
 }  // namespace
+
+TEST_CASE("a chain built on several threads is the one-thread chain, state for state and bit for bit", "[chain][threads]") {
+  auto with = [](int threads) {
+    BuildOptions o;
+    o.threads = threads;
+    return o;
+  };
+  SECTION("random models, doubles and rationals") {
+    test::RandomModelOptions big;
+    big.robots = 6;  // dozens of states: several batches, each shared by the threads
+    for (std::uint64_t seed = 0; seed < 24; ++seed) {
+      INFO("seed " << seed);
+      const Model m = test::random_model(seed, big);
+      const auto one = build_chain<double>(m, with(1));
+      require_identical(one, build_chain<double>(m, with(2)));
+      require_identical(one, build_chain<double>(m, with(3)));
+      if (seed % 4 == 0) require_identical(build_chain<mpq_class>(m, with(1)), build_chain<mpq_class>(m, with(2)));
+    }
+  }
+  SECTION("Task 1 with Table 5.2's controller at 4 robots") {
+    Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
+    m.robots = 4;
+    const auto one = build_chain<double>(m, with(1));
+    REQUIRE(one.size() > 100);
+    require_identical(one, build_chain<double>(m, with(2)));
+    require_identical(one, build_chain<double>(m, with(3)));
+  }
+  SECTION("the --max-states message is the one-thread message, from the builder's guard and from the one inside a round") {
+    Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
+    m.robots = 6;
+    for (std::uint64_t max : {std::uint64_t{40}, std::uint64_t{300}}) {
+      BuildOptions o = with(1);
+      o.max_states = max;
+      const std::string one = untimed_limit(m, o);
+      CHECK_THAT(one, Catch::Contains("more than --max-states"));
+      for (int t : {2, 3}) {
+        o.threads = t;
+        CHECK(untimed_limit(m, o) == one);
+      }
+    }
+    Model f = read_model_file(example("foraging/dact-is-nocomm.yaml")).model;
+    BuildOptions o = with(1);
+    o.max_states = 5;
+    const std::string one = untimed_limit(f, o);
+    CHECK_THAT(one, Catch::Contains("that alone leads to more states than that"));
+    o.threads = 2;
+    CHECK(untimed_limit(f, o) == one);
+  }
+}
 
 TEST_CASE("every round of every random model is an exact probability distribution", "[chain]") {
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
