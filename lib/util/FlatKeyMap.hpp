@@ -46,11 +46,21 @@ public:
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
 
-  // Reused maps (the round kernel's) keep their table, unless it is far bigger than its last use:
-  // then it goes, so that one big round does not make every later clear() pay for its size.
+  // Reused maps (the round kernel's) keep their table; when it is much bigger than what was put in
+  // since the last clear, only the slots of those entries are emptied (found by probing), so that a
+  // table grown by one big round does not make every later clear() pay for its size.
   void clear() {
-    if (slots_.size() > 1024 && slots_.size() > 16 * entries_.size()) slots_ = {};
-    else std::fill(slots_.begin(), slots_.end(), kEmpty);
+    if (entries_.size() * 8 < slots_.size()) {
+      const std::size_t mask = slots_.size() - 1;
+      for (std::uint32_t k = 0; k < entries_.size(); ++k)
+        for (std::size_t i = entries_[k].hash & mask;; i = (i + 1) & mask)
+          if (slots_[i] == k) {
+            slots_[i] = kEmpty;
+            break;
+          }
+    } else {
+      std::fill(slots_.begin(), slots_.end(), kEmpty);
+    }
     entries_.clear();
     arena_.clear();
   }

@@ -109,7 +109,7 @@ struct PendingRound {
   }
 };
 
-constexpr std::uint64_t kBatchBytes = 32u << 20;  // round distributions held at a time, about
+constexpr std::uint64_t kBatchBytes = 4u << 20;  // round distributions held at a time, about
 constexpr std::uint64_t kMaxBatch = 1024;         // states per batch at most
 
 // The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe),

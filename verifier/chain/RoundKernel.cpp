@@ -65,18 +65,20 @@ template <class Scalar>
 void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p,
                                      RoundDistribution<Scalar>& out) {
   if (is_zero(p)) return;
-  key_buffer_.clear();
-  key_buffer_.push_back(static_cast<std::uint32_t>(s));
-  key_buffer_.push_back(static_cast<std::uint32_t>(segment));
-  key_buffer_.push_back(round_sent_);
-  key_buffer_.insert(key_buffer_.end(), counts.begin(), counts.end());
+  key_buffer_.resize(3 + counts.size());  // (copies, not inserts: this runs for every term of a round)
+  key_buffer_[0] = static_cast<std::uint32_t>(s);
+  key_buffer_[1] = static_cast<std::uint32_t>(segment);
+  key_buffer_[2] = round_sent_;
+  std::copy(counts.begin(), counts.end(), key_buffer_.begin() + 3);
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
     slot = out.target_p.size() + 1;
     out.target_state.push_back(s);
     out.target_segment.push_back(segment);
     out.target_sent.push_back(round_sent_);
-    out.target_counts.insert(out.target_counts.end(), counts.begin(), counts.end());
+    const std::size_t at = out.target_counts.size();
+    out.target_counts.resize(at + counts.size());
+    std::copy(counts.begin(), counts.end(), out.target_counts.begin() + static_cast<std::ptrdiff_t>(at));
     out.target_p.push_back(p);
     if (max_targets_ > 0 && !counting_targets_ && (out.target_p.size() > max_targets_ || !successors_.empty())) {
       counting_targets_ = true;  // catch up with the targets before this one
@@ -419,28 +421,31 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
   auto convolve = [&](bool with_counts, bool filtered, KeyMap& conv) -> bool {
     const std::size_t H = with_counts ? 1 + M : 1;  // where the acts start
     std::vector<std::uint32_t>& k = mix_.merged;
-    auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> const std::vector<std::uint32_t>& {
-      k.clear();
-      k.push_back(a[0] | b[0]);
-      for (std::size_t i = 1; i < H; ++i) k.push_back(a[i] + b[i]);
+    // Written through a pointer into a buffer big enough for any merge: push_back's checks were a
+    // good part of the convolution.
+    auto merge = [&](std::span<const std::uint32_t> a, std::span<const std::uint32_t> b) -> std::span<const std::uint32_t> {
+      if (k.size() < a.size() + b.size()) k.resize(a.size() + b.size());
+      std::uint32_t* o = k.data();
+      *o++ = a[0] | b[0];
+      for (std::size_t i = 1; i < H; ++i) *o++ = a[i] + b[i];
       std::size_t i = H, j = H;
       while (i < a.size() || j < b.size()) {
         if (j >= b.size() || (i < a.size() && a[i] < b[j])) {
-          k.push_back(a[i]);
-          k.push_back(a[i + 1]);
+          *o++ = a[i];
+          *o++ = a[i + 1];
           i += 2;
         } else if (i >= a.size() || b[j] < a[i]) {
-          k.push_back(b[j]);
-          k.push_back(b[j + 1]);
+          *o++ = b[j];
+          *o++ = b[j + 1];
           j += 2;
         } else {
-          k.push_back(a[i]);
-          k.push_back(a[i + 1] + b[j + 1]);
+          *o++ = a[i];
+          *o++ = a[i + 1] + b[j + 1];
           i += 2;
           j += 2;
         }
       }
-      return k;
+      return {k.data(), static_cast<std::size_t>(o - k.data())};
     };
     std::vector<std::uint32_t>& key = mix_.key;
     Acts& acts = mix_.acts;
@@ -514,7 +519,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       for (const auto& ea : conv.entries())
         for (const auto& eb : cls.entries()) {
           poll_work();
-          const auto& merged = merge(conv.key(ea), cls.key(eb));
+          const auto merged = merge(conv.key(ea), cls.key(eb));
           if (filtered && !admissible(merged, H)) continue;
           next[merged] += ea.value * eb.value;
         }
