@@ -7,6 +7,10 @@
 #include "mrsc/verifier/chain/RatFun.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -107,9 +111,16 @@ struct PendingRound {
     return round.size() * (sizeof(Scalar) + sizeof(StateId) + 8 + 4 * static_cast<std::uint64_t>(round.classes)) +
            round.success.size() * sizeof(RoundEnd<Scalar>) + round.entries.size() * sizeof(round.entries[0]);
   }
+  // What its buffers hold on to (a slot keeps the capacity of the biggest round it has seen).
+  std::uint64_t capacity_bytes() const {
+    return 4 * (round.target_state.capacity() + round.target_segment.capacity() + round.target_sent.capacity() +
+                round.target_counts.capacity()) +
+           sizeof(Scalar) * round.target_p.capacity() + sizeof(RoundEnd<Scalar>) * round.success.capacity() +
+           sizeof(round.entries[0]) * round.entries.capacity() + sizeof(FailureSource<Scalar>) * round.failures.capacity();
+  }
 };
 
-constexpr std::uint64_t kBatchBytes = 4u << 20;  // round distributions held at a time, about
+constexpr std::uint64_t kBatchBytes = 512u << 10;  // round distributions held at a time, about
 constexpr std::uint64_t kMaxBatch = 1024;         // states per batch at most
 
 // The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe),
@@ -374,6 +385,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       commit(i, r.round);
       round_bytes += r.bytes();
       ++rounds_done;
+      // Every slot would end up holding the biggest round it met (a batch of them, tens of MB at
+      // 12 robots): a slot holding more than twice its share of the batch lets it go.
+      if (count > 1 && r.capacity_bytes() > 2 * kBatchBytes / static_cast<std::uint64_t>(count)) r.round = RoundDistribution<Scalar>{};
     }
   }
   for (const auto& k : kernels) {
@@ -382,6 +396,15 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     chain.kernel.compositions += k->stats().compositions;
   }
   if (options.track_rules) chain.segments = kernel.segments().all();
+  if (threads > 1) {
+    // The helpers' kernels and rounds were allocated on their threads, in malloc arenas of their
+    // own, which the solver after the build would not reuse: give that memory back to the system.
+    pending = {};
+    kernels.resize(1);
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+  }
   chain.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return chain;
 }
