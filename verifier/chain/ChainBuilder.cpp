@@ -179,13 +179,15 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     throw LimitError("the chain can record at most 16 messages for sent(c); " + std::to_string(options.track_sent.size()) + " were asked for");
   const bool track_sent = !options.track_sent.empty();
   const int threads = build_threads(options, static_cast<const Scalar*>(nullptr));
-  // One kernel per thread (its caches are its own); kernels[0] is the main thread's.
+  // One kernel per thread (its caches are its own); kernels[0] is the main thread's, the helpers'
+  // are made when the first batch is shared (a small chain never pays for them).
   std::vector<std::unique_ptr<RoundKernel<Scalar>>> kernels;
-  for (int t = 0; t < threads; ++t) {
+  auto add_kernel = [&] {
     kernels.push_back(
         std::make_unique<RoundKernel<Scalar>>(model, options.track_rules, options.iid_path, options.parameters, options.world));
     if (track_sent) kernels.back()->track_messages(options.track_sent);
-  }
+  };
+  add_kernel();
   RoundKernel<Scalar>& kernel = *kernels[0];
   chain.tracked_messages = options.track_sent;
   const WorldFunctions& world = kernel.world();
@@ -224,9 +226,11 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   // segments of moves merged), so each one it counts is a chain state of its own. A kernel that
   // finds too many throws GuardHit out of its round; the message is made when the builder reaches
   // that state, from what the chain holds then, so it is the same for any number of threads.
-  for (auto& k : kernels)
-    k->set_guard(options.stop, options.max_states, lumping.trivial() ? nullptr : &lumping,
-                 [](StateId s, std::uint64_t found) { throw GuardHit{s, found}; });
+  auto set_guard = [&](RoundKernel<Scalar>& k) {
+    k.set_guard(options.stop, options.max_states, lumping.trivial() ? nullptr : &lumping,
+                [](StateId s, std::uint64_t found) { throw GuardHit{s, found}; });
+  };
+  set_guard(kernel);
 
   auto intern = [&](StateId s, const std::uint32_t* n, std::uint32_t sent) -> int {
     key[0] = static_cast<std::uint32_t>(s);
@@ -349,6 +353,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   // thread. An error of a round is kept with its state and thrown when the commit reaches it.
   std::vector<PendingRound<Scalar>> pending(1);
   std::uint64_t round_bytes = 0, rounds_done = 0;  // for the batch size
+  double alone_seconds = 0.0;                       // the rounds computed one at a time, and their time
+  std::uint64_t alone = 0;
+  bool shared = false;                              // batches are shared by the threads from then on
   const ParameterBox* box = current_parameter_box();  // Interval chains: the workers' box too
   for (int i = 0; i < chain.size();) {
     const int first = i;
@@ -358,9 +365,20 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       // states per thread so that they share the batch.
       const std::uint64_t avg = rounds_done ? round_bytes / rounds_done + 1 : 1;
       const std::uint64_t want = std::clamp<std::uint64_t>(kBatchBytes / avg, 2 * static_cast<std::uint64_t>(threads), kMaxBatch);
-      end = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), i + want));
+      const int batch_end = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), i + want));
+      // Shared only once a batch's rounds take long enough (a millisecond, by the rounds so far)
+      // to be worth starting threads for: chains of a few dozen states stay on one thread.
+      if (!shared && alone >= 8 && alone_seconds / static_cast<double>(alone) * (batch_end - i) > 1e-3 && batch_end - i >= 2) {
+        shared = true;
+        while (static_cast<int>(kernels.size()) < threads) {
+          add_kernel();
+          set_guard(*kernels.back());
+        }
+      }
+      if (shared) end = batch_end;
     }
     const int count = end - i;
+    const auto started = std::chrono::steady_clock::now();
     if (pending.size() < static_cast<std::size_t>(count)) pending.resize(static_cast<std::size_t>(count));
     std::atomic<int> next{i};
     auto work = [&](RoundKernel<Scalar>& k) {
@@ -377,6 +395,10 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
         });
       work(kernel);
     }  // joined
+    if (count == 1) {
+      alone_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      ++alone;
+    }
     for (; i < end; ++i) {
       before_state(i);
       PendingRound<Scalar>& r = pending[static_cast<std::size_t>(i - first)];
@@ -396,7 +418,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     chain.kernel.compositions += k->stats().compositions;
   }
   if (options.track_rules) chain.segments = kernel.segments().all();
-  if (threads > 1) {
+  if (shared) {
     // The helpers' kernels and rounds were allocated on their threads, in malloc arenas of their
     // own, which the solver after the build would not reuse: give that memory back to the system.
     pending = {};
