@@ -93,6 +93,21 @@ TEST_CASE("analyze lumps internal states that act alike, and --no-lumping gives 
   CHECK_THAT(text.out, Catch::Contains("counted together; --no-lumping"));
 }
 
+TEST_CASE("analyze --threads builds the same chain and prints the same numbers for any number of threads", "[cli]") {
+  const std::string f = example("construction/task1-dact-is-nocomm.yaml") + " --robots 6 --json";
+  auto one = run_mrsc("analyze " + f + " --threads 1"), two = run_mrsc("analyze " + f + " --threads 2");
+  REQUIRE(one.code == 0);
+  REQUIRE(two.code == 0);
+  auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  for (auto* j : {&a, &b}) {
+    j->erase("build_seconds");
+    j->erase("solve_seconds");
+  }
+  CHECK(a == b);
+  CHECK(run_mrsc("analyze " + f + " --threads -1").code == 2);
+  CHECK_THAT(run_mrsc("analyze --help").out, Catch::Contains("--threads"));
+}
+
 TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval misses", "[cli]") {
   CHECK(run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --quiet").code == 0);
   // A 1% interval of a million trials is far narrower than the estimate's error: it misses.

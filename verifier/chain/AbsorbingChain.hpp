@@ -94,6 +94,9 @@ struct BuildOptions {
   // any number, state for state and bit for bit: rounds are computed ahead in batches and committed
   // in state order. Chains of rational functions (RatFun) and with track_rules use one thread.
   int threads = 1;
+  // The threads share the batches once a batch's rounds take this long (by the rounds so far): a
+  // small chain is not worth starting threads for. Tests set 0, to share every batch.
+  double share_after_seconds = 1e-3;
 };
 
 // Builds the chain of the model's controller with model.robots robots, exploring only states

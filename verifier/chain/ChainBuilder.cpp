@@ -368,7 +368,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       const int batch_end = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), i + want));
       // Shared only once a batch's rounds take long enough (a millisecond, by the rounds so far)
       // to be worth starting threads for: chains of a few dozen states stay on one thread.
-      if (!shared && alone >= 8 && alone_seconds / static_cast<double>(alone) * (batch_end - i) > 1e-3 && batch_end - i >= 2) {
+      const bool worth = options.share_after_seconds <= 0 ||
+                         (alone >= 8 && alone_seconds / static_cast<double>(alone) * (batch_end - i) > options.share_after_seconds);
+      if (!shared && worth && batch_end - i >= 2) {
         shared = true;
         while (static_cast<int>(kernels.size()) < threads) {
           add_kernel();

@@ -107,6 +107,7 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
   auto with = [](int threads) {
     BuildOptions o;
     o.threads = threads;
+    o.share_after_seconds = 0;  // every batch shared, however quick its rounds
     return o;
   };
   SECTION("random models, doubles and rationals") {
