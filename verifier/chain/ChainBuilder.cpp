@@ -347,72 +347,112 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     check_row_sum(model, model.robots, total, where);
   };
 
-  // States are appended while exploring: breadth first. They are explored in batches [i, end): the
-  // rounds of a batch are computed first (by `threads` kernels, each state by whichever is free),
-  // then committed strictly in state order, so the numbering and every value are those of one
-  // thread. An error of a round is kept with its state and thrown when the commit reaches it.
-  std::vector<PendingRound<Scalar>> pending(1);
+  // States are appended while exploring: breadth first. Until the rounds are worth sharing, one at a
+  // time; then in batches [first, end) computed by `threads` kernels (each state by whichever is
+  // free) and committed strictly in state order, so the numbering and every value are those of one
+  // thread. While this thread commits a batch, the helpers already compute the next one, whose
+  // states are known (the breadth-first frontier is wide); their inputs are copied, as the commit
+  // appends to the chain. An error of a round is kept with its state and thrown when the commit
+  // reaches it.
+  struct Batch {
+    int first = 0, end = 0;
+    std::vector<StateId> state;
+    std::vector<std::uint32_t> counts;
+    std::vector<PendingRound<Scalar>> rounds;
+    int size() const { return end - first; }
+  };
+  Batch cur, ahead;
+  PendingRound<Scalar> single;
   std::uint64_t round_bytes = 0, rounds_done = 0;  // for the batch size
   double alone_seconds = 0.0;                       // the rounds computed one at a time, and their time
   std::uint64_t alone = 0;
   bool shared = false;                              // batches are shared by the threads from then on
-  const ParameterBox* box = current_parameter_box();  // Interval chains: the workers' box too
+  const ParameterBox* box = current_parameter_box();  // Interval chains: the helpers' box too
+  // About kBatchBytes of round distributions at a time (the memory of a batch), at least two
+  // states per thread so that they share the batch.
+  auto batch_end = [&](int from) {
+    const std::uint64_t avg = rounds_done ? round_bytes / rounds_done + 1 : 1;
+    const std::uint64_t want = std::clamp<std::uint64_t>(kBatchBytes / avg, 2 * static_cast<std::uint64_t>(threads), kMaxBatch);
+    return static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), static_cast<std::uint64_t>(from) + want));
+  };
+  auto fill = [&](Batch& b, int first, int end) {
+    b.first = first;
+    b.end = end;
+    b.state.assign(chain.task_state.begin() + first, chain.task_state.begin() + end);
+    b.counts.assign(chain.counts.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(first) * M),
+                    chain.counts.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(end) * M));
+    if (b.rounds.size() < static_cast<std::size_t>(b.size())) b.rounds.resize(static_cast<std::size_t>(b.size()));
+  };
+  auto compute = [](Batch& b, std::atomic<int>& next, RoundKernel<Scalar>& k, std::size_t classes) {
+    for (int x; (x = next.fetch_add(1)) < b.size();)
+      b.rounds[static_cast<std::size_t>(x)].compute(k, b.state[static_cast<std::size_t>(x)], &b.counts[static_cast<std::size_t>(x) * classes]);
+  };
+  // The helpers compute b (from next on); this thread joins in through compute().
+  auto start_helpers = [&](std::vector<std::jthread>& pool, Batch& b, std::atomic<int>& next, int helpers) {
+    for (int t = 1; t <= helpers; ++t)
+      pool.emplace_back([&, t] {
+        BoxScope scope(box);
+        compute(b, next, *kernels[static_cast<std::size_t>(t)], M);
+      });
+  };
+  auto commit_pending = [&](int i, PendingRound<Scalar>& r, int batch) {
+    before_state(i);
+    if (r.guard) too_many(r.guard->state, r.guard->found);
+    if (r.error) std::rethrow_exception(r.error);
+    commit(i, r.round);
+    round_bytes += r.bytes();
+    ++rounds_done;
+    // Every slot would end up holding the biggest round it met (a batch of them, tens of MB at
+    // 12 robots): a slot holding more than twice its share of the batch lets it go.
+    if (batch > 1 && r.capacity_bytes() > 2 * kBatchBytes / static_cast<std::uint64_t>(batch)) r.round = RoundDistribution<Scalar>{};
+  };
   for (int i = 0; i < chain.size();) {
-    const int first = i;
-    int end = i + 1;
-    if (threads > 1) {
-      // About kBatchBytes of round distributions at a time (the memory of a batch), at least two
-      // states per thread so that they share the batch.
-      const std::uint64_t avg = rounds_done ? round_bytes / rounds_done + 1 : 1;
-      const std::uint64_t want = std::clamp<std::uint64_t>(kBatchBytes / avg, 2 * static_cast<std::uint64_t>(threads), kMaxBatch);
-      const int batch_end = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(chain.size()), i + want));
+    if (!shared && threads > 1) {
       // Shared only once a batch's rounds take long enough (a millisecond, by the rounds so far)
       // to be worth starting threads for: chains of a few dozen states stay on one thread.
+      const int end = batch_end(i);
       const bool worth = options.share_after_seconds <= 0 ||
-                         (alone >= 8 && alone_seconds / static_cast<double>(alone) * (batch_end - i) > options.share_after_seconds);
-      if (!shared && worth && batch_end - i >= 2) {
+                         (alone >= 8 && alone_seconds / static_cast<double>(alone) * (end - i) > options.share_after_seconds);
+      if (worth && end - i >= 2) {
         shared = true;
         while (static_cast<int>(kernels.size()) < threads) {
           add_kernel();
           set_guard(*kernels.back());
         }
       }
-      if (shared) end = batch_end;
     }
-    const int count = end - i;
-    const auto started = std::chrono::steady_clock::now();
-    if (pending.size() < static_cast<std::size_t>(count)) pending.resize(static_cast<std::size_t>(count));
-    std::atomic<int> next{i};
-    auto work = [&](RoundKernel<Scalar>& k) {
-      for (int x; (x = next.fetch_add(1)) < end;)
-        pending[static_cast<std::size_t>(x - i)].compute(k, chain.task_state[static_cast<std::size_t>(x)], chain.counts_of(x));
-    };
-    const int helpers = std::min(threads, count) - 1;
-    {
-      std::vector<std::jthread> pool;
-      for (int t = 1; t <= helpers; ++t)
-        pool.emplace_back([&, t] {
-          BoxScope scope(box);
-          work(*kernels[static_cast<std::size_t>(t)]);
-        });
-      work(kernel);
-    }  // joined
-    if (count == 1) {
+    if (!shared) {
+      const auto started = std::chrono::steady_clock::now();
+      single.compute(kernel, chain.task_state[static_cast<std::size_t>(i)], chain.counts_of(i));
       alone_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       ++alone;
+      commit_pending(i, single, 1);
+      ++i;
+      continue;
     }
-    for (; i < end; ++i) {
-      before_state(i);
-      PendingRound<Scalar>& r = pending[static_cast<std::size_t>(i - first)];
-      if (r.guard) too_many(r.guard->state, r.guard->found);
-      if (r.error) std::rethrow_exception(r.error);
-      commit(i, r.round);
-      round_bytes += r.bytes();
-      ++rounds_done;
-      // Every slot would end up holding the biggest round it met (a batch of them, tens of MB at
-      // 12 robots): a slot holding more than twice its share of the batch lets it go.
-      if (count > 1 && r.capacity_bytes() > 2 * kBatchBytes / static_cast<std::uint64_t>(count)) r.round = RoundDistribution<Scalar>{};
-    }
+    if (cur.size() == 0) {  // nothing computed ahead: a batch now, on every thread
+      fill(cur, i, batch_end(i));
+      std::atomic<int> next{0};
+      std::vector<std::jthread> pool;
+      start_helpers(pool, cur, next, std::min(threads, cur.size()) - 1);
+      compute(cur, next, kernel, M);
+    }  // joined
+    fill(ahead, cur.end, batch_end(cur.end));  // maybe empty: the frontier is all in cur
+    {
+      std::atomic<int> next{0};
+      std::vector<std::jthread> pool;
+      start_helpers(pool, ahead, next, std::min(threads - 1, ahead.size()));
+      // On an error the helpers take no more states (then they are joined, before the unwinding goes on).
+      struct StopHelpers {
+        std::atomic<int>& next;
+        int end;
+        ~StopHelpers() { next.store(end); }
+      } stop_helpers{next, ahead.size()};
+      for (int x = cur.first; x < cur.end; ++x) commit_pending(x, cur.rounds[static_cast<std::size_t>(x - cur.first)], cur.size());
+      compute(ahead, next, kernel, M);
+    }  // joined
+    i = cur.end;
+    std::swap(cur, ahead);
   }
   for (const auto& k : kernels) {
     chain.kernel.iid_rounds += k->stats().iid_rounds;
@@ -423,7 +463,8 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   if (shared) {
     // The helpers' kernels and rounds were allocated on their threads, in malloc arenas of their
     // own, which the solver after the build would not reuse: give that memory back to the system.
-    pending = {};
+    cur = Batch{};
+    ahead = Batch{};
     kernels.resize(1);
 #ifdef __GLIBC__
     malloc_trim(0);
