@@ -339,6 +339,7 @@ AnalyzeReport analyze(LoadedModel model, const AnalyzeRequest& request) {
   a.build.max_states = request.max_states;
   a.build.lump = !request.no_lumping;
   a.build.threads = request.threads;
+  a.solver.threads = request.threads;  // the forward and adjoint solves side by side unless 1
   a.build.stop = request.stop;
   if (request.horizon) a.horizon = *request.horizon;
   if (!request.properties.empty()) rep.properties = load_properties(m, request.properties, "");  // bad ones stop before the analysis

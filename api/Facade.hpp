@@ -126,7 +126,8 @@ struct AnalyzeRequest {
   // on a chain of at most parametric_max_states states (Parametric.hpp).
   std::vector<std::string> parametric;
   std::uint64_t parametric_max_states = kParametricMaxStates;
-  // --threads: threads building the chain (BuildOptions::threads; 0 = every hardware thread). The
+  // --threads: threads building the chain (BuildOptions::threads; 0 = every hardware thread) and
+  // solving it (SolverOptions::threads: the forward and adjoint solves side by side unless 1). The
   // results do not depend on it.
   int threads = 1;
   const StopCondition* stop = nullptr;

@@ -276,7 +276,7 @@ void register_analyze(CLI::App& app, Runner& run) {
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL,
               "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
   add_integer(cmd, "--threads", opt->threads, 0, 256,
-              "Threads building the chain (0: every hardware thread; the chain and results are the same for any number)");
+              "Threads building and solving the chain (0: every hardware thread; the chain and results are the same for any number)");
   add_integer(cmd, "--horizon", opt->horizon, 0, 100'000'000, "Also report P(success/failure within K rounds)");
   cmd->add_flag("--explain", opt->explain, "Also split P(failure) and P(stuck) by task state and rule, with the most probable failure paths");
   add_integer(cmd, "--paths", opt->paths, 0, 100000, "With --explain: how many failure paths to list");
