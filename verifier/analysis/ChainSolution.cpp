@@ -34,7 +34,7 @@ struct Solver<double> {
     if (auto* refused = std::get_if<solver::SolveResult>(&checked)) return {*refused, *refused};
     const solver::CheckedSystem& system = std::get<solver::CheckedSystem>(checked);
     std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);
-    if (!side_by_side()) {
+    if (!side_by_side(s.Q.nonzeros())) {
       solver::SolveResult r = impl->solve(system, B, X);
       return {r, r.ok() ? second->solve_transposed(system, C, Y) : r};
     }
@@ -49,9 +49,15 @@ struct Solver<double> {
     }
     return {r, adjoint.get()};
   }
-  bool side_by_side() const {
+  // Measured on Task 1 + Table 5.2 (docs/performance.md): side by side, 4 M transitions solved in
+  // 50-59 ms instead of 64-71 ms, but 1 M in 18-20 ms instead of 16-17 ms (the second thread's start
+  // and its fresh pages cost more than half a small solve): with threads 0 (as many as the machine
+  // has) one thread below 2 M transitions; threads > 1 asks for two whatever the size.
+  static constexpr std::int64_t kSideBySideFrom = 2'000'000;
+  bool side_by_side(std::int64_t transitions) const {
     if (options.threads == 1) return false;
-    return options.threads > 1 || std::thread::hardware_concurrency() > 1;
+    if (options.threads > 1) return true;
+    return transitions >= kSideBySideFrom && std::thread::hardware_concurrency() > 1;
   }
   solver::SolveResult adjoint(const solver::CsrMatrix<double>& Q, const std::vector<double>& exit, const Columns<double>& C, Columns<double>& Y) {
     return impl->solve_transposed(Q, exit, C, Y);

@@ -38,8 +38,9 @@ struct SolverOptions {
   double row_sum_tolerance = 1e-9;
   // --time-limit and SIGINT/SIGTERM, polled between components and sweeps (StoppedError).
   const StopCondition* stop = nullptr;
-  // Threads for independent solves of one system (analyze's forward and adjoint solves run side by
-  // side when this is not 1); 0 = as many as the machine has. The answers do not depend on it.
+  // Threads for independent solves of one system: analyze's forward and adjoint solves run side by
+  // side when this is above 1, and when it is 0 (as many as the machine has) on systems of 2 million
+  // transitions or more. The answers do not depend on it.
   int threads = 0;
 };
 
