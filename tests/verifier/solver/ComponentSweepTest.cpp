@@ -242,19 +242,19 @@ TEST_CASE("A system checked once (check_system) solves as a solve that checks it
   const Columns<double> B = columns_of(s.Q.n, 3, seed), C = columns_of(s.Q.n, 1, seed + 7);
 
   SECTION("the answers and residuals are those of a solve that checks everything itself, bit for bit") {
-    Columns<double> X, X_checked, Y, Y_checked;
-    const SolveResult full = solver_of(kind)->solve(s.Q, s.exit, scc, B, X);
-    const SolveResult once = solver_of(kind)->solve(system, B, X_checked);
-    REQUIRE(full.ok());
-    REQUIRE(once.ok());
-    REQUIRE(X_checked == X);
-    REQUIRE(once.residual == full.residual);
-    const SolveResult full_t = solver_of(kind)->solve_transposed(s.Q, s.exit, scc, C, Y);
-    const SolveResult once_t = solver_of(kind)->solve_transposed(system, C, Y_checked);
-    REQUIRE(full_t.ok());
-    REQUIRE(once_t.ok());
-    REQUIRE(Y_checked == Y);
-    REQUIRE(once_t.residual == full_t.residual);
+    for (const bool transposed : {false, true}) {
+      const Columns<double>& rhs = transposed ? C : B;
+      Columns<double> X, X_checked;
+      const SolveResult full = transposed ? solver_of(kind)->solve_transposed(s.Q, s.exit, scc, rhs, X)
+                                          : solver_of(kind)->solve(s.Q, s.exit, scc, rhs, X);
+      const SolveResult once = transposed ? solver_of(kind)->solve_transposed(system, rhs, X_checked)
+                                          : solver_of(kind)->solve(system, rhs, X_checked);
+      INFO((transposed ? "transposed" : "forward"));
+      REQUIRE(full.ok());
+      REQUIRE(once.ok());
+      REQUIRE(X_checked == X);
+      REQUIRE(once.residual == full.residual);
+    }
   }
   SECTION("a right-hand side that is not finite, or of the wrong length, is still refused") {
     Columns<double> bad = B, X;
