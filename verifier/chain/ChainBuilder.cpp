@@ -395,8 +395,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
         compute(b, next, *kernels[static_cast<std::size_t>(t)], M);
       });
   };
-  auto commit_pending = [&](int i, PendingRound<Scalar>& r, int batch) {
-    before_state(i);
+  // checked: before_state(i) already ran (one thread: before the round, as the checks always came).
+  auto commit_pending = [&](int i, PendingRound<Scalar>& r, int batch, bool checked = false) {
+    if (!checked) before_state(i);
     if (r.guard) too_many(r.guard->state, r.guard->found);
     if (r.error) std::rethrow_exception(r.error);
     commit(i, r.round);
@@ -422,11 +423,14 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       }
     }
     if (!shared) {
+      // The checks first, then the round: a stop inside a round that takes hours says so ("inside
+      // one round"), rather than being found by the next state's check once the round gave up.
+      before_state(i);
       const auto started = std::chrono::steady_clock::now();
       single.compute(kernel, chain.task_state[static_cast<std::size_t>(i)], chain.counts_of(i));
       alone_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       ++alone;
-      commit_pending(i, single, 1);
+      commit_pending(i, single, 1, true);
       ++i;
       continue;
     }
