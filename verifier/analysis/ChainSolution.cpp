@@ -25,19 +25,20 @@ template <>
 struct Solver<double> {
   explicit Solver(const solver::SolverOptions& o) : options(o), impl(solver::make_solver(o)) {}
   // Both solves of one system: checked once (check_system), then the forward solve here and the
-  // adjoint on a second solver of its own, side by side on a second thread when the machine has one
-  // (each solver keeps its own workspaces; the answers are those of one thread, bit for bit).
+  // adjoint after it on the same solver, or on a second solver of its own side by side on a second
+  // thread (side_by_side); each solver keeps its own workspaces, and the answers are the same bit
+  // for bit either way.
   std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<double>& s, const Columns<double>& B,
                                                            Columns<double>& X, const Columns<double>& C,
                                                            Columns<double>& Y) {
     auto checked = solver::check_system(s.Q, s.exit, s.components, options);
     if (auto* refused = std::get_if<solver::SolveResult>(&checked)) return {*refused, *refused};
     const solver::CheckedSystem& system = std::get<solver::CheckedSystem>(checked);
-    std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);
-    if (!side_by_side(s.Q.nonzeros())) {
+    if (!side_by_side(s.Q.nonzeros())) {  // one solver, whose workspaces the adjoint solve reuses
       solver::SolveResult r = impl->solve(system, B, X);
-      return {r, r.ok() ? second->solve_transposed(system, C, Y) : r};
+      return {r, r.ok() ? impl->solve_transposed(system, C, Y) : r};
     }
+    std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);
     // std::async: an exception of the adjoint (StoppedError from --time-limit) reaches this thread.
     auto adjoint = std::async(std::launch::async, [&] { return second->solve_transposed(system, C, Y); });
     solver::SolveResult r;
