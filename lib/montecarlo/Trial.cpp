@@ -245,12 +245,8 @@ std::uint64_t TrialRunner::run_folded(std::uint64_t first, std::uint64_t last, i
   std::uint64_t trial = first;
   for (; trial < last; ++trial) {
     if (Count && stop && stop->load(std::memory_order_relaxed)) break;
-    if (++mark_ == 0) {  // as new_trial()
-      std::fill(reached_mark_.begin(), reached_mark_.end(), 0);
-      mark_ = 1;
-    }
+    new_trial();
     const std::uint32_t mark = mark_;
-    if constexpr (!Count) reached_.clear();
     // A state first reached by this trial: counted at once (Count) or listed.
     auto reach_state = [&](StateId u) __attribute__((always_inline)) {
       if (marks[u] != mark) {
