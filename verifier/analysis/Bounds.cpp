@@ -24,7 +24,7 @@ solver::IntervalChain imc_of(const AbsorbingChain<Interval>& c, bool success) {
   solver::IntervalChain m;
   m.n = c.size();
   m.begin = c.transitions.begin;
-  m.to = c.transitions.index;
+  m.to.assign(c.transitions.index.begin(), c.transitions.index.end());
   m.lo.reserve(c.transitions.value.size());
   m.hi.reserve(c.transitions.value.size());
   for (const Interval& x : c.transitions.value) {

@@ -23,7 +23,7 @@ solver::CsrMatrix<double> pattern_of(const AbsorbingChain<RatFun>& chain) {
   solver::CsrMatrix<double> Q;
   Q.n = chain.size();
   Q.row_begin = chain.transitions.begin;
-  Q.col = chain.transitions.index;
+  Q.col.assign(chain.transitions.index.begin(), chain.transitions.index.end());
   Q.val.reserve(chain.transitions.value.size());
   for (const RatFun& q : chain.transitions.value) Q.val.push_back(is_zero(q) ? 0.0 : 1.0);
   return Q;

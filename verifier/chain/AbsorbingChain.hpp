@@ -7,6 +7,7 @@
 #include "mrsc/verifier/chain/ApplyStage.hpp"
 #include "mrsc/verifier/chain/MemoryBudget.hpp"
 #include "mrsc/verifier/chain/RoundKernel.hpp"
+#include "mrsc/util/HugePages.hpp"
 
 #include <cstdint>
 #include <string>
@@ -17,8 +18,8 @@ namespace mrsc {
 template <class Scalar>
 struct SparseRows {
   std::vector<std::int64_t> begin{0};  // row i is [begin[i], begin[i+1])
-  std::vector<int> index;
-  std::vector<Scalar> value;
+  BigVector<int> index;    // in huge pages once big: the build writes each page once (HugePages.hpp)
+  BigVector<Scalar> value;
 };
 
 template <class Scalar>
@@ -33,7 +34,7 @@ struct AbsorbingChain {
   std::vector<StateId> task_state;
   // Flat: classes() per state, robots per class c = role * istates + internal state (per class
   // representative when lumped; roles = 1 in a task-graph world, so then c is the internal state).
-  std::vector<std::uint32_t> counts;
+  BigVector<std::uint32_t> counts;
   // IStateLumping: representative[s][m] is the internal state m's robots are counted under in task
   // state s; empty when nothing is lumped (then every count is that internal state's own).
   std::vector<std::vector<IStateId>> representative;

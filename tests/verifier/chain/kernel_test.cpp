@@ -61,8 +61,8 @@ void require_same_chain(const AbsorbingChain<mpq_class>& a, const AbsorbingChain
 }
 
 // Bit for bit: doubles by their bits (== would let 0.0 and -0.0 pass), other scalars by ==.
-template <class Scalar>
-bool same_values(const std::vector<Scalar>& a, const std::vector<Scalar>& b) {
+template <class Scalar, class Alloc>
+bool same_values(const std::vector<Scalar, Alloc>& a, const std::vector<Scalar, Alloc>& b) {
   if constexpr (std::is_same_v<Scalar, double>)
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
   else
@@ -345,4 +345,26 @@ TEST_CASE("a chain build polls its stop condition and reports how far it got (is
   }
   CHECK_FALSE(seen.empty());
   CHECK_THAT(seen.back(), Catch::StartsWith("building the chain: "));
+}
+
+TEST_CASE("the chain's big arrays keep every element as they grow into huge-page mappings", "[chain]") {
+  // BigVector (util/HugePages.hpp): below 1 MB the heap, past it 2 MB-aligned mappings of its own;
+  // growth, copies, moves and swaps across the threshold must leave the contents as they were.
+  BigVector<int> v;
+  for (int i = 0; i < 600'000; ++i) v.push_back(i * 7);  // 2.4 MB: grown from the heap into mappings
+  REQUIRE(v.size() == 600'000u);
+  bool same = true;
+  for (int i = 0; i < 600'000; ++i) same = same && v[static_cast<std::size_t>(i)] == i * 7;
+  CHECK(same);
+  if (huge_pages::kSupported) CHECK(reinterpret_cast<std::uintptr_t>(v.data()) % huge_pages::kPage == 0);
+  BigVector<int> copy = v, small{1, 2, 3};
+  CHECK(copy == v);
+  small.swap(copy);
+  CHECK(small == v);
+  CHECK(copy == BigVector<int>{1, 2, 3});
+  BigVector<int> moved = std::move(small);
+  CHECK(moved == v);
+  moved.resize(10);
+  moved.shrink_to_fit();  // back to the heap
+  CHECK(moved == BigVector<int>(v.begin(), v.begin() + 10));
 }
