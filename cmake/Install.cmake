@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 # The layer libraries with their exported names; each also gets the same mrsc:: ALIAS, so that a
 # project using add_subdirectory(mrsc) writes the same target names as one using find_package.
 set(MRSC_EXPORTED_TARGETS
-  mrsc_headers:headers mrsc_gmp:gmp mrsc_suitesparse:suitesparse
+  mrsc_headers:headers mrsc_gmp:gmp mrsc_suitesparse:suitesparse mrsc_util:util
   mrsc_model:model mrsc_world:world mrsc_parse:parse mrsc_montecarlo:montecarlo
   mrsc_construction:construction mrsc_solver:solver mrsc_chain:chain mrsc_analysis:analysis
   mrsc_checks:checks mrsc_verifier:verifier mrsc_synth:synth)

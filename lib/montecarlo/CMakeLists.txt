@@ -8,7 +8,6 @@ add_library(mrsc_montecarlo STATIC
   Trial.cpp
   Interval.cpp
   Simulate.cpp
-  WorkerPool.cpp
   TrialCounts.cpp
   SimulateCurves.cpp)
-target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model mrsc_world PRIVATE Threads::Threads ${MRSC_BOOST_HEADERS})
+target_link_libraries(mrsc_montecarlo PUBLIC mrsc_model mrsc_world PRIVATE mrsc_util Threads::Threads ${MRSC_BOOST_HEADERS})

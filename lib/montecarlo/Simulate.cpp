@@ -4,7 +4,7 @@
 #include "mrsc/montecarlo/Simulate.hpp"
 
 #include "mrsc/model/Errors.hpp"
-#include "mrsc/montecarlo/WorkerPool.hpp"
+#include "mrsc/util/WorkerPool.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -9,6 +9,6 @@ add_library(mrsc_chain STATIC
   ChainBuilder.cpp
   Interval.cpp
   RatFun.cpp)
-target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world)
+target_link_libraries(mrsc_chain PUBLIC mrsc_model mrsc_world PRIVATE mrsc_util)
 # GiNaC only for RatFun.cpp (analyze --parametric): its headers are seen by no other file.
 target_link_libraries(mrsc_chain PRIVATE PkgConfig::GINAC)

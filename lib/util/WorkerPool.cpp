@@ -1,13 +1,13 @@
-// The parked worker threads of lib/montecarlo/WorkerPool.hpp: one condition variable per thread,
+// The parked worker threads of lib/util/WorkerPool.hpp: one condition variable per thread,
 // woken with its job; the thread parks itself again when the job is done.
-#include "mrsc/montecarlo/WorkerPool.hpp"
+#include "mrsc/util/WorkerPool.hpp"
 
 #include <pthread.h>
 
 #include <thread>
 #include <vector>
 
-namespace mrsc::mc {
+namespace mrsc {
 
 struct WorkerPool::Worker {
   std::thread thread;
@@ -78,4 +78,4 @@ std::shared_ptr<PooledJob> WorkerPool::launch(std::function<void()> fn) {
   return job;
 }
 
-}  // namespace mrsc::mc
+}  // namespace mrsc

@@ -1,5 +1,5 @@
-// Worker threads kept between simulate() calls: starting and joining a thread costs 30-130 µs here,
-// as much as all the trials of a short run, and twice that on two threads.
+// Worker threads kept between calls (simulate(), the chain builder's batches): starting and joining a
+// thread costs 30-130 µs here, as much as all the trials of a short run, and twice that on two threads.
 #pragma once
 
 #include <condition_variable>
@@ -8,7 +8,7 @@
 #include <mutex>
 #include <vector>
 
-namespace mrsc::mc {
+namespace mrsc {
 
 // A job handed to a pooled thread; wait() returns once it has run and its captures are released.
 class PooledJob {
@@ -39,4 +39,4 @@ private:
   int workers_ = 0;  // started
 };
 
-}  // namespace mrsc::mc
+}  // namespace mrsc
