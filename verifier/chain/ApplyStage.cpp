@@ -95,16 +95,6 @@ int SegmentTable::prepend(PathStep step, int segment) {
 }
 
 template <class Scalar>
-std::size_t ApplyStage<Scalar>::KeyHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::uint32_t x : v) {
-    h ^= x;
-    h *= 1099511628211ull;
-  }
-  return static_cast<std::size_t>(h ^ (h >> 29));
-}
-
-template <class Scalar>
 ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>& effects, SegmentTable& segments, MoveTable& moves,
                                const ActTypes& types, bool track_failures)
     : world_(world), effects_(effects), segments_(segments), moves_(moves), types_(types), track_failures_(track_failures) {}
@@ -166,8 +156,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     key.push_back(c);
     total += c;
   }
-  auto found = memo_.find(key);
-  if (found != memo_.end()) return found->second;
+  if (const std::uint32_t* found = memo_index_.find(key)) return memo_[*found - 1];
   std::vector<std::uint32_t> own_key = key;  // the recursion below reuses lookup_
 
   ApplyResult<Scalar> r;
@@ -209,7 +198,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
               --next_roles[static_cast<std::size_t>(own)];
               ++next_roles[static_cast<std::size_t>(e.role)];
             }
-            // A reference: std::unordered_map keeps its elements in place when it rehashes.
+            // A reference: the memo is a deque, which keeps its elements in place as it grows.
             const ApplyResult<Scalar>& sub = apply(next, next_roles.data(), rest);
             if (switched) {
               ++next_roles[static_cast<std::size_t>(own)];
@@ -230,7 +219,10 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
       }
     }
   }
-  return memo_.emplace(std::move(own_key), std::move(r)).first->second;
+  // Indexed only now: the recursion above inserts into memo_index_, which may move its values.
+  memo_.push_back(std::move(r));
+  memo_index_[own_key] = static_cast<std::uint32_t>(memo_.size());
+  return memo_.back();
 }
 
 template class EffectTable<double>;

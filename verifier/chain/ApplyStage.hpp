@@ -119,19 +119,22 @@ public:
   const ApplyResult<Scalar>& apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K);
 
   std::size_t memo_size() const { return memo_.size(); }
-  void clear() { memo_.clear(); }
+  void clear() {
+    memo_.clear();
+    memo_index_.clear();
+  }
 
 private:
-  struct KeyHash {
-    std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
-  };
   const WorldFunctions& world_;
   EffectTable<Scalar>& effects_;
   SegmentTable& segments_;
   MoveTable& moves_;
   const ActTypes& types_;
   bool track_failures_;
-  std::unordered_map<std::vector<std::uint32_t>, ApplyResult<Scalar>, KeyHash> memo_;
+  // The memo: key [s, roles (where they matter), K as act, count, ...] -> index + 1 into memo_, a
+  // deque so that the references apply() returns stay valid as it grows.
+  FlatKeyMap<std::uint32_t> memo_index_;
+  std::deque<ApplyResult<Scalar>> memo_;
   std::vector<std::uint32_t> lookup_;  // the key of the current lookup
 };
 

@@ -14,6 +14,7 @@
 #include "mrsc/verifier/chain/RatFun.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <span>
@@ -32,6 +33,52 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 
 }  // namespace
 
+// Count vectors packed into few words, and the second pass's lookups (see multinomial_path).
+template <class Scalar>
+struct RoundKernel<Scalar>::Fast {
+  // A count vector (one count per class, each at most the round's number of robots N) as `words`
+  // words: bit_width(N) bits per count, as many counts per word as fit whole, so that adding two
+  // packed vectors word by word adds their counts (no sum of counts exceeds N, so no carry crosses
+  // from one count into the next). A key of 9 words at 8 classes becomes 2 words: the convolution's
+  // keys are hashed, compared and copied that much faster. Above 16 bits a count has a word of its own.
+  std::size_t words = 0;
+  std::vector<std::uint32_t> word_of, shift_of;  // per class
+  std::uint32_t mask = 0;
+  void set(std::size_t classes, std::uint32_t robots) {
+    const int bits = std::max(1, static_cast<int>(std::bit_width(robots)));
+    const std::size_t per = bits > 16 ? 1 : static_cast<std::size_t>(32 / bits);
+    const int b = per == 1 ? 0 : bits;
+    mask = per == 1 ? ~0u : (1u << bits) - 1u;
+    words = (classes + per - 1) / per;
+    word_of.resize(classes);
+    shift_of.resize(classes);
+    for (std::size_t c = 0; c < classes; ++c) {
+      word_of[c] = static_cast<std::uint32_t>(c / per);
+      shift_of[c] = static_cast<std::uint32_t>((c % per) * static_cast<std::size_t>(b));
+    }
+  }
+  void pack(const std::uint32_t* counts, std::uint32_t* into) const {
+    std::fill(into, into + words, 0u);
+    for (std::size_t c = 0; c < word_of.size(); ++c) into[word_of[c]] |= counts[c] << shift_of[c];
+  }
+  void unpack(const std::uint32_t* packed, std::uint32_t* counts) const {
+    for (std::size_t c = 0; c < word_of.size(); ++c) counts[c] = (packed[word_of[c]] >> shift_of[c]) & mask;
+  }
+  std::vector<std::uint32_t> packed;  // add_target's
+
+  // multinomial_path: the multisets of acts whose round can continue, by their words in a key
+  // [act, count, ...] -> index + 1 into continuing_results (their apply stage's results); per act
+  // type the largest count in any of them (a first, cheap test of admissible); the counts of the
+  // inactive classes, packed (added to every target's counts).
+  FlatKeyMap<std::uint32_t> continuing_index;
+  std::vector<const ApplyResult<Scalar>*> continuing_results;
+  std::vector<std::uint32_t> act_max;
+  std::vector<std::uint32_t> rest_counts, rest_packed, target_packed;
+};
+
+template <class Scalar>
+RoundKernel<Scalar>::~RoundKernel() = default;
+
 template <class Scalar>
 RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_path, const RuleParameters* parameters,
                                  const WorldFunctions* world)
@@ -46,7 +93,8 @@ RoundKernel<Scalar>::RoundKernel(const Model& model, bool track_rules, bool iid_
       outcomes_(model, *world_, types_, parameters),
       effects_(*world_),
       segments_(track_rules),
-      apply_(*world_, effects_, segments_, moves_, types_, track_rules) {}
+      apply_(*world_, effects_, segments_, moves_, types_, track_rules),
+      fast_(std::make_unique<Fast>()) {}
 
 template <class Scalar>
 bool RoundKernel<Scalar>::inert(int ctx, IStateId m, std::uint32_t relevant_mask) {
@@ -65,11 +113,23 @@ template <class Scalar>
 void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p,
                                      RoundDistribution<Scalar>& out) {
   if (is_zero(p)) return;
-  key_buffer_.resize(3 + counts.size());  // (copies, not inserts: this runs for every term of a round)
+  fast_->packed.resize(fast_->words);
+  fast_->pack(counts.data(), fast_->packed.data());
+  add_packed_target(s, segment, fast_->packed.data(), p, out);
+}
+
+// The targets are indexed by (state, segment, sent, packed counts): a key of 3 + Fast::words words.
+template <class Scalar>
+void RoundKernel<Scalar>::add_packed_target(StateId s, int segment, const std::uint32_t* packed, const Scalar& p,
+                                            RoundDistribution<Scalar>& out) {
+  if (is_zero(p)) return;
+  const std::size_t W = fast_->words;
+  const std::size_t M = static_cast<std::size_t>(classes());
+  // (sized by round(); copies, not inserts: this runs for every term of a round)
   key_buffer_[0] = static_cast<std::uint32_t>(s);
   key_buffer_[1] = static_cast<std::uint32_t>(segment);
   key_buffer_[2] = round_sent_;
-  std::copy(counts.begin(), counts.end(), key_buffer_.begin() + 3);
+  std::copy(packed, packed + W, key_buffer_.begin() + 3);
   std::size_t& slot = target_index_[key_buffer_];
   if (slot == 0) {
     slot = out.target_p.size() + 1;
@@ -77,15 +137,15 @@ void RoundKernel<Scalar>::add_target(StateId s, int segment, const std::vector<s
     out.target_segment.push_back(segment);
     out.target_sent.push_back(round_sent_);
     const std::size_t at = out.target_counts.size();
-    out.target_counts.resize(at + counts.size());
-    std::copy(counts.begin(), counts.end(), out.target_counts.begin() + static_cast<std::ptrdiff_t>(at));
+    out.target_counts.resize(at + M);
+    fast_->unpack(packed, out.target_counts.data() + at);
     out.target_p.push_back(p);
     if (max_targets_ > 0 && !counting_targets_ && (out.target_p.size() > max_targets_ || !successors_.empty())) {
       counting_targets_ = true;  // catch up with the targets before this one
       for (std::size_t i = 0; i + 1 < out.target_p.size(); ++i)
-        count_successor(out.target_state[i], out.target_counts.data() + i * counts.size(), counts.size(), out.target_sent[i]);
+        count_successor(out.target_state[i], out.target_counts.data() + i * M, M, out.target_sent[i]);
     }
-    if (counting_targets_) count_successor(s, counts.data(), counts.size(), round_sent_);
+    if (counting_targets_) count_successor(s, out.target_counts.data() + at, M, round_sent_);
   } else {
     out.target_p[slot - 1] += p;
   }
@@ -211,6 +271,10 @@ void RoundKernel<Scalar>::round(StateId s, const std::uint32_t* n, RoundDistribu
   successors_.clear();
   counting_targets_ = false;
   round_state_ = s;
+  std::uint32_t robots = 0;
+  for (int c = 0; c < classes(); ++c) robots += n[c];
+  fast_->set(static_cast<std::size_t>(classes()), robots);
+  key_buffer_.resize(3 + fast_->words);
 
   const auto& rules = outcomes_.rules(s);
   std::uint32_t relevant_mask = rules.relevant.empty() ? 0u : ((1u << rules.relevant.size()) - 1u);
@@ -399,11 +463,19 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
   const std::size_t M = static_cast<std::size_t>(classes());
   using Acts = std::vector<std::pair<int, std::uint32_t>>;  // (act type, count), ascending
 
-  // The multisets of acts whose round can continue (second pass), sorted for lookups.
+  Fast& f = *fast_;
+  const std::size_t W = f.words;  // the words of a packed count vector
+  // The multisets of acts whose round can continue (second pass).
   std::vector<Acts>& continuing = mix_.continuing;
   continuing.clear();
+  f.continuing_index.clear();
+  f.continuing_results.clear();
+  f.act_max.clear();
   // P ⊆ K for some continuing K, P given as the (act, count) pairs of a key from position `from`.
   auto admissible = [&](std::span<const std::uint32_t> key, std::size_t from) {
+    for (std::size_t i = from; i < key.size(); i += 2)  // every count is positive: act_max 0 rejects
+      if (key[i] >= f.act_max.size() || key[i + 1] > f.act_max[key[i]]) return false;
+    if (continuing.size() == 1) return true;  // then act_max is that K
     for (const Acts& K : continuing) {
       bool inside = true;
       for (std::size_t i = from; inside && i < key.size(); i += 2) {
@@ -415,11 +487,11 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
     return false;
   };
 
-  // One pass: the convolution of the active classes. Key layout: [Q, (n'_0 .. n'_{M-1} when
-  // with_counts), act_1, count_1, act_2, count_2, ...] with acts ascending; n' counts every robot by
-  // (its role at the start of the round, its new internal state).
+  // One pass: the convolution of the active classes. Key layout: [Q, (n'_0 .. n'_{M-1} packed in
+  // W words (Fast) when with_counts), act_1, count_1, act_2, count_2, ...] with acts ascending; n'
+  // counts every robot by (its role at the start of the round, its new internal state).
   auto convolve = [&](bool with_counts, bool filtered, KeyMap& conv) -> bool {
-    const std::size_t H = with_counts ? 1 + M : 1;  // where the acts start
+    const std::size_t H = with_counts ? 1 + W : 1;  // where the acts start
     std::vector<std::uint32_t>& k = mix_.merged;
     // Written through a pointer into a buffer big enough for any merge: push_back's checks were a
     // good part of the convolution.
@@ -470,6 +542,7 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
       cls.clear();
       std::vector<std::uint32_t>& c = mix_.c;
       c.assign(T, 0);
+      key.resize(H + 2 * T);  // a key of this class: at most T acts (written in place, no push_back)
       std::uint64_t enumerated = 0;
       // Compositions c_0 + ... + c_{T-1} = robots, with weight robots! / prod c_t! * prod p_t^c_t.
       // (A generic lambda calling itself: std::function's indirect calls cost much of the build.)
@@ -482,12 +555,15 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
           if (++enumerated > kMaxCompositions)
             throw LimitError("one round from task state '" + model_.state_name(s) + "' combines more than " +
                              std::to_string(kMaxCompositions) + " outcome compositions of one internal state; the exact engine cannot handle this many robots with this controller (use mrsc simulate, or fewer --robots)");
-          key.assign(H, 0u);
+          std::fill(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(H), 0u);
           acts.clear();
           for (std::size_t i = 0; i < T; ++i) {
             if (c[i] == 0) continue;
             key[0] |= compressed_bit(S, types[i].message);
-            if (with_counts) key[1 + role_base + static_cast<std::size_t>(types[i].next)] += c[i];
+            if (with_counts) {
+              const std::size_t cl = role_base + static_cast<std::size_t>(types[i].next);
+              key[1 + f.word_of[cl]] += c[i] << f.shift_of[cl];
+            }
             if (types[i].act != kNoAct) {
               auto it = std::find_if(acts.begin(), acts.end(), [&](const auto& x) { return x.first == types[i].act; });
               if (it == acts.end()) acts.emplace_back(types[i].act, c[i]);
@@ -495,12 +571,14 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
             }
           }
           std::sort(acts.begin(), acts.end());
+          std::size_t length = H;
           for (const auto& [act, count] : acts) {
-            key.push_back(static_cast<std::uint32_t>(act));
-            key.push_back(count);
+            key[length++] = static_cast<std::uint32_t>(act);
+            key[length++] = count;
           }
-          if (filtered && !admissible(key, H)) return;
-          cls[key] += weight;
+          const std::span<const std::uint32_t> leaf(key.data(), length);
+          if (filtered && !admissible(leaf, H)) return;
+          cls[leaf] += weight;
           return;
         }
         // C(left, e) by its recurrence: the O(e) formula per term made this loop quadratic.
@@ -550,13 +628,28 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
     for (std::size_t i = 1; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
     // A reference: the memo's elements stay in place when it grows (std::unordered_map).
     const ApplyResult<Scalar>& r = apply_.apply(s, role_counts_.data(), K);
-    if (r.end.empty()) add_ends(r, entry.value);  // the round cannot continue: the counts do not matter
-    else continuing.push_back(K);
+    if (r.end.empty()) {
+      add_ends(r, entry.value);  // the round cannot continue: the counts do not matter
+      continue;
+    }
+    continuing.push_back(K);
+    f.continuing_results.push_back(&r);
+    f.continuing_index[key.subspan(1)] = static_cast<std::uint32_t>(f.continuing_results.size());
+    for (const auto& [act, count] : K) {
+      if (static_cast<std::size_t>(act) >= f.act_max.size()) f.act_max.resize(static_cast<std::size_t>(act) + 1, 0u);
+      f.act_max[static_cast<std::size_t>(act)] = std::max(f.act_max[static_cast<std::size_t>(act)], count);
+    }
   }
   if (continuing.empty()) return;
-  std::sort(continuing.begin(), continuing.end());
 
-  // Pass 2: the full keys of the rounds that can continue.
+  // Pass 2: the full keys of the rounds that can continue. The classes left out (inactive) keep
+  // their robots: their counts are added to every target's, packed.
+  f.rest_counts.assign(M, 0u);
+  for (int c = 0; c < classes(); ++c)
+    if (n[c] > 0 && std::find(active.begin(), active.end(), c) == active.end()) f.rest_counts[static_cast<std::size_t>(c)] = n[c];
+  f.rest_packed.resize(W);
+  f.pack(f.rest_counts.data(), f.rest_packed.data());
+  f.target_packed.resize(W);
   convolve(true, true, conv);
   std::vector<std::uint32_t>& counts = mix_.counts;
   std::vector<std::uint32_t>& moved = mix_.moved;
@@ -565,19 +658,19 @@ void RoundKernel<Scalar>::multinomial_path(StateId s, const std::vector<int>& ac
     const auto key = conv.key(entry);
     const Scalar& P = entry.value;
     if (key[0] != full) continue;
-    K.clear();
-    for (std::size_t i = 1 + M; i < key.size(); i += 2) K.emplace_back(static_cast<int>(key[i]), key[i + 1]);
-    if (!std::binary_search(continuing.begin(), continuing.end(), K)) continue;  // settled in pass 1
-    for (std::size_t i = 0; i < M; ++i) counts[i] = key[1 + i];
-    for (int c = 0; c < classes(); ++c)
-      if (n[c] > 0 && std::find(active.begin(), active.end(), c) == active.end()) counts[static_cast<std::size_t>(c)] += n[c];
-    const ApplyResult<Scalar>& r = apply_.apply(s, role_counts_.data(), K);
+    const std::uint32_t* index = f.continuing_index.find(key.subspan(1 + W));
+    if (!index) continue;  // settled in pass 1
+    const ApplyResult<Scalar>& r = *f.continuing_results[*index - 1];
+    for (std::size_t w = 0; w < W; ++w) f.target_packed[w] = key[1 + w] + f.rest_packed[w];
+    bool unpacked = false;
     for (const auto& x : r.end) {
       if (x.moves == 0) {
-        add_target(x.state, x.segment, counts, Scalar(P * x.p), out);
+        add_packed_target(x.state, x.segment, f.target_packed.data(), Scalar(P * x.p), out);
         continue;
       }
       // Robots whose action changed their role end the round in their new role's class.
+      if (!unpacked) f.unpack(f.target_packed.data(), counts.data());
+      unpacked = true;
       moved = counts;
       for (const RoleMove& mv : moves_.of(x.moves)) {
         const auto next = static_cast<std::size_t>(types_.next(mv.act));

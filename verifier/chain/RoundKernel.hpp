@@ -52,6 +52,7 @@ public:
   // world: the world functions to use instead of the model's own (make_world); must outlive the kernel.
   RoundKernel(const Model& model, bool track_rules, bool iid_path = true, const RuleParameters* parameters = nullptr,
               const WorldFunctions* world = nullptr);
+  ~RoundKernel();
 
   // The guards inside one round (issue 12, defect 8): a round with more distinct successors than
   // max_successors throws (the chain could not hold them: --max-states), and `stop` is polled while
@@ -95,6 +96,8 @@ private:
   void multinomial_path(StateId s, const std::vector<int>& active, const std::vector<int>& contexts, const std::uint32_t* n,
                         std::uint32_t S, RoundDistribution<Scalar>& out);
   void add_target(StateId s, int segment, const std::vector<std::uint32_t>& counts, const Scalar& p, RoundDistribution<Scalar>& out);
+  // The same with the counts packed as the round's Packing (RoundKernel.cpp) lays them out.
+  void add_packed_target(StateId s, int segment, const std::uint32_t* packed, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_failure(StateId at, int act, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
   void add_success(StateId terminal, int segment, const Scalar& p, RoundDistribution<Scalar>& out);
   void count_successor(StateId s, const std::uint32_t* counts, std::size_t classes, std::uint32_t sent);
@@ -118,6 +121,10 @@ private:
   std::vector<std::uint32_t> role_counts_;  // per round: robots per role
   FlatKeyMap<std::size_t> target_index_;  // per round: (state, segment, counts) -> target + 1
   std::vector<std::uint32_t> key_buffer_;
+  // The faster paths' per-round state (count vectors packed into few words, the lookups of the
+  // second pass), defined in RoundKernel.cpp so that changing it does not rebuild its includers.
+  struct Fast;
+  std::unique_ptr<Fast> fast_;
   KernelStats stats_;
   const StopCondition* stop_ = nullptr;
   std::uint64_t max_targets_ = 0;  // 0: no bound
