@@ -2,6 +2,7 @@
 // breadth-first exploration from the initial state, one RoundKernel call per reachable state.
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/AbsorbingChain.hpp"
+#include "mrsc/verifier/chain/CountPacking.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
 #include "mrsc/verifier/chain/RatFun.hpp"
@@ -201,9 +202,13 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   IStateLumping lumping;
   if (options.lump) lumping = kernel.lumping();
   chain.representative = lumping.representative;
-  FlatKeyMap<int> index;  // (task state, [messages sent,] counts) -> chain state + 1
+  // (task state, [messages sent,] counts packed) -> chain state + 1. Packed, a key of 10 robots in
+  // 8 classes is 2 words instead of 9: the index is looked up once per transition of every row.
+  FlatKeyMap<int> index;
+  CountPacking packing;  // set for the robots of the initial state, below
+  std::uint32_t most = 0;  // the most robots a class can hold: what the packing has room for
   const std::size_t head = track_sent ? 2 : 1;
-  std::vector<std::uint32_t> key(M + head);
+  std::vector<std::uint32_t> key, canonical(M);
   std::vector<std::uint64_t> per_task_state(static_cast<std::size_t>(model.state_count()), 0);
 
   // The --max-states message, with what was reached so far; `round_from` names the task state of a
@@ -237,14 +242,19 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   auto intern = [&](StateId s, const std::uint32_t* n, std::uint32_t sent) -> int {
     key[0] = static_cast<std::uint32_t>(s);
     if (track_sent) key[1] = sent;
-    lumping.canonicalize(s, n, key.data() + head, M);
+    lumping.canonicalize(s, n, canonical.data(), M);
+    for (std::uint32_t c : canonical)
+      if (c > most)
+        throw AnalysisError("internal check failed: a round leads to " + std::to_string(c) + " robots in one class, more than the " +
+                            std::to_string(most) + " of the initial state (model " + model.file + "); please report this");
+    packing.pack(canonical.data(), key.data() + head);
     int& slot = index[key];
     if (slot == 0) {
       if (static_cast<std::uint64_t>(chain.size()) >= options.max_states) too_many(std::nullopt, 0);
       slot = chain.size() + 1;
       chain.task_state.push_back(s);
       if (track_sent) chain.sent.push_back(sent);
-      chain.counts.insert(chain.counts.end(), key.begin() + static_cast<std::ptrdiff_t>(head), key.end());
+      chain.counts.insert(chain.counts.end(), canonical.begin(), canonical.end());
       ++per_task_state[static_cast<std::size_t>(s)];
     }
     return slot - 1;
@@ -254,6 +264,9 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   const std::vector<std::uint32_t> initial_roles = world.initial_roles();
   for (RoleId r = 0; r < chain.roles; ++r)
     initial[static_cast<std::size_t>(r * chain.istates + model.controller->initial)] = initial_roles[static_cast<std::size_t>(r)];
+  for (std::uint32_t c : initial) most += c;
+  packing.set(M, most);
+  key.assign(head + packing.words, 0u);
   chain.initial = intern(model.task.start, initial.data(), 0u);
 
   const std::uint64_t bytes_per_p =

@@ -7,6 +7,7 @@
 // the configurations with U = S are exactly those where Cr = S, each with its true probability.
 // Summing over all S gives the round's distribution. Robots in one internal state are i.i.d.
 #include "mrsc/verifier/chain/RoundKernel.hpp"
+#include "mrsc/verifier/chain/CountPacking.hpp"
 
 #include "mrsc/model/Errors.hpp"
 #include "mrsc/verifier/chain/Dual.hpp"
@@ -33,37 +34,9 @@ std::uint32_t compressed_bit(std::uint32_t S, int local) {
 
 }  // namespace
 
-// Count vectors packed into few words, and the second pass's lookups (see multinomial_path).
+// Count vectors packed into few words (CountPacking), and the second pass's lookups (see multinomial_path).
 template <class Scalar>
-struct RoundKernel<Scalar>::Fast {
-  // A count vector (one count per class, each at most the round's number of robots N) as `words`
-  // words: bit_width(N) bits per count, as many counts per word as fit whole, so that adding two
-  // packed vectors word by word adds their counts (no sum of counts exceeds N, so no carry crosses
-  // from one count into the next). A key of 9 words at 8 classes becomes 2 words: the convolution's
-  // keys are hashed, compared and copied that much faster. Above 16 bits a count has a word of its own.
-  std::size_t words = 0;
-  std::vector<std::uint32_t> word_of, shift_of;  // per class
-  std::uint32_t mask = 0;
-  void set(std::size_t classes, std::uint32_t robots) {
-    const int bits = std::max(1, static_cast<int>(std::bit_width(robots)));
-    const std::size_t per = bits > 16 ? 1 : static_cast<std::size_t>(32 / bits);
-    const int b = per == 1 ? 0 : bits;
-    mask = per == 1 ? ~0u : (1u << bits) - 1u;
-    words = (classes + per - 1) / per;
-    word_of.resize(classes);
-    shift_of.resize(classes);
-    for (std::size_t c = 0; c < classes; ++c) {
-      word_of[c] = static_cast<std::uint32_t>(c / per);
-      shift_of[c] = static_cast<std::uint32_t>((c % per) * static_cast<std::size_t>(b));
-    }
-  }
-  void pack(const std::uint32_t* counts, std::uint32_t* into) const {
-    std::fill(into, into + words, 0u);
-    for (std::size_t c = 0; c < word_of.size(); ++c) into[word_of[c]] |= counts[c] << shift_of[c];
-  }
-  void unpack(const std::uint32_t* packed, std::uint32_t* counts) const {
-    for (std::size_t c = 0; c < word_of.size(); ++c) counts[c] = (packed[word_of[c]] >> shift_of[c]) & mask;
-  }
+struct RoundKernel<Scalar>::Fast : CountPacking {
   std::vector<std::uint32_t> packed;  // add_target's
 
   // multinomial_path: the multisets of acts whose round can continue, by their words in a key
