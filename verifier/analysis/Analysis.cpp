@@ -114,21 +114,15 @@ AnalysisResult run(const Model& model, const AnalysisOptions& options) {
     pstuck = X[2][static_cast<std::size_t>(start)];
   }
   // else: the initial state is itself in a closed class; the trial is stuck from the start.
-  std::vector<std::vector<Scalar>> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
-  for (int b = 0; b < n; ++b) {
-    int i = sys.chain_of[static_cast<std::size_t>(b)];
-    B[0][static_cast<std::size_t>(b)] = chain.to_success[static_cast<std::size_t>(i)];
-    B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
-    B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
-  }
-
   // 4. Two independent routes to the same numbers must agree: the forward solution at the start and
-  //    the adjoint's expected visits times the one-round probabilities; and the three sum to 1.
+  //    the adjoint's expected visits times the one-round probabilities (the right-hand sides of the
+  //    forward solve, read where they are kept instead of copied); and the three sum to 1.
   Scalar ps_adj(0), pf_adj(0), pstuck_adj(start >= 0 ? 0 : 1);
   for (int b = 0; b < n; ++b) {
-    ps_adj += visits[static_cast<std::size_t>(b)] * B[0][static_cast<std::size_t>(b)];
-    pf_adj += visits[static_cast<std::size_t>(b)] * B[1][static_cast<std::size_t>(b)];
-    pstuck_adj += visits[static_cast<std::size_t>(b)] * B[2][static_cast<std::size_t>(b)];
+    const auto i = static_cast<std::size_t>(sys.chain_of[static_cast<std::size_t>(b)]);
+    ps_adj += visits[static_cast<std::size_t>(b)] * chain.to_success[i];
+    pf_adj += visits[static_cast<std::size_t>(b)] * chain.to_failure[i];
+    pstuck_adj += visits[static_cast<std::size_t>(b)] * sys.to_trapped[static_cast<std::size_t>(b)];
   }
   require_close(ps, ps_adj, "P(success) from the forward and the adjoint solve");
   require_close(pf, pf_adj, "P(failure) from the forward and the adjoint solve");

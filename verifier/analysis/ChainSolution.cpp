@@ -108,8 +108,10 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
   out.start = sys.block_of[static_cast<std::size_t>(chain.initial)];
   Solver<Scalar> solver(options);
   out.solver = solver.name();
-  out.visits.assign(static_cast<std::size_t>(n), Scalar(0));
-  if (out.start < 0) return out;  // the initial state is trapped: nothing to solve
+  if (out.start < 0) {  // the initial state is trapped: nothing to solve, no state is visited
+    out.visits.assign(static_cast<std::size_t>(n), Scalar(0));
+    return out;
+  }
 
   Columns<Scalar> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
   for (int b = 0; b < n; ++b) {

@@ -7,6 +7,7 @@
 #include "mrsc/verifier/solver/Components.hpp"
 
 #include <type_traits>
+#include <utility>
 
 namespace mrsc {
 
@@ -102,8 +103,10 @@ TransientSystem<Scalar> transient_system(const AbsorbingChain<Scalar>& chain) {
   // Without closed classes every state is in the block, numbered as in the chain (block_of[i] = i):
   // the block's Q is the chain's transitions themselves.
   sys.Q = whole_chain ? full : solver::CsrView<Scalar>(Q);
-  // Removing the closed classes (whole components) leaves the others intact and in order.
-  sys.components = solver::restrict_components(scc, closed_comp);
+  // Removing the closed classes (whole components) leaves the others intact and in order; with none
+  // to remove, the restriction would be a copy of scc (fresh pages), so scc itself is kept.
+  if (sys.closed_classes.empty()) sys.components = std::move(scc);
+  else sys.components = solver::restrict_components(scc, closed_comp);
   return sys;
 }
 

@@ -5,24 +5,61 @@
 #include "mrsc/verifier/solver/SystemBlock.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <span>
 
 namespace mrsc::solver {
 
 namespace {
 
-// Pointers to the columns, so that the inner loops index plain arrays.
+// Pointers to the columns, so that the inner loops index plain arrays; and the forward residual
+// measured so far (measure: the forward sweep measures each row as soon as its component is solved).
 struct ColumnPointers {
   std::vector<const double*> b;
   std::vector<double*> x;
+  bool measure = false;
+  double worst = 0.0;  // max |r_i| over the rows measured, +infinity once one is not finite
 };
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Takes r_i = (A_ii x_i - b_i) - sum_{j != i} Q_ij x_j of one column into the residual, as
+// residual_inf does (SystemChecks.cpp): the same expression, so the same value; and a value of x_i
+// that is not finite makes the residual infinite, as residual_inf's look at X does.
+inline void take_row_residual(ColumnPointers& p, double d, double xi, double bi, double sum) {
+  const double r = (d * xi - bi) - sum;
+  if (!std::isfinite(r) || !std::isfinite(xi)) p.worst = kInfinity;
+  else p.worst = std::max(p.worst, std::fabs(r));
+}
+
+// The residual of the rows of a solved component of several states (all of X they read is final):
+// residual_inf's row, read again (the rows are in cache from the solve).
+void measure_rows(const CsrView<double>& Q, const std::vector<double>& exit, std::span<const int> members,
+                  ColumnPointers& p, std::size_t columns, std::vector<double>& sums) {
+  for (const int i : members) {
+    double d = exit[i];
+    for (std::size_t r = 0; r < columns; ++r) sums[r] = 0.0;
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+      const int j = Q.col[e];
+      if (j == i) continue;
+      const double q = Q.val[e];
+      d += q;
+      for (std::size_t r = 0; r < columns; ++r) sums[r] += q * p.x[r][j];
+    }
+    for (std::size_t r = 0; r < columns; ++r) take_row_residual(p, d, p.x[r][i], p.b[r][i], sums[r]);
+  }
+}
 
 // A single state: x_i = (b_i + Σ_{j≠i} Q_ij x_j) / A_ii, the diagonal A_ii = exit_i + Σ_{j≠i} Q_ij
 // summed in the same pass and in the same order as system_diagonal, so the result is bit for bit that
 // of the generic sweep. Transposed, x_i already holds its accumulated right-hand side. K > 0 is the
 // number of columns known at compile time (the sums then live in registers), K = 0 any number.
+// Forward, with p.measure, the row's residual is measured in the same pass (the sums of
+// residual_inf, from 0, beside the sweep's, from b_i): every x_j it reads is final.
 template <std::size_t K>
-bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int i, const ColumnPointers& p,
-                  std::size_t columns, bool transposed, std::vector<double>& scratch) {
+bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int i, ColumnPointers& p,
+                  std::size_t columns, bool transposed, std::vector<double>& scratch, std::vector<double>& own) {
   double d = exit[i];
   const std::int64_t begin = Q.row_begin[i], end = Q.row_begin[i + 1];
   if (transposed) {
@@ -54,33 +91,65 @@ bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int
     }
     return true;
   }
+  const int* col = Q.col;
+  const double* val = Q.val;
   if constexpr (K > 0) {
-    double sums[K];
+    double sums[K], mine[K];  // b_i + sum_j Q_ij x_j for the solve, sum_j Q_ij x_j for the residual
     const double* x[K];
     for (std::size_t r = 0; r < K; ++r) {
       sums[r] = p.b[r][i];
+      mine[r] = 0.0;
       x[r] = p.x[r];
     }
-    for (std::int64_t e = begin; e < end; ++e) {
-      const int j = Q.col[e];
-      if (j == i) continue;
-      const double q = Q.val[e];
-      d += q;
-      for (std::size_t r = 0; r < K; ++r) sums[r] += q * x[r][j];
+    if (p.measure) {
+      for (std::int64_t e = begin; e < end; ++e) {
+        const int j = col[e];
+        if (j == i) continue;
+        const double q = val[e];
+        d += q;
+        for (std::size_t r = 0; r < K; ++r) {
+          const double t = q * x[r][j];
+          sums[r] += t;
+          mine[r] += t;
+        }
+      }
+    } else {
+      for (std::int64_t e = begin; e < end; ++e) {
+        const int j = col[e];
+        if (j == i) continue;
+        const double q = val[e];
+        d += q;
+        for (std::size_t r = 0; r < K; ++r) sums[r] += q * x[r][j];
+      }
     }
     if (d == 0) return false;
-    for (std::size_t r = 0; r < K; ++r) p.x[r][i] = sums[r] / d;
+    for (std::size_t r = 0; r < K; ++r) {
+      const double xi = sums[r] / d;
+      p.x[r][i] = xi;
+      if (p.measure) take_row_residual(p, d, xi, p.b[r][i], mine[r]);
+    }
   } else {
-    for (std::size_t r = 0; r < columns; ++r) scratch[r] = p.b[r][i];
+    for (std::size_t r = 0; r < columns; ++r) {
+      scratch[r] = p.b[r][i];
+      own[r] = 0.0;
+    }
     for (std::int64_t e = begin; e < end; ++e) {
-      const int j = Q.col[e];
+      const int j = col[e];
       if (j == i) continue;
-      const double q = Q.val[e];
+      const double q = val[e];
       d += q;
-      for (std::size_t r = 0; r < columns; ++r) scratch[r] += q * p.x[r][j];
+      for (std::size_t r = 0; r < columns; ++r) {
+        const double t = q * p.x[r][j];
+        scratch[r] += t;
+        own[r] += t;
+      }
     }
     if (d == 0) return false;
-    for (std::size_t r = 0; r < columns; ++r) p.x[r][i] = scratch[r] / d;
+    for (std::size_t r = 0; r < columns; ++r) {
+      const double xi = scratch[r] / d;
+      p.x[r][i] = xi;
+      if (p.measure) take_row_residual(p, d, xi, p.b[r][i], own[r]);
+    }
   }
   return true;
 }
@@ -162,7 +231,7 @@ SolveStatus solve_sparse(const CsrView<double>& Q, const std::vector<double>& ex
 // The sweep proper, for K right-hand sides known at compile time (0: any number).
 template <std::size_t K>
 SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
-                  const ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
+                  ColumnPointers& p, std::size_t columns, bool transposed, SweepWorkspace& ws,
                   SweepCounts& counts, std::string& why, const StopCondition* stop) {
   for (int step = 0; step < scc.count; ++step) {
     if ((step & 1023) == 0) poll(stop, "solving the chain");
@@ -172,7 +241,7 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
 
     if (m == 1) {
       ++counts.single;
-      if (!solve_single<K>(Q, exit, members[0], p, columns, transposed, ws.sums)) {
+      if (!solve_single<K>(Q, exit, members[0], p, columns, transposed, ws.sums, ws.own)) {
         why = "the diagonal of transient state " + std::to_string(members[0]) + " is 0 (it never leaves)";
         return SolveStatus::Singular;
       }
@@ -183,6 +252,7 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
                            : solve_sparse(Q, exit, scc, c, p, columns, transposed, ws, counts, why);
       if (status != SolveStatus::Converged) return status;
       ++(m <= kDenseLimit ? counts.dense : counts.sparse);
+      if (p.measure) measure_rows(Q, exit, members, p, columns, ws.own);
     }
 
     if (transposed && m > 1)  // push the solved values into the successors' right-hand sides (a single state pushed its own)
@@ -200,11 +270,12 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
 
 SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
-                            SweepCounts& counts, std::string& why, const StopCondition* stop) {
+                            SweepCounts& counts, std::string& why, const StopCondition* stop, double* residual) {
   const std::size_t columns = B.size();
   const auto n = static_cast<std::size_t>(Q.n);
   if (ws.local.size() != n) ws.local.assign(n, -1);  // kept all −1 between components and solves
   ws.sums.resize(columns);
+  ws.own.resize(columns);
   // Forward, every x_i is written before it is read (successors first), so X needs no zeros;
   // transposed, X starts as B and gathers the pushed values. Existing storage is reused.
   X.resize(columns);
@@ -217,11 +288,15 @@ SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>&
   }
   counts = SweepCounts{};
   counts.largest = scc.count > 0 ? 1 : 0;
+  p.measure = residual != nullptr && !transposed;
+  SolveStatus status;
   switch (columns) {
-    case 1: return sweep<1>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);
-    case 3: return sweep<3>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);  // analyze's
-    default: return sweep<0>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop);
+    case 1: status = sweep<1>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;
+    case 3: status = sweep<3>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;  // analyze's
+    default: status = sweep<0>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;
   }
+  if (p.measure) *residual = p.worst;
+  return status;
 }
 
 std::string describe_sweep(const SweepCounts& counts) {

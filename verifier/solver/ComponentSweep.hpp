@@ -19,6 +19,7 @@ namespace mrsc::solver {
 struct SweepWorkspace {
   std::vector<int> local;    // state → its index inside the component being solved, −1 elsewhere
   std::vector<double> sums;  // one accumulator per right-hand side
+  std::vector<double> own;   // and one for the residual's sums
   DenseBlock dense;          // components of 2 .. kDenseLimit states
   UmfpackLu sparse;          // larger ones; keeps its symbolic analysis while their pattern repeats
   Columns<double> block_rhs; // the larger component's right-hand sides
@@ -37,9 +38,17 @@ struct SweepCounts {
 // one pass over its row for every column at once; a component of up to kDenseLimit states by dense LU
 // (DenseBlock.hpp); a larger one by UMFPACK (Umfpack.hpp), whose symbolic analysis is reused while
 // consecutive large components have one pattern. Returns Converged, or the failure with why.
+//
+// With residual not null and not transposed, the sweep also measures ‖A X − B‖∞ into *residual: each
+// row as soon as its component is solved, when every value of X it reads is final (successors
+// first), by residual_inf's arithmetic (SystemChecks.hpp), so *residual is bit for bit the value
+// residual_inf gives of the final X (+infinity when a value is not finite), without another pass over
+// Q. Meaningful only when the sweep returns Converged. Transposed, nothing is measured here (the
+// adjoint's residual sums each row over all of Q in index order: residual_inf after the sweep).
 SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
-                            SweepCounts& counts, std::string& why, const StopCondition* stop);
+                            SweepCounts& counts, std::string& why, const StopCondition* stop,
+                            double* residual = nullptr);
 
 // "7 components: 5 single states in closed form, 1 by dense LU, 1 (the largest 80 states) by UMFPACK".
 std::string describe_sweep(const SweepCounts& counts);

@@ -193,9 +193,7 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
   return out;
 }
 
-template <class Scalar>
-std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
-  const int n = Q.n;
+std::optional<std::string> components_listing_misfit(int n, const SccResult& scc) {
   if (scc.component.size() != static_cast<std::size_t>(n) || scc.states.size() != static_cast<std::size_t>(n) ||
       scc.count < 0 || scc.begin.size() != static_cast<std::size_t>(scc.count) + 1 || scc.begin[0] != 0 ||
       scc.begin[scc.count] != n)
@@ -209,13 +207,11 @@ std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const Scc
       previous = i;
     }
   }
-  for (int i = 0; i < n; ++i) {
-    const int ci = scc.component[i];
-    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
-      if (scc.component[Q.col[e]] > ci && !is_zero(Q.val[e]))
-        return "the components given do not fit Q: the edge " + std::to_string(i) + " -> " +
-               std::to_string(Q.col[e]) + " goes to a later component";
-  }
+  return std::nullopt;
+}
+
+template <class Scalar>
+std::optional<std::string> components_connectivity_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
   SccWorkspace ws;  // sized by the largest component, not by n
   for (int c = 0; c < scc.count; ++c)
     if (scc.size(c) > 1 && !strongly_connected(Q, scc, c, ws))
@@ -225,8 +221,24 @@ std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const Scc
 }
 
 template <class Scalar>
-int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
+std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
+  const int n = Q.n;
+  if (auto misfit = components_listing_misfit(n, scc)) return misfit;
+  for (int i = 0; i < n; ++i) {
+    const int ci = scc.component[i];
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
+      if (scc.component[Q.col[e]] > ci && !is_zero(Q.val[e]))
+        return "the components given do not fit Q: the edge " + std::to_string(i) + " -> " +
+               std::to_string(Q.col[e]) + " goes to a later component";
+  }
+  return components_connectivity_misfit(Q, scc);
+}
+
+template <class Scalar>
+int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc,
+                          int min_size) {
   for (int c = 0; c < scc.count; ++c) {
+    if (scc.size(c) < min_size) continue;
     bool leaks = false;
     for (int i : scc.members(c)) {
       if (!is_zero(exit[i])) leaks = true;
@@ -261,7 +273,9 @@ template void transient_components(const CsrView<double>&, SccResult&, SccWorksp
 template void transient_components(const CsrView<mpq_class>&, SccResult&, SccWorkspace&);
 template std::optional<std::string> components_misfit(const CsrView<double>&, const SccResult&);
 template std::optional<std::string> components_misfit(const CsrView<mpq_class>&, const SccResult&);
-template int find_closed_component(const CsrView<double>&, const std::vector<double>&, const SccResult&);
-template int find_closed_component(const CsrView<mpq_class>&, const std::vector<mpq_class>&, const SccResult&);
+template std::optional<std::string> components_connectivity_misfit(const CsrView<double>&, const SccResult&);
+template std::optional<std::string> components_connectivity_misfit(const CsrView<mpq_class>&, const SccResult&);
+template int find_closed_component(const CsrView<double>&, const std::vector<double>&, const SccResult&, int);
+template int find_closed_component(const CsrView<mpq_class>&, const std::vector<mpq_class>&, const SccResult&, int);
 
 }  // namespace mrsc::solver

@@ -76,15 +76,24 @@ template <class Scalar>
 std::optional<std::string> components_misfit(const CsrMatrix<Scalar>& Q, const SccResult& scc) {
   return components_misfit(CsrView<Scalar>(Q), scc);
 }
+// The parts of components_misfit, for a caller that checks the edges in a pass of its own
+// (SolveSteps.cpp fuses that pass with the input check): the sizes and the listing (O(n), Q not
+// read), and the search inside every component of two or more states. components_misfit is the
+// listing, then the edges, then the search, each returning the first problem it finds.
+std::optional<std::string> components_listing_misfit(int n, const SccResult& scc);
+template <class Scalar>
+std::optional<std::string> components_connectivity_misfit(const CsrView<Scalar>& Q, const SccResult& scc);
 
 // The first closed component, or -1 when there is none. A component is closed when no probability
 // ever leaves it: every member has exit 0 and every transition of every member stays inside. Its rows
 // of A = I − Q then sum to 0, so A is singular. Conversely, without a closed component every diagonal
 // block A_CC is irreducible and diagonally dominant (row surplus exit_i + Σ_{j∉C} Q_ij ≥ 0), strictly
 // in at least one row, hence nonsingular (Taussky's theorem), and so is the block-triangular A. The
-// test is exact: it compares entries with zero, nothing else.
+// test is exact: it compares entries with zero, nothing else. With min_size > 1 only the components of
+// at least min_size states are tested (for a caller that tested the single states itself).
 template <class Scalar>
-int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc);
+int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc,
+                          int min_size = 1);
 template <class Scalar>
 int find_closed_component(const CsrMatrix<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
   return find_closed_component(CsrView<Scalar>(Q), exit, scc);

@@ -24,8 +24,8 @@ std::optional<SolveResult> residual_limit_problem(const SolverOptions& options, 
 
 // The closed-class test on components known to be Q's.
 std::optional<SolveResult> closed_class_problem(const CsrView<double>& Q, const std::vector<double>& exit,
-                                                const SccResult& scc, Columns<double>& X) {
-  if (const int c = find_closed_component(Q, exit, scc); c >= 0)
+                                                const SccResult& scc, Columns<double>& X, int min_size = 1) {
+  if (const int c = find_closed_component(Q, exit, scc, min_size); c >= 0)
     return refused(SolveStatus::Singular,
                    "I - Q is singular: " + describe_component(scc, c) +
                        " never leave (exit 0 and no transition out): a closed class, not transient",
@@ -40,6 +40,16 @@ std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const st
                                               const SccResult* given, SolveComponents& components,
                                               Columns<double>& X) {
   if (auto problem = residual_limit_problem(options, X)) return problem;
+  // Components given (analyze's): the input check, the components' test of every entry and the
+  // closed-class test of every single state in one pass over Q, which only says yes or no; the
+  // search inside larger components and their closed-class test after it. Only when something fails
+  // do the checks below run one by one, in their order, to say what (the same sentence either way).
+  if (given && !components_listing_misfit(Q.n, *given) &&
+      plainly_well_formed_and_fitting(Q, exit, B, options.row_sum_tolerance, *given) &&
+      !components_connectivity_misfit(Q, *given)) {
+    components.used = given;
+    return closed_class_problem(Q, exit, *given, X, 2);  // the single states passed in the pass
+  }
   if (auto problem = find_input_problem(Q, exit, B, options.row_sum_tolerance))
     return refused(SolveStatus::InvalidInput, *problem, X);
   // Any successors-first numbering serves the sweep and the closed-class test: a chain already in
@@ -82,12 +92,17 @@ SolveResult finish_solve(SolveStatus status, std::string detail, long iterations
 SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options, std::vector<double>& scratch) {
-  SolveResult result{status, 0.0, iterations, std::move(detail)};
   if (status == SolveStatus::Singular || status == SolveStatus::InvalidInput) {
     X.clear();
-    return result;
+    return SolveResult{status, 0.0, iterations, std::move(detail)};
   }
-  result.residual = residual_inf(Q, exit, X, B, transposed, scratch);
+  return finish_measured_solve(status, std::move(detail), iterations,
+                               residual_inf(Q, exit, X, B, transposed, scratch), options);
+}
+
+SolveResult finish_measured_solve(SolveStatus status, std::string detail, long iterations, double residual,
+                                  const SolverOptions& options) {
+  SolveResult result{status, residual, iterations, std::move(detail)};
   if (status == SolveStatus::Converged && !(result.residual <= options.residual_limit)) {
     char text[160];
     std::snprintf(text, sizeof text, "residual %.3g exceeds the limit %.3g", result.residual,

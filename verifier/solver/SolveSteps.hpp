@@ -78,5 +78,10 @@ SolveResult finish_solve(SolveStatus status, std::string detail, long iterations
 SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
                          bool transposed, const SolverOptions& options, std::vector<double>& scratch);
+// The verdict of finish_solve on a residual measured already, by residual_inf's arithmetic on the
+// final X (the forward component sweep measures it row by row as it solves, ComponentSweep.hpp),
+// for a status other than Singular and InvalidInput.
+SolveResult finish_measured_solve(SolveStatus status, std::string detail, long iterations, double residual,
+                                  const SolverOptions& options);
 
 }  // namespace mrsc::solver

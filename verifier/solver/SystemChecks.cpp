@@ -2,7 +2,9 @@
 // See SystemChecks.hpp.
 #include "mrsc/verifier/solver/SystemChecks.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -173,13 +175,18 @@ bool has_shape(const Columns<Scalar>& X, const Columns<Scalar>& B, int n) {
 namespace {
 // The checks of find_problem for doubles as one tight pass that only answers "all well formed": a
 // chain has a million entries, and the pass that explains (find_problem) runs only when this says no.
-bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
-                         double row_sum_tolerance) {
+// With components (Fit), the same pass also makes components_misfit's test of every entry (it goes to
+// its own or an earlier component) and find_closed_component's test of every single state (it leaks:
+// exit, or an entry out of its component), so that the three checks read the transitions once.
+template <bool Fit>
+bool plain_pass(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
+                double row_sum_tolerance, const SccResult* scc) {
   const int n = Q.n;
   if (n <= 0 || Q.row_begin[0] != 0 || exit.size() != static_cast<std::size_t>(n)) return false;
   const std::int64_t* begin = Q.row_begin;
   const int* col = Q.col;
   const double* val = Q.val;
+  const int* component = Fit ? scc->component.data() : nullptr;
   const auto columns = static_cast<unsigned>(n);
   const std::int64_t entries = begin[n];
   for (int i = 0; i < n; ++i) {
@@ -187,9 +194,35 @@ bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& ex
     if (begin[i + 1] < begin[i] || begin[i + 1] > entries || !plain_entry(exit[i])) return false;
     double sum = exit[i];
     bool plain = true;
-    for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
-      plain &= static_cast<unsigned>(col[e]) < columns && plain_entry(val[e]);
-      sum += val[e];
+    if constexpr (Fit) {
+      // Summaries of the row instead of a test per entry: the largest entry's bits (as an unsigned
+      // integer, at most those of the largest finite double exactly when every entry is finite and
+      // >= 0, but for -0.0, which plain_entry takes and this sends to the explaining checks), the
+      // largest column, the latest component an entry goes to (zeros included: stricter than
+      // components_misfit, which again only costs the explaining checks), and the diagonal
+      // exit_i + sum_{j != i} Q_ij, which is 0 exactly when state i has no way out (the entries are
+      // >= 0): a closed single state, or a state with no edge inside a component of several (a misfit).
+      const int ci = component[i];
+      double d = exit[i];
+      std::uint64_t largest_bits = 0;
+      unsigned last_column = 0;
+      int latest = ci;
+      for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
+        const auto j = static_cast<unsigned>(col[e]);
+        const double v = val[e];
+        sum += v;
+        if (j != static_cast<unsigned>(i)) d += v;
+        largest_bits = std::max(largest_bits, std::bit_cast<std::uint64_t>(v));
+        last_column = std::max(last_column, j);
+        latest = std::max(latest, component[j < columns ? j : 0u]);  // never read out of range
+      }
+      plain = largest_bits <= std::bit_cast<std::uint64_t>(std::numeric_limits<double>::max()) &&
+              last_column < columns && latest <= ci && d != 0;
+    } else {
+      for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
+        plain &= static_cast<unsigned>(col[e]) < columns && plain_entry(val[e]);
+        sum += val[e];
+      }
     }
     if (!plain || !(std::fabs(sum - 1) <= row_sum_tolerance)) return false;
   }
@@ -201,7 +234,18 @@ bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& ex
   }
   return true;
 }
+
+bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
+                         double row_sum_tolerance) {
+  return plain_pass<false>(Q, exit, rhs, row_sum_tolerance, nullptr);
+}
 }  // namespace
+
+bool plainly_well_formed_and_fitting(const CsrView<double>& Q, const std::vector<double>& exit,
+                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc) {
+  if (!(row_sum_tolerance >= 0)) return false;
+  return plain_pass<true>(Q, exit, rhs, row_sum_tolerance, &scc);
+}
 
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance) {

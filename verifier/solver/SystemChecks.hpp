@@ -2,6 +2,7 @@
 // is the residual of an answer. Shared by all backends so that they accept and reject the same input.
 #pragma once
 
+#include "mrsc/verifier/solver/Components.hpp"
 #include "mrsc/verifier/solver/SparseSystem.hpp"
 
 #include <gmpxx.h>
@@ -23,6 +24,13 @@ std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const 
 // those sizes is checked.
 std::optional<std::string> find_input_problem(const CsrView<double>& Q, const std::vector<double>& exit,
                                               const Columns<double>& rhs, double row_sum_tolerance);
+// One pass over Q that says true only when find_input_problem(Q, exit, rhs, row_sum_tolerance) finds
+// nothing, every entry Q_ij != 0 goes to i's own or an earlier component of scc (the edge test of
+// components_misfit) and no component of one state is closed (find_closed_component); false when any
+// of them fails, and then those checks, run one by one, say which. scc must have passed
+// components_listing_misfit (Components.hpp). What analyze's check of a chain runs (SolveSteps.cpp).
+bool plainly_well_formed_and_fitting(const CsrView<double>& Q, const std::vector<double>& exit,
+                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc);
 // Only the sizes and offsets of Q's arrays, the part a view takes for granted: nullopt when Q can be
 // viewed (CsrView), else find_input_problem's sentence about them.
 std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q);

@@ -10,8 +10,13 @@ SolveResult TopologicalSolver::run(const CsrView<double>& Q, const std::vector<d
   if (auto refused = check_before_solve(Q, exit, B, options_, components, checked, components_, X)) return *refused;
   std::string why;
   SweepCounts counts;
-  const SolveStatus status =
-      component_sweep(Q, exit, *components_.used, B, X, transposed, sweep_, counts, why, options_.stop);
+  // Forward, the sweep measures the residual as it solves (every value a row reads is final then):
+  // the same value as finish_solve's pass over Q after it, without that pass.
+  double residual = 0.0;
+  const SolveStatus status = component_sweep(Q, exit, *components_.used, B, X, transposed, sweep_, counts, why,
+                                             options_.stop, transposed ? nullptr : &residual);
+  if (!transposed && status == SolveStatus::Converged)
+    return finish_measured_solve(status, describe_sweep(counts), 0, residual, options_);
   return finish_solve(status, status == SolveStatus::Converged ? describe_sweep(counts) : why, 0, Q, exit, B, X,
                       transposed, options_, residual_scratch_);
 }

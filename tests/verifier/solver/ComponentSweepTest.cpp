@@ -319,3 +319,159 @@ TEST_CASE("The transposed residual is the largest entry of A^T x - b computed de
   REQUIRE(measured > 0.1);  // random X: far from a solution
   REQUIRE(std::fabs(measured - worst) <= 1e-12 * worst);
 }
+
+namespace {
+// What check_system must say of (Q, exit, scc), from the checks one by one (the order of
+// check_before_solve's explaining path): its one-pass check may only be faster.
+std::pair<SolveStatus, std::string> checks_one_by_one(const CsrMatrix<double>& Q, const std::vector<double>& exit,
+                                                      const SccResult& scc, double tolerance) {
+  if (auto problem = find_input_problem(Q, exit, {}, tolerance)) return {SolveStatus::InvalidInput, *problem};
+  if (auto misfit = components_misfit(Q, scc))
+    return {SolveStatus::InvalidInput, "the components given are wrong: " + *misfit};
+  if (const int c = find_closed_component(Q, exit, scc); c >= 0)
+    return {SolveStatus::Singular, "I - Q is singular: " + describe_component(scc, c) +
+                                       " never leave (exit 0 and no transition out): a closed class, not transient"};
+  return {SolveStatus::Converged, ""};
+}
+
+// Row i of Q replaced by the given entries.
+void replace_row(CsrMatrix<double>& Q, int i, const std::vector<int>& cols, const std::vector<double>& vals) {
+  const auto first = Q.row_begin[i], last = Q.row_begin[i + 1];
+  Q.col.erase(Q.col.begin() + first, Q.col.begin() + last);
+  Q.val.erase(Q.val.begin() + first, Q.val.begin() + last);
+  Q.col.insert(Q.col.begin() + first, cols.begin(), cols.end());
+  Q.val.insert(Q.val.begin() + first, vals.begin(), vals.end());
+  const auto shift = static_cast<std::int64_t>(cols.size()) - (last - first);
+  for (int k = i + 1; k <= Q.n; ++k) Q.row_begin[k] += shift;
+}
+
+// The first entry of row i that goes to another state.
+std::int64_t entry_out_of(const CsrMatrix<double>& Q, int i) {
+  for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
+    if (Q.col[e] != i) return e;
+  return -1;
+}
+}  // namespace
+
+TEST_CASE("check_system's one pass says what the input check, the components' check and the closed-class test say one by one") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(1, 2, 3));
+  const TestSystem base = testing::random_blocks({1, 1, 3, 1, 2, 1, 1}, seed, seed * 5);
+  CsrMatrix<double> Q = base.Q;
+  std::vector<double> exit = base.exit;
+  SccResult scc = transient_components(Q);
+  const int n = Q.n;
+  const int single = scc.members(scc.component[0])[0] == 0 && scc.size(scc.component[0]) == 1 ? 0 : n - 1;
+  REQUIRE(scc.size(scc.component[static_cast<std::size_t>(single)]) == 1);
+  const std::int64_t out = entry_out_of(Q, single);
+  bool recompute = true;  // the mutation keeps the structure: the components of the mutated Q are given
+  const std::string what = GENERATE(as<std::string>{}, "none", "negative entry", "NaN entry", "infinite entry",
+                                    "column below 0", "column n", "row sum off", "negative exit", "minus zero",
+                                    "explicit zero to a later component", "closed single state",
+                                    "closed single state without entries", "closed pair", "components reversed", "tolerance NaN");
+  INFO(what << ", seed " << seed);
+  double tolerance = SolverOptions{}.row_sum_tolerance;
+  if (what == "negative entry" && out >= 0) {
+    exit[single] += 2 * Q.val[out];
+    Q.val[out] = -Q.val[out];
+  } else if (what == "NaN entry") {
+    Q.val[0] = std::numeric_limits<double>::quiet_NaN();
+    recompute = false;
+  } else if (what == "infinite entry") {
+    Q.val[1] = std::numeric_limits<double>::infinity();
+    recompute = false;
+  } else if (what == "column below 0") {
+    Q.col[2] = -1;
+    recompute = false;
+  } else if (what == "column n") {
+    Q.col[Q.col.size() - 1] = n;
+    recompute = false;
+  } else if (what == "row sum off") {
+    exit[1] += 0.25;
+  } else if (what == "negative exit") {
+    exit[0] = -exit[0] - 0.5;
+  } else if (what == "minus zero" && out >= 0) {  // -0.0 is no transition, and a valid entry
+    exit[single] += Q.val[out];
+    Q.val[out] = -0.0;
+  } else if (what == "explicit zero to a later component") {
+    // State `single` gets a zero entry towards the last component's... first state of a later one.
+    const int later = scc.component[static_cast<std::size_t>(single)] + 1 < scc.count
+                          ? scc.members(scc.component[static_cast<std::size_t>(single)] + 1)[0]
+                          : -1;
+    if (later >= 0) {
+      Q.col.insert(Q.col.begin() + Q.row_begin[single], later);
+      Q.val.insert(Q.val.begin() + Q.row_begin[single], 0.0);
+      for (int i = single + 1; i <= n; ++i) ++Q.row_begin[static_cast<std::size_t>(i)];
+    }
+  } else if (what == "closed single state") {  // everything of `single` stays on itself
+    replace_row(Q, single, {single}, {1.0});
+    exit[single] = 0.0;
+  } else if (what == "closed single state without entries") {  // an empty row and no exit
+    replace_row(Q, single, {}, {});
+    exit[single] = 0.0;
+    tolerance = 1.0;  // its row sums to 0
+  } else if (what == "closed pair") {  // the component of 2 states keeps everything
+    for (int c = 0; c < scc.count; ++c)
+      if (scc.size(c) == 2)
+        for (const int i : scc.members(c)) {
+          const int other = scc.members(c)[0] == i ? scc.members(c)[1] : scc.members(c)[0];
+          double kept = exit[i];
+          for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
+            if (scc.component[Q.col[e]] != c) {
+              kept += Q.val[e];
+              Q.val[e] = 0.0;
+            }
+          exit[i] = 0.0;
+          Q.val[Q.row_begin[i]] += kept;  // onto an entry inside the pair (the ring's edge first)
+          REQUIRE(scc.component[Q.col[Q.row_begin[i]]] == c);
+          (void)other;
+        }
+  } else if (what == "components reversed") {
+    for (int i = 0; i < n; ++i) scc.component[i] = scc.count - 1 - scc.component[i];
+    std::vector<std::int64_t> begin{0};
+    std::vector<int> states;
+    SccResult original = transient_components(Q);
+    for (int c = original.count - 1; c >= 0; --c) {
+      for (int i : original.members(c)) states.push_back(i);
+      begin.push_back(static_cast<std::int64_t>(states.size()));
+    }
+    scc.states = states;
+    scc.begin = begin;
+    recompute = false;
+  } else if (what == "tolerance NaN") {
+    tolerance = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (recompute) scc = transient_components(Q);
+  SolverOptions options;
+  options.row_sum_tolerance = tolerance;
+  const auto expected = checks_one_by_one(Q, exit, scc, tolerance);
+  const auto checked = check_system(CsrView<double>(Q), exit, scc, options);
+  if (expected.first == SolveStatus::Converged) {
+    REQUIRE(std::holds_alternative<CheckedSystem>(checked));
+  } else {
+    REQUIRE(std::holds_alternative<SolveResult>(checked));
+    CHECK(std::get<SolveResult>(checked).status == expected.first);
+    CHECK(std::get<SolveResult>(checked).detail == expected.second);
+  }
+  if (what == "none" || what == "minus zero" || what == "explicit zero to a later component")
+    CHECK(expected.first == SolveStatus::Converged);  // the valid mutations stay valid
+  if (what.starts_with("closed")) CHECK(expected.first == SolveStatus::Singular);
+}
+
+TEST_CASE("The forward sweep's residual, measured as it solves, is residual_inf of its answer, bit for bit") {
+  const auto seed = static_cast<std::uint64_t>(GENERATE(1, 2, 3));
+  const int columns = GENERATE(1, 2, 3, 5);  // 1 and 3 at compile time, the others not
+  const bool chain = GENERATE(false, true);
+  const TestSystem s = chain ? testing::random_system(3000, 1, seed)
+                             : testing::random_blocks(sizes_across_the_threshold(seed), seed, seed * 11);
+  const Columns<double> B = columns_of(s.Q.n, columns, seed);
+  const SccResult scc = transient_components(s.Q);
+  INFO("seed " << seed << ", " << columns << " columns" << (chain ? ", a DAG" : ", blocks"));
+  for (const bool given : {false, true}) {
+    Columns<double> X;
+    const auto solver = solver_of(SolverKind::Topological);
+    const SolveResult r = given ? solver->solve(s.Q, s.exit, scc, B, X) : solver->solve(s.Q, s.exit, B, X);
+    REQUIRE(r.ok());
+    CHECK(r.residual == residual_inf(CsrView<double>(s.Q), s.exit, X, B, false));
+    CHECK(r.residual > 0.0);  // a measured residual, not a default
+  }
+}
