@@ -9,6 +9,7 @@
 #include <future>
 #include <memory>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <sstream>
@@ -113,12 +114,17 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
     return out;
   }
 
-  Columns<Scalar> B(3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
+  // Without a closed class nothing is trapped: the third right-hand side is 0, and so is its solution,
+  // exactly (x = 0 solves (I - Q) x = 0 with residual 0, and the sweep would compute +0.0 for every
+  // state). In doubles it is set instead of solved: no copy of it, a third less of the forward sweep,
+  // the same bits. Rationals solve all three.
+  const bool nothing_trapped = std::is_same_v<Scalar, double> && sys.closed_classes.empty();
+  Columns<Scalar> B(nothing_trapped ? 2 : 3, std::vector<Scalar>(static_cast<std::size_t>(n), Scalar(0)));
   for (int b = 0; b < n; ++b) {
     int i = sys.chain_of[static_cast<std::size_t>(b)];
     B[0][static_cast<std::size_t>(b)] = chain.to_success[static_cast<std::size_t>(i)];
     B[1][static_cast<std::size_t>(b)] = chain.to_failure[static_cast<std::size_t>(i)];
-    B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
+    if (!nothing_trapped) B[2][static_cast<std::size_t>(b)] = sys.to_trapped[static_cast<std::size_t>(b)];
   }
   // Both solves take the components of the chain's own search (TransientSystem.cpp): the chain is
   // searched once, and in doubles checked once for both.
@@ -127,6 +133,7 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
   const auto [r, r2] = solver.both(sys, B, out.forward, C, Y);
   require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
   require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
+  if (nothing_trapped) out.forward.emplace_back(static_cast<std::size_t>(n), Scalar(0));
   out.visits = std::move(Y[0]);
   out.residual = std::max(r.residual, r2.residual);
   out.exact = r.exact && r2.exact;

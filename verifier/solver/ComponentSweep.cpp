@@ -273,7 +273,9 @@ SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>&
                             SweepCounts& counts, std::string& why, const StopCondition* stop, double* residual) {
   const std::size_t columns = B.size();
   const auto n = static_cast<std::size_t>(Q.n);
-  if (ws.local.size() != n) ws.local.assign(n, -1);  // kept all −1 between components and solves
+  // Kept all −1 between components and solves; needed only by components of several states (a task
+  // DAG has none: then no fresh pages for it).
+  if (ws.local.size() != n && scc.count < Q.n) ws.local.assign(n, -1);
   ws.sums.resize(columns);
   ws.own.resize(columns);
   // Forward, every x_i is written before it is read (successors first), so X needs no zeros;
@@ -292,6 +294,7 @@ SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>&
   SolveStatus status;
   switch (columns) {
     case 1: status = sweep<1>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;
+    case 2: status = sweep<2>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;  // analyze's without a closed class
     case 3: status = sweep<3>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;  // analyze's
     default: status = sweep<0>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;
   }

@@ -41,35 +41,46 @@ void tarjan(const CsrView<Scalar>& Q, SccResult& out, SccWorkspace& ws) {
   ws.stack.clear();
   ws.calls.clear();
   out.states.resize(n);
-  out.begin.assign(1, 0);
+  out.begin.clear();
+  out.begin.reserve(static_cast<std::size_t>(n) + 1);  // one allocation, not a doubling per power of 2
+  out.begin.push_back(0);
   int discovered = 0;
   int count = 0;
   std::int64_t listed = 0;  // states already written to out.states
+  // Plain pointers in the loop over the edges (the vectors' sizes do not change below), and v's low
+  // link in a register while its row is read.
+  const std::int64_t* row_begin = Q.row_begin;
+  const int* col = Q.col;
+  const Scalar* val = Q.val;
+  int* index = ws.index.data();
+  int* low = ws.low.data();
 
   const auto discover = [&](int v) {
-    ws.index[v] = ws.low[v] = discovered++;
+    index[v] = low[v] = discovered++;
     ws.stack.push_back(v);
-    ws.calls.emplace_back(v, Q.row_begin[v]);
+    ws.calls.emplace_back(v, row_begin[v]);
   };
   for (int root = 0; root < n; ++root) {
-    if (ws.index[root] != -1) continue;
+    if (index[root] != -1) continue;
     discover(root);
     while (!ws.calls.empty()) {
       const int v = ws.calls.back().first;
       std::int64_t e = ws.calls.back().second;
-      const std::int64_t end = Q.row_begin[v + 1];
+      const std::int64_t end = row_begin[v + 1];
       int descend = -1;
+      int low_v = low[v];
       for (; e < end; ++e) {
-        const int w = Q.col[e];
-        if (w == v || is_zero(Q.val[e])) continue;
-        const int iw = ws.index[w];
+        const int w = col[e];
+        if (w == v || is_zero(val[e])) continue;
+        const int iw = index[w];
         if (iw == -1) {
           descend = w;
           ++e;
           break;
         }
-        if (iw < ws.low[v]) ws.low[v] = iw;  // w open (a closed one has iw >= n > every low link)
+        low_v = std::min(low_v, iw);  // w open (a closed one has iw >= n > every low link)
       }
+      low[v] = low_v;
       if (descend >= 0) {
         ws.calls.back().second = e;
         discover(descend);  // may reallocate calls: nothing refers into it here
