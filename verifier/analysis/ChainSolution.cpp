@@ -29,7 +29,10 @@ struct Solver<double> {
   // adjoint after it on the same solver, or on a second solver of its own side by side on a second
   // thread (side_by_side); each solver keeps its own workspaces, and the answers are the same bit
   // for bit either way.
-  std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<double>& s, const Columns<double>& B,
+  // B is the caller's to give up: one after the other, the adjoint's answer Y is written into the
+  // storage of B's last column once the forward solve is done with it (fresh pages cost more than
+  // the solve's arithmetic on them, docs/performance.md).
+  std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<double>& s, Columns<double>& B,
                                                            Columns<double>& X, const Columns<double>& C,
                                                            Columns<double>& Y) {
     auto checked = solver::check_system(s.Q, s.exit, s.components, options);
@@ -37,7 +40,9 @@ struct Solver<double> {
     const solver::CheckedSystem& system = std::get<solver::CheckedSystem>(checked);
     if (!side_by_side(s.Q.nonzeros())) {  // one solver, whose workspaces the adjoint solve reuses
       solver::SolveResult r = impl->solve(system, B, X);
-      return {r, r.ok() ? impl->solve_transposed(system, C, Y) : r};
+      if (!r.ok()) return {r, r};
+      Y.assign(1, std::move(B.back()));  // overwritten with C by the sweep before it is read
+      return {r, impl->solve_transposed(system, C, Y)};
     }
     std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);
     // std::async: an exception of the adjoint (StoppedError from --time-limit) reaches this thread.
@@ -79,7 +84,7 @@ struct Solver<mpq_class> {
   explicit Solver(const solver::SolverOptions& o) : impl(exact_rows(o)) {}
   // Rationals one after the other: each solve checks the system exactly itself.
   std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<mpq_class>& s,
-                                                           const Columns<mpq_class>& B, Columns<mpq_class>& X,
+                                                           Columns<mpq_class>& B, Columns<mpq_class>& X,
                                                            const Columns<mpq_class>& C, Columns<mpq_class>& Y) {
     solver::SolveResult r = impl.solve(s.own, s.exit, s.components, B, X);
     return {r, r.ok() ? impl.solve_transposed(s.own, s.exit, s.components, C, Y) : r};
@@ -133,7 +138,10 @@ ChainSolution<Scalar> solve_chain(const AbsorbingChain<Scalar>& chain, const sol
   const auto [r, r2] = solver.both(sys, B, out.forward, C, Y);
   require_ok(r, out.solver, "(I - Q) x = b for the absorption probabilities");
   require_ok(r2, out.solver, "(I - Q)^T v = e_start for the expected visits");
-  if (nothing_trapped) out.forward.emplace_back(static_cast<std::size_t>(n), Scalar(0));
+  if (nothing_trapped) {  // the zero solution in C's storage (C is e_start: zero but at the start)
+    C[0][static_cast<std::size_t>(out.start)] = Scalar(0);
+    out.forward.push_back(std::move(C[0]));
+  }
   out.visits = std::move(Y[0]);
   out.residual = std::max(r.residual, r2.residual);
   out.exact = r.exact && r2.exact;
