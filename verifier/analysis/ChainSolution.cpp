@@ -30,8 +30,9 @@ struct Solver<double> {
   // thread (side_by_side); each solver keeps its own workspaces, and the answers are the same bit
   // for bit either way.
   // B is the caller's to give up: one after the other, the adjoint's answer Y is written into the
-  // storage of B's last column once the forward solve is done with it (fresh pages cost more than
-  // the solve's arithmetic on them, docs/performance.md).
+  // storage of B's last column once the forward solve is done with it, and its first column is the
+  // adjoint residual's scratch (fresh pages cost more than the solve's arithmetic on them,
+  // docs/performance.md).
   std::pair<solver::SolveResult, solver::SolveResult> both(const TransientSystem<double>& s, Columns<double>& B,
                                                            Columns<double>& X, const Columns<double>& C,
                                                            Columns<double>& Y) {
@@ -42,6 +43,7 @@ struct Solver<double> {
       solver::SolveResult r = impl->solve(system, B, X);
       if (!r.ok()) return {r, r};
       Y.assign(1, std::move(B.back()));  // overwritten with C by the sweep before it is read
+      impl->lend_storage(std::move(B.front()));  // the adjoint residual's scratch
       return {r, impl->solve_transposed(system, C, Y)};
     }
     std::unique_ptr<solver::LinearSolver> second = solver::make_solver(options);

@@ -70,6 +70,11 @@ public:
     return run(system.Q(), system.exit(), &system.components(), C, Y, true, &system);
   }
 
+  // Storage the caller no longer needs, which the backend may keep as scratch for later solves
+  // instead of touching fresh pages (analyze hands on a forward right-hand side before the adjoint
+  // solve). A hint only: the answers do not depend on it.
+  virtual void lend_storage(std::vector<double>&& storage) { (void)storage; }
+
 private:
   // What each backend implements: A X = B, or Aᵀ X = B when transposed; components is null when the
   // caller does not know them; checked is the CheckedSystem of Q when it was checked already (then

@@ -17,6 +17,11 @@ public:
   explicit TopologicalSolver(const SolverOptions& options) : options_(options) {}
 
   std::string_view name() const override { return "topological"; }
+  // Kept as the residual's scratch when larger than the one it has (the adjoint's residual needs n
+  // doubles).
+  void lend_storage(std::vector<double>&& storage) override {
+    if (storage.capacity() > residual_scratch_.capacity()) residual_scratch_ = std::move(storage);
+  }
 
 private:
   SolveResult run(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult* components,
