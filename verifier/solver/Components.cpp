@@ -41,35 +41,46 @@ void tarjan(const CsrView<Scalar>& Q, SccResult& out, SccWorkspace& ws) {
   ws.stack.clear();
   ws.calls.clear();
   out.states.resize(n);
-  out.begin.assign(1, 0);
+  out.begin.clear();
+  out.begin.reserve(static_cast<std::size_t>(n) + 1);  // one allocation, not a doubling per power of 2
+  out.begin.push_back(0);
   int discovered = 0;
   int count = 0;
   std::int64_t listed = 0;  // states already written to out.states
+  // Plain pointers in the loop over the edges (the vectors' sizes do not change below), and v's low
+  // link in a register while its row is read.
+  const std::int64_t* row_begin = Q.row_begin;
+  const int* col = Q.col;
+  const Scalar* val = Q.val;
+  int* index = ws.index.data();
+  int* low = ws.low.data();
 
   const auto discover = [&](int v) {
-    ws.index[v] = ws.low[v] = discovered++;
+    index[v] = low[v] = discovered++;
     ws.stack.push_back(v);
-    ws.calls.emplace_back(v, Q.row_begin[v]);
+    ws.calls.emplace_back(v, row_begin[v]);
   };
   for (int root = 0; root < n; ++root) {
-    if (ws.index[root] != -1) continue;
+    if (index[root] != -1) continue;
     discover(root);
     while (!ws.calls.empty()) {
       const int v = ws.calls.back().first;
       std::int64_t e = ws.calls.back().second;
-      const std::int64_t end = Q.row_begin[v + 1];
+      const std::int64_t end = row_begin[v + 1];
       int descend = -1;
+      int low_v = low[v];
       for (; e < end; ++e) {
-        const int w = Q.col[e];
-        if (w == v || is_zero(Q.val[e])) continue;
-        const int iw = ws.index[w];
+        const int w = col[e];
+        if (w == v || is_zero(val[e])) continue;
+        const int iw = index[w];
         if (iw == -1) {
           descend = w;
           ++e;
           break;
         }
-        if (iw < ws.low[v]) ws.low[v] = iw;  // w open (a closed one has iw >= n > every low link)
+        low_v = std::min(low_v, iw);  // w open (a closed one has iw >= n > every low link)
       }
+      low[v] = low_v;
       if (descend >= 0) {
         ws.calls.back().second = e;
         discover(descend);  // may reallocate calls: nothing refers into it here
@@ -193,9 +204,7 @@ SccResult restrict_components(const SccResult& scc, const std::vector<char>& dro
   return out;
 }
 
-template <class Scalar>
-std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
-  const int n = Q.n;
+std::optional<std::string> components_listing_misfit(int n, const SccResult& scc) {
   if (scc.component.size() != static_cast<std::size_t>(n) || scc.states.size() != static_cast<std::size_t>(n) ||
       scc.count < 0 || scc.begin.size() != static_cast<std::size_t>(scc.count) + 1 || scc.begin[0] != 0 ||
       scc.begin[scc.count] != n)
@@ -209,13 +218,11 @@ std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const Scc
       previous = i;
     }
   }
-  for (int i = 0; i < n; ++i) {
-    const int ci = scc.component[i];
-    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
-      if (scc.component[Q.col[e]] > ci && !is_zero(Q.val[e]))
-        return "the components given do not fit Q: the edge " + std::to_string(i) + " -> " +
-               std::to_string(Q.col[e]) + " goes to a later component";
-  }
+  return std::nullopt;
+}
+
+template <class Scalar>
+std::optional<std::string> components_connectivity_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
   SccWorkspace ws;  // sized by the largest component, not by n
   for (int c = 0; c < scc.count; ++c)
     if (scc.size(c) > 1 && !strongly_connected(Q, scc, c, ws))
@@ -225,8 +232,24 @@ std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const Scc
 }
 
 template <class Scalar>
-int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc) {
+std::optional<std::string> components_misfit(const CsrView<Scalar>& Q, const SccResult& scc) {
+  const int n = Q.n;
+  if (auto misfit = components_listing_misfit(n, scc)) return misfit;
+  for (int i = 0; i < n; ++i) {
+    const int ci = scc.component[i];
+    for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e)
+      if (scc.component[Q.col[e]] > ci && !is_zero(Q.val[e]))
+        return "the components given do not fit Q: the edge " + std::to_string(i) + " -> " +
+               std::to_string(Q.col[e]) + " goes to a later component";
+  }
+  return components_connectivity_misfit(Q, scc);
+}
+
+template <class Scalar>
+int find_closed_component(const CsrView<Scalar>& Q, const std::vector<Scalar>& exit, const SccResult& scc,
+                          int min_size) {
   for (int c = 0; c < scc.count; ++c) {
+    if (scc.size(c) < min_size) continue;
     bool leaks = false;
     for (int i : scc.members(c)) {
       if (!is_zero(exit[i])) leaks = true;
@@ -261,7 +284,9 @@ template void transient_components(const CsrView<double>&, SccResult&, SccWorksp
 template void transient_components(const CsrView<mpq_class>&, SccResult&, SccWorkspace&);
 template std::optional<std::string> components_misfit(const CsrView<double>&, const SccResult&);
 template std::optional<std::string> components_misfit(const CsrView<mpq_class>&, const SccResult&);
-template int find_closed_component(const CsrView<double>&, const std::vector<double>&, const SccResult&);
-template int find_closed_component(const CsrView<mpq_class>&, const std::vector<mpq_class>&, const SccResult&);
+template std::optional<std::string> components_connectivity_misfit(const CsrView<double>&, const SccResult&);
+template std::optional<std::string> components_connectivity_misfit(const CsrView<mpq_class>&, const SccResult&);
+template int find_closed_component(const CsrView<double>&, const std::vector<double>&, const SccResult&, int);
+template int find_closed_component(const CsrView<mpq_class>&, const std::vector<mpq_class>&, const SccResult&, int);
 
 }  // namespace mrsc::solver
