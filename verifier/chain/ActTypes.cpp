@@ -1,20 +1,26 @@
-// Interning of act types and of the role changes of a round, for the exact kernel's keys.
+// The act types of the exact kernel (computed, the same in every kernel) and the interned role
+// changes of a round, for the exact kernel's keys.
 #include "mrsc/verifier/chain/ActTypes.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace mrsc {
 
 ActTypes::ActTypes(const Model& model, bool track_rules, bool with_roles)
-    : model_(model), track_rules_(track_rules), with_roles_(with_roles) {}
+    : model_(model),
+      track_rules_(track_rules),
+      with_roles_(with_roles),
+      istates_(std::max(1, model.controller->istates.size())),
+      bases_(std::max(1, track_rules ? static_cast<int>(model.controller->act.size()) : model.world.actions.size())) {}
 
-int ActTypes::of(RoleId role, IStateId next, int base) {
+int ActTypes::of(RoleId role, IStateId next, int base) const {
   if (!with_roles_) return base;
-  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(role)) << 48) ^
-                            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(next)) << 24) ^ static_cast<std::uint32_t>(base);
-  auto [it, fresh] = index_.try_emplace(key, static_cast<int>(types_.size()));
-  if (fresh) types_.push_back(Type{role, next, base});
-  return it->second;
+  if (role < 0 || next < 0 || next >= istates_ || base < 0 || base >= bases_)
+    throw std::logic_error("act type of role " + std::to_string(role) + ", internal state " + std::to_string(next) + ", " +
+                        (track_rules_ ? "Act rule " : "action ") + std::to_string(base) + ": out of range");
+  return (role * istates_ + next) * bases_ + base;
 }
 
 std::size_t MoveTable::Hash::operator()(const std::vector<RoleMove>& v) const noexcept {

@@ -18,29 +18,27 @@ public:
   // with_roles: types carry the robot's role and new internal state (WorldFunctions::roles_matter).
   ActTypes(const Model& model, bool track_rules, bool with_roles);
 
-  // The act type of a robot of role `role`, new internal state `next`, firing `base`.
-  int of(RoleId role, IStateId next, int base);
+  // The act type of a robot of role `role`, new internal state `next`, firing `base`. With roles it
+  // is a number computed from the three, not one handed out in the order they were first met: the
+  // apply stage takes the acts sorted by type, and an order that depended on a kernel's history
+  // made the chain depend on which thread computed which round (the sums' last bits, the order new
+  // states were found). The same types now have the same numbers in every kernel.
+  int of(RoleId role, IStateId next, int base) const;
 
   ActionId action(int t) const {
     const int b = base(t);
     return track_rules_ ? model_.controller->act[static_cast<std::size_t>(b)].action : b;
   }
-  int base(int t) const { return with_roles_ ? types_[static_cast<std::size_t>(t)].base : t; }
-  RoleId role(int t) const { return with_roles_ ? types_[static_cast<std::size_t>(t)].role : 0; }
-  IStateId next(int t) const { return with_roles_ ? types_[static_cast<std::size_t>(t)].next : -1; }
+  int base(int t) const { return with_roles_ ? t % bases_ : t; }
+  RoleId role(int t) const { return with_roles_ ? t / (bases_ * istates_) : 0; }
+  IStateId next(int t) const { return with_roles_ ? (t / bases_) % istates_ : -1; }
   bool with_roles() const { return with_roles_; }
   bool track_rules() const { return track_rules_; }
 
 private:
-  struct Type {
-    RoleId role;
-    IStateId next;
-    int base;
-  };
   const Model& model_;
   bool track_rules_, with_roles_;
-  std::vector<Type> types_;
-  std::unordered_map<std::uint64_t, int> index_;
+  int istates_, bases_;  // t = (role * istates_ + next) * bases_ + base
 };
 
 // Interned multisets of role changes made during one round (population worlds): which act types'

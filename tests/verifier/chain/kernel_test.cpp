@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstring>
 #include <map>
+#include <tuple>
 #include <type_traits>
 
 using namespace mrsc;
@@ -60,13 +61,18 @@ void require_same_chain(const AbsorbingChain<mpq_class>& a, const AbsorbingChain
   CHECK(canonical(a) == canonical(b));
 }
 
-// Bit for bit: doubles by their bits (== would let 0.0 and -0.0 pass), other scalars by ==.
-template <class Scalar, class Alloc>
-bool same_values(const std::vector<Scalar, Alloc>& a, const std::vector<Scalar, Alloc>& b) {
-  if constexpr (std::is_same_v<Scalar, double>)
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-  else
-    return a == b;
+// Where two vectors first differ (bits, for doubles), or -1: a failure names a position, not the
+// vectors (Catch2 spends minutes printing two vectors of an 11 000-state chain).
+template <class T, class Alloc>
+std::int64_t first_difference(const std::vector<T, Alloc>& a, const std::vector<T, Alloc>& b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    bool same;
+    if constexpr (std::is_same_v<T, double>) same = std::memcmp(&a[k], &b[k], sizeof(double)) == 0;
+    else same = a[k] == b[k];
+    if (!same) return static_cast<std::int64_t>(k);
+  }
+  return a.size() == b.size() ? -1 : static_cast<std::int64_t>(n);
 }
 
 // The same chain in the same build order: states, counts, rows (index and value), ends.
@@ -74,15 +80,17 @@ template <class Scalar>
 void require_identical(const AbsorbingChain<Scalar>& a, const AbsorbingChain<Scalar>& b) {
   REQUIRE(a.size() == b.size());
   CHECK(a.initial == b.initial);
-  CHECK(a.task_state == b.task_state);
-  CHECK(a.counts == b.counts);
-  for (auto [x, y] : {std::pair{&a.transitions, &b.transitions}, {&a.success_at, &b.success_at}, {&a.entries, &b.entries}}) {
-    CHECK(x->begin == y->begin);
-    CHECK(x->index == y->index);
-    CHECK(same_values(x->value, y->value));
+  CHECK(first_difference(a.task_state, b.task_state) == -1);
+  CHECK(first_difference(a.counts, b.counts) == -1);
+  for (auto [name, x, y] : {std::tuple{"transitions", &a.transitions, &b.transitions}, {"success_at", &a.success_at, &b.success_at},
+                            {"entries", &a.entries, &b.entries}}) {
+    INFO(name);
+    CHECK(first_difference(x->begin, y->begin) == -1);
+    CHECK(first_difference(x->index, y->index) == -1);
+    CHECK(first_difference(x->value, y->value) == -1);
   }
-  CHECK(same_values(a.to_success, b.to_success));
-  CHECK(same_values(a.to_failure, b.to_failure));
+  CHECK(first_difference(a.to_success, b.to_success) == -1);
+  CHECK(first_difference(a.to_failure, b.to_failure) == -1);
   CHECK(a.kernel.iid_rounds == b.kernel.iid_rounds);
   CHECK(a.kernel.multinomial_rounds == b.kernel.multinomial_rounds);
   CHECK(a.kernel.compositions == b.kernel.compositions);
@@ -129,6 +137,14 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
     REQUIRE(one.size() > 100);
     require_identical(one, build_chain<double>(m, with(2)));
     require_identical(one, build_chain<double>(m, with(3)));
+  }
+  SECTION("the multi-foraging example at 10 robots (a population world: act types carry roles)") {
+    // Act types once numbered in the order a kernel first met them; the apply stage takes acts in
+    // that order, so a helper's kernel summed in another order and found new states in another.
+    const Model m = read_model_file(example("foraging/dact-nois-nocomm.yaml")).model;
+    const auto one = build_chain<double>(m, with(1));
+    REQUIRE(one.size() > 10000);
+    require_identical(one, build_chain<double>(m, with(2)));
   }
   SECTION("the --max-states message is the one-thread message, from the builder's guard and from the one inside a round") {
     Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
