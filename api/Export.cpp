@@ -18,6 +18,7 @@ template <class Scalar>
 ExportReport write(const Model& m, const ExportRequest& opt) {
   BuildOptions b;
   b.max_states = opt.max_states;
+  b.threads = opt.threads;
   b.lump = !opt.no_lumping;
   b.track_rules = opt.mid_round;  // the moment chain needs the task states each round passes through
   b.stop = opt.stop;

@@ -18,6 +18,9 @@ struct ExportRequest {
   std::string prism;               // PREFIX of PREFIX.tra, .lab, .sta (and .srew with mid_round); "" for none
   std::string dot;                 // a Graphviz file; "" for none
   std::uint64_t max_states = 10'000'000;
+  // Threads building the chain (BuildOptions::threads; 0 = every hardware thread): the files are the
+  // same bytes for any number. The moment chain and --parametric are built on one thread.
+  int threads = 1;
   bool no_lumping = false;
   bool exact = false;              // probabilities as fractions (prism -exact)
   bool mid_round = false;          // the moment chain

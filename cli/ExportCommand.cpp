@@ -22,6 +22,7 @@ struct ExportOptions {
   std::optional<long long> robots;
   std::string prism, dot;
   std::optional<long long> max_states;  // default 10 000 000, with --parametric kParametricMaxStates
+  int threads = 0;                       // --threads: building the chain (0 = every hardware thread)
   bool no_lumping = false;
   bool exact = false;
   bool mid_round = false;
@@ -38,6 +39,7 @@ int run_export(const ExportOptions& opt) {
   request.prism = opt.prism;
   request.dot = opt.dot;
   request.max_states = opt.max_states ? static_cast<std::uint64_t>(*opt.max_states) : opt.parametric.empty() ? 10'000'000 : kParametricMaxStates;
+  request.threads = opt.threads;
   request.no_lumping = opt.no_lumping;
   request.exact = opt.exact;
   request.mid_round = opt.mid_round;
@@ -77,6 +79,9 @@ void register_export(CLI::App& app, Runner& run) {
   cmd->add_option("--dot", opt->dot, "Write a Graphviz picture of a small chain");
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL,
               "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
+  add_integer(cmd, "--threads", opt->threads, 0, 256,
+              "Threads building the chain (0: every hardware thread; the files are the same bytes for any number; "
+              "--mid-round and --parametric build on one)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
   cmd->add_flag("--json", opt->json, "Print what was written (paths, kinds, bytes) and the chain's size as one JSON object");
   add_run_options(cmd, opt->run, true);

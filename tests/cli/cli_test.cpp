@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using mrsc::test::example;
 using mrsc::test::quote;
@@ -95,17 +97,43 @@ TEST_CASE("analyze lumps internal states that act alike, and --no-lumping gives 
 
 TEST_CASE("analyze --threads builds the same chain and prints the same numbers for any number of threads", "[cli]") {
   const std::string f = example("construction/task1-dact-is-nocomm.yaml") + " --robots 6 --json";
-  auto one = run_mrsc("analyze " + f + " --threads 1"), two = run_mrsc("analyze " + f + " --threads 2");
-  REQUIRE(one.code == 0);
-  REQUIRE(two.code == 0);
-  auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
-  for (auto* j : {&a, &b}) {
-    j->erase("build_seconds");
-    j->erase("solve_seconds");
+  // The multi-foraging chain (11 210 states) is long enough to be shared by the threads, and its act
+  // types carry roles (a run-dependent last bit of reach until 2026-12-17).
+  for (const std::string& model : {f, example("foraging/dact-nois-nocomm.yaml") + " --json"}) {
+    INFO(model);
+    auto one = run_mrsc("analyze " + model + " --threads 1"), two = run_mrsc("analyze " + model + " --threads 2");
+    REQUIRE(one.code == 0);
+    REQUIRE(two.code == 0);
+    auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+    for (auto* j : {&a, &b}) {
+      j->erase("build_seconds");
+      j->erase("solve_seconds");
+    }
+    CHECK(a == b);
   }
-  CHECK(a == b);
   CHECK(run_mrsc("analyze " + f + " --threads -1").code == 2);
   CHECK_THAT(run_mrsc("analyze --help").out, Catch::Contains("--threads"));
+}
+
+TEST_CASE("export --threads writes the same files, byte for byte, for any number of threads", "[cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / "mrsc-cli-export-threads";
+  std::filesystem::create_directories(dir);
+  auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string model = example("foraging/dact-nois-nocomm.yaml");
+  for (const char* t : {"1", "2"})
+    REQUIRE(run_mrsc("export " + model + " --threads " + t + " --prism " + quote((dir / t).string())).code == 0);
+  for (const char* ext : {".tra", ".lab", ".sta"}) {
+    INFO(ext);
+    const std::string one = bytes(dir / (std::string("1") + ext));
+    CHECK(one.size() > 1000);
+    CHECK(one == bytes(dir / (std::string("2") + ext)));
+  }
+  CHECK(run_mrsc("export " + model + " --threads -1 --prism " + quote((dir / "x").string())).code == 2);
+  CHECK_THAT(run_mrsc("export --help").out, Catch::Contains("--threads"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval misses", "[cli]") {
