@@ -179,15 +179,12 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
 
   // Pooled threads (WorkerPool.hpp): whatever happens on this thread (a throwing progress callback,
   // a thread that cannot start), the workers are stopped and waited for before the frame is left.
-  std::vector<std::shared_ptr<PooledJob>> pool;
-  struct Joiner {
-    std::vector<std::shared_ptr<PooledJob>>& pool;
+  // (Locals go in reverse order: the stop flag is raised first, then the group waits.)
+  JobGroup pool;
+  struct StopOnExit {
     std::atomic<bool>& stop;
-    ~Joiner() {
-      stop = true;
-      for (auto& job : pool) job->wait();
-    }
-  } joiner{pool, stop};
+    ~StopOnExit() { stop = true; }
+  } stop_on_exit{stop};
   // With nothing to watch (no progress report, no stop condition, not the paper rule) the calling
   // thread is one of the workers: a thread fewer to start and to wake, none at all for one thread,
   // which is what a short run (a few milliseconds of trials) loses most time to.
@@ -200,7 +197,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
       ++running;
     }
     try {
-      pool.push_back(WorkerPool::shared().launch(worker));
+      pool.launch(worker);
       ++started_threads;
     } catch (const std::system_error& e) {
       // The system refuses more threads (a process or memory limit): go on with those that started.
@@ -263,7 +260,7 @@ SimulationResult simulate(const CompiledModel& model, const SimulationOptions& o
       }
     }
   }
-  for (auto& job : pool) job->wait();
+  pool.wait();
   if (error) std::rethrow_exception(error);
   // Paper rule, interrupted: the blocks done but not yet taken in order count too.
   if (interrupted)

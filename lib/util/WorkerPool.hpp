@@ -3,6 +3,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -37,6 +38,31 @@ private:
   std::mutex mutex_;
   std::vector<Worker*> idle_;
   int workers_ = 0;  // started
+};
+
+// The jobs one frame launched, every one waited for when the group goes, also while an error unwinds
+// the frame: jobs that use the frame's locals never outlive them (the chain builder's batches and
+// simulate()'s workers).
+class JobGroup {
+public:
+  JobGroup() = default;
+  JobGroup(const JobGroup&) = delete;
+  JobGroup& operator=(const JobGroup&) = delete;
+  ~JobGroup() { wait(); }
+  void reserve(std::size_t jobs) { jobs_.reserve(jobs); }
+  // WorkerPool::launch; std::system_error when the system refuses a thread (nothing is launched then).
+  void launch(std::function<void()> job) {
+    jobs_.reserve(jobs_.size() + 1);  // nothing can throw between the launch and its record
+    jobs_.push_back(WorkerPool::shared().launch(std::move(job)));
+  }
+  // Returns once every job launched so far has run.
+  void wait() {
+    for (auto& job : jobs_) job->wait();
+    jobs_.clear();
+  }
+
+private:
+  std::vector<std::shared_ptr<PooledJob>> jobs_;
 };
 
 }  // namespace mrsc

@@ -404,19 +404,13 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   };
   // The helpers compute b (from next on) on parked threads (WorkerPool: a thread started and joined
   // per batch cost 30-130 µs, a hundred times at 10 robots); this thread joins in through compute().
-  // Helpers joins them when it goes, also on an error (the helpers catch their rounds' errors).
-  struct Helpers {
-    std::vector<std::shared_ptr<PooledJob>> jobs;
-    ~Helpers() {
-      for (auto& job : jobs) job->wait();
-    }
-  };
-  auto start_helpers = [&](Helpers& pool, Batch& b, std::atomic<int>& next, int helpers) {
+  // The JobGroup joins them when it goes, also on an error (the helpers catch their rounds' errors).
+  auto start_helpers = [&](JobGroup& pool, Batch& b, std::atomic<int>& next, int helpers) {
     for (int t = 1; t <= helpers; ++t)
-      pool.jobs.push_back(WorkerPool::shared().launch([&, t] {
+      pool.launch([&, t] {
         BoxScope scope(box);
         compute(b, next, *kernels[static_cast<std::size_t>(t)], M);
-      }));
+      });
   };
   // checked: before_state(i) already ran (one thread: before the round, as the checks always came).
   auto commit_pending = [&](int i, PendingRound<Scalar>& r, int batch, bool checked = false) {
@@ -460,14 +454,14 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     if (cur.size() == 0) {  // nothing computed ahead: a batch now, on every thread
       fill(cur, i, batch_end(i));
       std::atomic<int> next{0};
-      Helpers pool;
+      JobGroup pool;
       start_helpers(pool, cur, next, std::min(threads, cur.size()) - 1);
       compute(cur, next, kernel, M);
     }  // joined
     fill(ahead, cur.end, batch_end(cur.end));  // maybe empty: the frontier is all in cur
     {
       std::atomic<int> next{0};
-      Helpers pool;
+      JobGroup pool;
       start_helpers(pool, ahead, next, std::min(threads - 1, ahead.size()));
       // On an error the helpers take no more states (then they are joined, before the unwinding goes on).
       struct StopHelpers {
