@@ -51,10 +51,10 @@ def test_some_examples_are_quick():
 
 @pytest.mark.parametrize("path", QUICK, ids=lambda p: os.path.relpath(p, SOURCE_DIR))
 def test_analyze_equals_cli_json(path):
-    # The module analyses on one thread (AnalyzeRequest::threads is 1 by default), so the command
-    # does too: on two threads the multi-foraging example's `reach` has been seen to differ in its
-    # last bit from run to run (an open defect, see docs/testing.md), which is not what this compares.
-    _, want = run_cli("analyze", path, "--threads", "1")
+    # The module analyses on one thread (AnalyzeRequest::threads is 1 by default), the command on
+    # every hardware thread (--threads 0): the numbers must not depend on it (docs/exact-analysis.md;
+    # the multi-foraging example's `reach` once did, docs/testing.md).
+    _, want = run_cli("analyze", path)
     got = mrsc.analyze(mrsc.load(path)).to_dict()
     assert without_timings(got) == without_timings(want)
 
