@@ -96,6 +96,7 @@ SweepReport sweep(const LoadedModel& model, const SweepRequest& request) {
       a.robots = n;
       a.solver = request.solver;
       a.max_states = request.max_states;
+      a.threads = request.threads;
       a.stop = request.stop;
       const AnalyzeReport r = analyze(std::move(at), a);
       SweepPoint p;

@@ -42,6 +42,9 @@ struct SweepRequest {
   std::vector<long long> robots;  // empty: the file's number
   std::string solver = "topological";
   std::uint64_t max_states = 10'000'000;
+  // Threads building and solving each point's chain (AnalyzeRequest::threads; 0 = every hardware
+  // thread); the report is the same for any number.
+  int threads = 1;
   // --bounds: also bound P(success) soundly over each cell [point i, point i+1] of the grid (analyze
   // --param NAME=LOW:HIGH, verifier/analysis/Bounds.hpp), refined to bound_gap; a declared parameter only.
   bool cell_bounds = false;

@@ -24,6 +24,7 @@ struct SweepArgs {
   std::string robots;               // "2", "1,2,5", "2:6"
   std::string solver = "topological";
   long long max_states = 10'000'000;
+  std::optional<long long> threads;  // default: every hardware thread, one per rank under mpirun -np K > 1
   std::string csv, svg;
   bool json = false;
   bool bounds = false;
@@ -114,6 +115,9 @@ int run_sweep(const SweepArgs& opt) {
   request.robots = parse_robots_list(opt.robots);
   request.solver = opt.solver;
   request.max_states = static_cast<std::uint64_t>(opt.max_states);
+  // K ranks already share the machine's cores (one each, as mpirun places them): a rank's chain is
+  // built on one thread unless --threads says otherwise.
+  request.threads = opt.threads ? static_cast<int>(*opt.threads) : dist::size() > 1 ? 1 : 0;
   request.cell_bounds = opt.bounds;
   if (opt.bound_gap) {
     if (!opt.bounds) throw InputError("--bound-gap is for --bounds");
@@ -188,6 +192,9 @@ void register_sweep(CLI::App& app, Runner& run) {
   cmd->add_option("--robots", opt->robots, "Numbers of robots: a list and ranges, e.g. 2 or 1,2,5 or 2:6 (default: the file's)")->type_name("LIST");
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names())->capture_default_str();
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building a chain beyond this many states (exit 3)");
+  add_integer(cmd, "--threads", opt->threads, 0, 256,
+              "Threads building and solving each chain (0: every hardware thread, the default; under mpirun -np K > 1 the default is 1 "
+              "per rank); the results are the same for any number");
   cmd->add_option("--csv", opt->csv, "Write the table as CSV (robots,NAME,p_success,p_failure,p_stuck,expected_rounds); - for stdout")
       ->type_name("FILE");
   cmd->add_option("--svg", opt->svg, "Write P(success) against the parameter as an SVG picture, one line per number of robots")->type_name("FILE");

@@ -136,6 +136,20 @@ TEST_CASE("export --threads writes the same files, byte for byte, for any number
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("sweep --threads prints the same table and JSON for any number of threads", "[cli]") {
+  // Task 1 at 10 robots: chains of 18 744 states, long enough for the build to share its batches.
+  const std::string run = "sweep " + example("construction/task1-dact-is-nocomm.yaml") + " --param misread_flush=0.092:0.138:2 --robots 10";
+  for (const char* form : {"", " --json"}) {
+    INFO(form);
+    const auto one = run_mrsc(run + " --threads 1" + form), two = run_mrsc(run + " --threads 2" + form);
+    REQUIRE(one.code == 0);
+    CHECK(two.code == 0);
+    CHECK(one.out == two.out);
+  }
+  CHECK(run_mrsc(run + " --threads -1").code == 2);
+  CHECK_THAT(run_mrsc("sweep --help").out, Catch::Contains("--threads"));
+}
+
 TEST_CASE("crosscheck exits 0 when the methods agree and 1 when an interval misses", "[cli]") {
   CHECK(run_mrsc("crosscheck " + example("aliasing/internal-state.yaml") + " --robots 3 --trials 20000 --quiet").code == 0);
   // A 1% interval of a million trials is far narrower than the estimate's error: it misses.
