@@ -52,7 +52,8 @@ template <class Rule>
 bool set_rule(const Model& m, std::vector<Rule>& rules, const std::string& list, const std::string& name, const Probability& p) {
   if (auto k = indexed(name, list)) {
     if (*k < 1 || *k > rules.size())
-      throw InputError("parameter " + name + ": the controller has " + std::to_string(rules.size()) + " " + list + " rules");
+      throw InputError("parameter " + name + ": the controller has " + std::to_string(rules.size()) + " " + list + " rules, " + list +
+                       "[1] to " + list + "[" + std::to_string(rules.size()) + "] (K counts from 1, in file order)");
     rules[*k - 1].p = p;
     return true;
   }

@@ -2,6 +2,7 @@
 // (api/Facade.hpp), each result handed over as the command's --json text; python/mrsc/ wraps them.
 #include "mrsc/api/Crosscheck.hpp"
 #include "mrsc/api/Facade.hpp"
+#include "mrsc/api/Sweep.hpp"
 #include "mrsc/api/Synthesize.hpp"
 #include "mrsc/model/StopCondition.hpp"
 
@@ -185,13 +186,15 @@ PYBIND11_MODULE(_mrsc, m) {
       "_analyze",
       [](const mrsc::LoadedModel& model, std::optional<long long> robots, const std::string& solver, std::uint64_t max_states,
          std::optional<long> horizon, bool explain, int paths, bool no_lumping, const std::vector<std::string>& properties,
-         std::optional<double> time_limit) {
+         int threads, std::optional<double> time_limit) {
+        if (threads < 0 || threads > 256) throw mrsc::InputError("threads must be between 0 (every hardware thread) and 256, got " + std::to_string(threads));
         Interrupt interrupt;
         auto stop = stop_for(interrupt, time_limit);
         mrsc::AnalyzeRequest r;
         r.robots = robots;
         r.solver = solver;
         r.max_states = max_states;
+        r.threads = threads;
         r.horizon = horizon;
         r.explain = explain;
         r.paths = paths;
@@ -201,7 +204,29 @@ PYBIND11_MODULE(_mrsc, m) {
         return run_released(interrupt, [&] { return mrsc::to_json(mrsc::analyze(model, r)); });
       },
       py::arg("model"), py::arg("robots"), py::arg("solver"), py::arg("max_states"), py::arg("horizon"), py::arg("explain"),
-      py::arg("paths"), py::arg("no_lumping"), py::arg("properties"), py::arg("time_limit"));
+      py::arg("paths"), py::arg("no_lumping"), py::arg("properties"), py::arg("threads"), py::arg("time_limit"));
+
+  m.def(
+      "_sweep",
+      [](const mrsc::LoadedModel& model, const std::string& param, const std::vector<long long>& robots, const std::string& solver,
+         std::uint64_t max_states, int threads, bool bounds, double bound_gap, std::optional<double> time_limit) {
+        if (threads < 0 || threads > 256) throw mrsc::InputError("threads must be between 0 (every hardware thread) and 256, got " + std::to_string(threads));
+        if (!(bound_gap >= 1e-12 && bound_gap <= 1)) throw mrsc::InputError("bound_gap must be between 1e-12 and 1, got " + std::to_string(bound_gap));
+        Interrupt interrupt;
+        auto stop = stop_for(interrupt, time_limit);
+        mrsc::SweepRequest r;
+        r.grid = mrsc::parse_sweep_grid(param);
+        r.robots = robots;
+        r.solver = solver;
+        r.max_states = max_states;
+        r.threads = threads;
+        r.cell_bounds = bounds;
+        r.bound_gap = bound_gap;
+        r.stop = stop.get();
+        return run_released(interrupt, [&] { return mrsc::sweep_json(mrsc::sweep(model, r)); });
+      },
+      py::arg("model"), py::arg("param"), py::arg("robots"), py::arg("solver"), py::arg("max_states"), py::arg("threads"),
+      py::arg("bounds"), py::arg("bound_gap"), py::arg("time_limit"));
 
   m.def(
       "_simulate",

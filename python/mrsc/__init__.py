@@ -29,7 +29,7 @@ from ._mrsc import (  # noqa: F401  (re-exported)
 )
 from . import _mrsc
 
-__all__ = ["load", "load_construction", "check", "analyze", "simulate", "crosscheck", "synthesize", "Model", "Result", "ModelError",
+__all__ = ["load", "load_construction", "check", "analyze", "sweep", "simulate", "crosscheck", "synthesize", "Model", "Result", "ModelError",
            "LimitError", "AnalysisError", "ResourceError", "StoppedError"]
 
 DEFAULT_MAX_STATES = 10_000_000
@@ -122,11 +122,24 @@ def check(model, robots=None, max_states=DEFAULT_MAX_STATES, no_chain=False, tim
 
 
 def analyze(model, solver="topological", horizon=None, robots=None, max_states=DEFAULT_MAX_STATES, explain=False,
-            paths=5, no_lumping=False, properties=(), time_limit=None):
-    """`mrsc analyze`: the exact analysis (docs/exact-analysis.md). The GIL is released while it runs;
-    Ctrl-C stops it (KeyboardInterrupt)."""
-    data = _mrsc._analyze(model, robots, solver, max_states, horizon, explain, paths, no_lumping, list(properties), time_limit)
+            paths=5, no_lumping=False, properties=(), threads=0, time_limit=None):
+    """`mrsc analyze`: the exact analysis (docs/exact-analysis.md), the chain built and solved on
+    `threads` threads (0: every hardware thread; the numbers are the same for any number). The GIL is
+    released while it runs; Ctrl-C stops it (KeyboardInterrupt)."""
+    data = _mrsc._analyze(model, robots, solver, max_states, horizon, explain, paths, no_lumping, list(properties),
+                          threads, time_limit)
     return AnalyzeResult(json.loads(data))
+
+
+def sweep(model, param, robots=(), solver="topological", max_states=DEFAULT_MAX_STATES, threads=0, bounds=False,
+          bound_gap=1e-3, time_limit=None):
+    """`mrsc sweep MODEL --param NAME=FROM:TO:STEPS --json` (docs/exact-analysis.md, "Sweeps"): the exact
+    P(success), P(failure), P(stuck) and E[rounds] at each point of the grid, for each number of robots
+    in `robots` (default the model's); with bounds=True also sound bounds of P(success) over each cell.
+    Other parameters are held by model.with_parameter(NAME, VALUE). Returns the command's --json
+    object as a dict."""
+    return json.loads(_mrsc._sweep(model, param, [int(n) for n in robots], solver, max_states, threads, bounds,
+                                   float(bound_gap), time_limit))
 
 
 def simulate(model, trials=DEFAULT_TRIALS, seed=DEFAULT_SEED, robots=None, precision=None, stop="hoeffding",

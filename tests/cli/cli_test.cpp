@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
@@ -116,7 +118,7 @@ TEST_CASE("analyze --threads builds the same chain and prints the same numbers f
 }
 
 TEST_CASE("export --threads writes the same files, byte for byte, for any number of threads", "[cli]") {
-  const auto dir = std::filesystem::temp_directory_path() / "mrsc-cli-export-threads";
+  const auto dir = std::filesystem::temp_directory_path() / ("mrsc-cli-export-threads-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto bytes = [](const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -51,11 +51,11 @@ def test_some_examples_are_quick():
 
 @pytest.mark.parametrize("path", QUICK, ids=lambda p: os.path.relpath(p, SOURCE_DIR))
 def test_analyze_equals_cli_json(path):
-    # The module analyses on one thread (AnalyzeRequest::threads is 1 by default), the command on
-    # every hardware thread (--threads 0): the numbers must not depend on it (docs/exact-analysis.md;
-    # the multi-foraging example's `reach` once did, docs/testing.md).
+    # The module on one thread, the command on every hardware thread (--threads 0): the numbers must
+    # not depend on it (docs/exact-analysis.md; the multi-foraging example's `reach` once did,
+    # docs/testing.md).
     _, want = run_cli("analyze", path)
-    got = mrsc.analyze(mrsc.load(path)).to_dict()
+    got = mrsc.analyze(mrsc.load(path), threads=1).to_dict()
     assert without_timings(got) == without_timings(want)
 
 
@@ -128,6 +128,34 @@ def test_bad_options_raise_model_error():
         m.with_parameter("O(no-such-state, <x>)", 0.5)
     with pytest.raises(mrsc.ModelError):
         mrsc.analyze(mrsc.load(os.path.join(SOURCE_DIR, "examples", "construction", "task1-world.yaml")))
+
+
+def test_analyze_threads_give_the_same_numbers():
+    m = mrsc.load(os.path.join(SOURCE_DIR, "examples", "foraging", "dact-nois-nocomm.yaml"))
+    one = mrsc.analyze(m, threads=1).to_dict()
+    assert without_timings(mrsc.analyze(m, threads=2).to_dict()) == without_timings(one)
+    with pytest.raises(mrsc.ModelError):
+        mrsc.analyze(m, threads=-1)
+
+
+def test_sweep_equals_cli_json():
+    path = os.path.join(SOURCE_DIR, "examples", "construction", "task1-dact-is-nocomm.yaml")
+    grid = "misread_flush=0.092:0.138:3"
+    _, want = run_cli("sweep", path, "--param", grid, "--robots", "2,3", "--bounds")
+    got = mrsc.sweep(mrsc.load(path), grid, robots=[2, 3], bounds=True, threads=1)
+    assert want.pop("files") == []  # what the command wrote (--csv, --svg): nothing here
+    assert got == want
+    assert len(got["points"]) == 8
+    # A held parameter: the model edited by with_parameter, as --param NAME=VALUE.
+    path = os.path.join(SOURCE_DIR, "examples", "aliasing", "internal-state.yaml")
+    _, want = run_cli("sweep", path, "--param", "O(S0, <y>)=0.1:0.5:4", "--param", "act[1]=1/2")
+    got = mrsc.sweep(mrsc.load(path).with_parameter("act[1]", "1/2"), "O(S0, <y>)=0.1:0.5:4")
+    want.pop("files")
+    assert got == want
+    with pytest.raises(mrsc.ModelError):
+        mrsc.sweep(mrsc.load(path), "O(S0, <y>)=0.1:0.5")  # no STEPS
+    with pytest.raises(mrsc.ModelError):
+        mrsc.sweep(mrsc.load(path), "O(S0, <y>)=0.1:0.5:4", bound_gap=0)
 
 
 def test_with_robots_equals_cli_robots():

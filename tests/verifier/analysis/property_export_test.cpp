@@ -14,6 +14,8 @@
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
 using namespace mrsc;
 
 namespace {
@@ -78,8 +80,10 @@ double reach(const Explicit& e, const std::vector<char>& target, long long steps
   return x[0];
 }
 
+// One directory per process: ctest runs each test case as a process of its own, side by side, and a
+// case removes its directory when it ends (a shared one made the other cases fail now and then).
 std::string dir() {
-  auto d = std::filesystem::temp_directory_path() / "mrsc-property-export-test";
+  auto d = std::filesystem::temp_directory_path() / ("mrsc-property-export-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d.string();
 }
