@@ -44,6 +44,12 @@ struct Interrupt {
 };
 
 // A StopCondition whose progress sink polls for Ctrl-C, and optionally a time limit.
+// threads= of the exact engine (building and solving a chain), as the command's --threads 0..256.
+void require_chain_threads(int threads) {
+  if (threads < 0 || threads > 256)
+    throw mrsc::InputError("threads must be between 0 (every hardware thread) and 256, got " + std::to_string(threads));
+}
+
 std::unique_ptr<mrsc::StopCondition> stop_for(Interrupt& interrupt, std::optional<double> time_limit) {
   auto stop = std::make_unique<mrsc::StopCondition>();
   if (time_limit) stop->set_time_limit(*time_limit);
@@ -187,7 +193,7 @@ PYBIND11_MODULE(_mrsc, m) {
       [](const mrsc::LoadedModel& model, std::optional<long long> robots, const std::string& solver, std::uint64_t max_states,
          std::optional<long> horizon, bool explain, int paths, bool no_lumping, const std::vector<std::string>& properties,
          int threads, std::optional<double> time_limit) {
-        if (threads < 0 || threads > 256) throw mrsc::InputError("threads must be between 0 (every hardware thread) and 256, got " + std::to_string(threads));
+        require_chain_threads(threads);
         Interrupt interrupt;
         auto stop = stop_for(interrupt, time_limit);
         mrsc::AnalyzeRequest r;
@@ -210,7 +216,7 @@ PYBIND11_MODULE(_mrsc, m) {
       "_sweep",
       [](const mrsc::LoadedModel& model, const std::string& param, const std::vector<long long>& robots, const std::string& solver,
          std::uint64_t max_states, int threads, bool bounds, double bound_gap, std::optional<double> time_limit) {
-        if (threads < 0 || threads > 256) throw mrsc::InputError("threads must be between 0 (every hardware thread) and 256, got " + std::to_string(threads));
+        require_chain_threads(threads);
         if (!(bound_gap >= 1e-12 && bound_gap <= 1)) throw mrsc::InputError("bound_gap must be between 1e-12 and 1, got " + std::to_string(bound_gap));
         Interrupt interrupt;
         auto stop = stop_for(interrupt, time_limit);
