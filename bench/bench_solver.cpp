@@ -215,7 +215,7 @@ BENCHMARK_CAPTURE(BM_SolveTransposed, topological_chain, SolverKind::Topological
 BENCHMARK_CAPTURE(BM_SolveTransposed, topological_clustered, SolverKind::Topological, kClustered)
     ->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity();
 
-BENCHMARK(BM_Task1SolveChain)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Task1SolveChain)->Arg(10)->Arg(12)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_RationalExactInput, chain, kChain)
     ->RangeMultiplier(10)->Range(100, 10000)->Unit(benchmark::kMillisecond);
