@@ -7,14 +7,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <unistd.h>
 
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
+using mrsc::test::slurp;
 
 TEST_CASE("without a subcommand mrsc prints its usage and exits 2", "[cli]") {
   auto r = run_mrsc("");
@@ -120,18 +119,14 @@ TEST_CASE("analyze --threads builds the same chain and prints the same numbers f
 TEST_CASE("export --threads writes the same files, byte for byte, for any number of threads", "[cli]") {
   const auto dir = std::filesystem::temp_directory_path() / ("mrsc-cli-export-threads-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  auto bytes = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
   const std::string model = example("foraging/dact-nois-nocomm.yaml");
   for (const char* t : {"1", "2"})
     REQUIRE(run_mrsc("export " + model + " --threads " + t + " --prism " + quote((dir / t).string())).code == 0);
   for (const char* ext : {".tra", ".lab", ".sta"}) {
     INFO(ext);
-    const std::string one = bytes(dir / (std::string("1") + ext));
+    const std::string one = slurp(dir / (std::string("1") + ext));
     CHECK(one.size() > 1000);
-    CHECK(one == bytes(dir / (std::string("2") + ext)));
+    CHECK(one == slurp(dir / (std::string("2") + ext)));
   }
   CHECK(run_mrsc("export " + model + " --threads -1 --prism " + quote((dir / "x").string())).code == 2);
   CHECK_THAT(run_mrsc("export --help").out, Catch::Contains("--threads"));

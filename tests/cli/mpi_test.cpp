@@ -8,9 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 using mrsc::test::example;
@@ -18,6 +16,7 @@ using mrsc::test::quote;
 using mrsc::test::run_mrsc;
 using mrsc::test::run_mrsc_launched;
 using mrsc::test::Scratch;
+using mrsc::test::slurp;
 using mrsc::test::without_threads_json;
 using mrsc::test::without_threads_line;
 
@@ -112,11 +111,7 @@ TEST_CASE("mpirun -np 2 synth --evaluator mc runs the single process's synthesis
   };
   CHECK(nlohmann::json::parse(one.out)["evaluations"].get<int>() > 10);
   CHECK(timeless(mpi.out, mpi_out) == timeless(one.out, one_out));
-  std::ifstream a(one_out), b(mpi_out);
-  std::stringstream sa, sb;
-  sa << a.rdbuf();
-  sb << b.rdbuf();
-  CHECK(sa.str() == sb.str());
+  CHECK(slurp(one_out) == slurp(mpi_out));
 
   // Stopped by its time limit on every rank: every rank stops at the same evaluation, rank 0 writes.
   const std::string stopped = scratch.path("stopped.yaml");
@@ -166,12 +161,9 @@ TEST_CASE("mpirun -np K sweep prints the single process's table, CSV, JSON and p
     const std::string one_svg = scratch.path("one.svg"), mpi_svg = scratch.path("mpi.svg");
     REQUIRE(run_mrsc("sweep " + run + " --svg " + quote(one_svg)).code == 0);
     REQUIRE(run_mrsc_launched(mpirun(2), "sweep " + run + " --svg " + quote(mpi_svg)).code == 0);
-    std::ifstream a(one_svg), b(mpi_svg);
-    std::stringstream sa, sb;
-    sa << a.rdbuf();
-    sb << b.rdbuf();
-    CHECK(sa.str().size() > 1000);
-    CHECK(sa.str() == sb.str());
+    const std::string svg = slurp(one_svg);
+    CHECK(svg.size() > 1000);
+    CHECK(svg == slurp(mpi_svg));
   }
 }
 

@@ -10,23 +10,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
 using mrsc::test::run_mrsc_with;
 using mrsc::test::Scratch;
+using mrsc::test::slurp;
 
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool graphviz_installed() { return std::system("command -v dot >/dev/null 2>&1") == 0; }
 bool python_installed() { return std::system("command -v python3 >/dev/null 2>&1") == 0; }

@@ -15,6 +15,7 @@ using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
 using mrsc::test::Scratch;
+using mrsc::test::slurp;
 using mrsc::test::without_threads_json;
 using mrsc::test::without_threads_line;
 
@@ -40,13 +41,6 @@ std::string joined(const std::vector<std::string>& files) {
   std::string s;
   for (auto it = files.rbegin(); it != files.rend(); ++it) s += " " + quote(*it);  // merge takes any order
   return s;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 void spit(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

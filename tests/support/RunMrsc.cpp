@@ -12,16 +12,13 @@
 #include <sstream>
 
 namespace mrsc::test {
-namespace {
 
 std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
+  std::ifstream in(p, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 std::string quote(const std::string& text) {
   std::string s = "'";

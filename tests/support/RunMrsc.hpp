@@ -2,6 +2,7 @@
 // stderr and the exit code captured separately. Paths are quoted with quote().
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace mrsc::test {
@@ -37,6 +38,9 @@ CliRun run_mrsc_limited(const std::string& args, long kib);
 // MRSC, OUT and ERR must not appear in it (run_mrsc's placeholders); `MRSC` in ARGS is the binary again
 // (for mpirun's "A : B" form).
 CliRun run_mrsc_launched(const std::string& launcher, const std::string& args);
+
+// The bytes of a file ("" when it cannot be read): what a run wrote, to compare.
+std::string slurp(const std::filesystem::path& path);
 
 // A single-quoted shell word.
 std::string quote(const std::string& text);
