@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -180,6 +181,32 @@ void BM_Task1SolveChain(benchmark::State& state) {
   state.counters["transitions"] = static_cast<double>(chain.transition_count());
 }
 
+// The same solve as `mrsc analyze` meets it: right after the build on every hardware thread (analyze's
+// default), on a chain whose arrays are fresh (not in cache, not yet touched by a solve). The build is
+// outside the timing; docs/performance.md sets this one beside PRISM's.
+void BM_Task1SolveChainCold(benchmark::State& state) {
+  mrsc::Model model =
+      mrsc::read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/construction/task1-dact-is-nocomm.yaml").model;
+  model.robots = static_cast<int>(state.range(0));
+  const SolverOptions options;
+  mrsc::BuildOptions build;
+  build.threads = 0;
+  std::int64_t transitions = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto chain = std::make_unique<mrsc::AbsorbingChain<double>>(mrsc::build_chain<double>(model, build));
+    transitions = chain->transition_count();
+    state.ResumeTiming();
+    const mrsc::ChainSolution<double> solution = mrsc::solve_chain(*chain, options);
+    const double& p = solution.forward[0][static_cast<std::size_t>(solution.start)];
+    benchmark::DoNotOptimize(p);
+    state.PauseTiming();
+    chain.reset();
+    state.ResumeTiming();
+  }
+  state.counters["transitions"] = static_cast<double>(transitions);
+}
+
 constexpr int kChain = 1;
 constexpr int kClustered = 20;
 
@@ -216,6 +243,7 @@ BENCHMARK_CAPTURE(BM_SolveTransposed, topological_clustered, SolverKind::Topolog
     ->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity();
 
 BENCHMARK(BM_Task1SolveChain)->Arg(10)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Task1SolveChainCold)->Arg(10)->Arg(12)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_RationalExactInput, chain, kChain)
     ->RangeMultiplier(10)->Range(100, 10000)->Unit(benchmark::kMillisecond);

@@ -20,6 +20,7 @@ struct ColumnPointers {
   std::vector<double*> x;
   bool measure = false;
   double worst = 0.0;  // max |r_i| over the rows measured, +infinity once one is not finite
+  const double* diagonal = nullptr;  // A_ii known (system_diagonal's), or null: summed from the row
 };
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -64,9 +65,14 @@ bool solve_single(const CsrView<double>& Q, const std::vector<double>& exit, int
   const std::int64_t begin = Q.row_begin[i], end = Q.row_begin[i + 1];
   if (transposed) {
     // x_i holds its right-hand side plus what its predecessors pushed: divide, then push x_i on to
-    // the successors' right-hand sides (the row again, now in cache).
-    for (std::int64_t e = begin; e < end; ++e)
-      if (Q.col[e] != i) d += Q.val[e];
+    // the successors' right-hand sides (the row again, now in cache). The diagonal's sum is a chain
+    // of dependent additions, which bounds this pass when it is not known already.
+    if (p.diagonal) {
+      d = p.diagonal[i];
+    } else {
+      for (std::int64_t e = begin; e < end; ++e)
+        if (Q.col[e] != i) d += Q.val[e];
+    }
     if (d == 0) return false;
     if constexpr (K > 0) {
       double xi[K];
@@ -228,6 +234,24 @@ SolveStatus solve_sparse(const CsrView<double>& Q, const std::vector<double>& ex
   return SolveStatus::Converged;
 }
 
+// Asks for the row of the first state of the component kAhead steps on, so that its entries are on
+// their way from memory while this one is solved. The sweep reads rows in the components' order, not
+// in memory order: the adjoint's (predecessors first) mostly runs down through memory, row by row,
+// which the hardware's prefetchers do not follow; on Task 1 at 12 robots (docs/performance.md) its
+// sweep took 11 ms instead of 17 with this. always_inline: a function that only prefetches has no
+// effect GCC must keep, and a call of it is removed as dead code.
+[[gnu::always_inline]] inline void prefetch_ahead(const CsrView<double>& Q, const SccResult& scc, int step,
+                                                  bool transposed) {
+  constexpr int kAhead = 4;
+  const int next = step + kAhead;
+  if (next >= scc.count) return;
+  const int c = transposed ? scc.count - 1 - next : next;
+  const int i = scc.states[static_cast<std::size_t>(scc.begin[static_cast<std::size_t>(c)])];
+  const std::int64_t b = Q.row_begin[i], e = Q.row_begin[i + 1];
+  for (std::int64_t k = b; k < e; k += 16) __builtin_prefetch(Q.col + k);  // 16 ints to a 64-byte line
+  for (std::int64_t k = b; k < e; k += 8) __builtin_prefetch(Q.val + k);
+}
+
 // The sweep proper, for K right-hand sides known at compile time (0: any number).
 template <std::size_t K>
 SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
@@ -235,6 +259,7 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
                   SweepCounts& counts, std::string& why, const StopCondition* stop) {
   for (int step = 0; step < scc.count; ++step) {
     if ((step & 1023) == 0) poll(stop, "solving the chain");
+    prefetch_ahead(Q, scc, step, transposed);
     const int c = transposed ? scc.count - 1 - step : step;
     const auto members = scc.members(c);
     const int m = static_cast<int>(members.size());
@@ -270,7 +295,8 @@ SolveStatus sweep(const CsrView<double>& Q, const std::vector<double>& exit, con
 
 SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
-                            SweepCounts& counts, std::string& why, const StopCondition* stop, double* residual) {
+                            SweepCounts& counts, std::string& why, const StopCondition* stop, double* residual,
+                            const double* diagonal) {
   const std::size_t columns = B.size();
   const auto n = static_cast<std::size_t>(Q.n);
   // Kept all −1 between components and solves; needed only by components of several states (a task
@@ -291,6 +317,7 @@ SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>&
   counts = SweepCounts{};
   counts.largest = scc.count > 0 ? 1 : 0;
   p.measure = residual != nullptr && !transposed;
+  p.diagonal = diagonal;
   SolveStatus status;
   switch (columns) {
     case 1: status = sweep<1>(Q, exit, scc, p, columns, transposed, ws, counts, why, stop); break;

@@ -45,10 +45,14 @@ struct SweepCounts {
 // residual_inf gives of the final X (+infinity when a value is not finite), without another pass over
 // Q. Meaningful only when the sweep returns Converged. Transposed, nothing is measured here (the
 // adjoint's residual sums each row over all of Q in index order: residual_inf after the sweep).
+//
+// diagonal, when not null, is A's diagonal as system_diagonal gives it (a CheckedSystem's): the
+// transposed sweep then divides by it instead of summing each single state's row first, with the
+// same bits.
 SolveStatus component_sweep(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& scc,
                             const Columns<double>& B, Columns<double>& X, bool transposed, SweepWorkspace& ws,
                             SweepCounts& counts, std::string& why, const StopCondition* stop,
-                            double* residual = nullptr);
+                            double* residual = nullptr, const double* diagonal = nullptr);
 
 // "7 components: 5 single states in closed form, 1 by dense LU, 1 (the largest 80 states) by UMFPACK".
 std::string describe_sweep(const SweepCounts& counts);

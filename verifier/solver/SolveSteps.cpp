@@ -4,6 +4,7 @@
 
 #include "mrsc/verifier/solver/SystemChecks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -35,17 +36,22 @@ std::optional<SolveResult> closed_class_problem(const CsrView<double>& Q, const 
 
 }  // namespace
 
-std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
-                                              const Columns<double>& B, const SolverOptions& options,
-                                              const SccResult* given, SolveComponents& components,
-                                              Columns<double>& X) {
+namespace {
+
+// check_before_solve, and with diagonal not null A's diagonal into it (check_system's).
+std::optional<SolveResult> check_input(const CsrView<double>& Q, const std::vector<double>& exit,
+                                       const Columns<double>& B, const SolverOptions& options,
+                                       const SccResult* given, SolveComponents& components, Columns<double>& X,
+                                       std::vector<double>* diagonal) {
   if (auto problem = residual_limit_problem(options, X)) return problem;
   // Components given (analyze's): the input check, the components' test of every entry and the
   // closed-class test of every single state in one pass over Q, which only says yes or no; the
   // search inside larger components and their closed-class test after it. Only when something fails
   // do the checks below run one by one, in their order, to say what (the same sentence either way).
+  if (diagonal) diagonal->resize(static_cast<std::size_t>(std::max(Q.n, 0)));
   if (given && !components_listing_misfit(Q.n, *given) &&
-      plainly_well_formed_and_fitting(Q, exit, B, options.row_sum_tolerance, *given) &&
+      plainly_well_formed_and_fitting(Q, exit, B, options.row_sum_tolerance, *given,
+                                      diagonal ? diagonal->data() : nullptr) &&
       !components_connectivity_misfit(Q, *given)) {
     components.used = given;
     return closed_class_problem(Q, exit, *given, X, 2);  // the single states passed in the pass
@@ -62,15 +68,29 @@ std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const st
     solve_order_components(Q, components.found, components.workspace);
     components.used = &components.found;
   }
+  // Passed by the explaining checks (the one pass said no to something they take, such as -0.0):
+  // the diagonal summed on its own.
+  if (diagonal) *diagonal = system_diagonal(Q, exit);
   return closed_class_problem(Q, exit, *components.used, X);
+}
+
+}  // namespace
+
+std::optional<SolveResult> check_before_solve(const CsrView<double>& Q, const std::vector<double>& exit,
+                                              const Columns<double>& B, const SolverOptions& options,
+                                              const SccResult* given, SolveComponents& components,
+                                              Columns<double>& X) {
+  return check_input(Q, exit, B, options, given, components, X, nullptr);
 }
 
 std::variant<CheckedSystem, SolveResult> check_system(const CsrView<double>& Q, const std::vector<double>& exit,
                                                       const SccResult& components, const SolverOptions& options) {
   SolveComponents used;
   Columns<double> none;
-  if (auto problem = check_before_solve(Q, exit, Columns<double>{}, options, &components, used, none)) return *problem;
-  return CheckedSystem(Q, exit, components);
+  std::vector<double> diagonal;
+  if (auto problem = check_input(Q, exit, Columns<double>{}, options, &components, used, none, &diagonal))
+    return *problem;
+  return CheckedSystem(Q, exit, components, std::move(diagonal));
 }
 
 std::optional<SolveResult> check_before_solve(const CheckedSystem& system, const Columns<double>& B,
@@ -91,13 +111,14 @@ SolveResult finish_solve(SolveStatus status, std::string detail, long iterations
 
 SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
-                         bool transposed, const SolverOptions& options, std::vector<double>& scratch) {
+                         bool transposed, const SolverOptions& options, std::vector<double>& scratch,
+                         const double* diagonal) {
   if (status == SolveStatus::Singular || status == SolveStatus::InvalidInput) {
     X.clear();
     return SolveResult{status, 0.0, iterations, std::move(detail)};
   }
   return finish_measured_solve(status, std::move(detail), iterations,
-                               residual_inf(Q, exit, X, B, transposed, scratch), options);
+                               residual_inf(Q, exit, X, B, transposed, scratch, diagonal), options);
 }
 
 SolveResult finish_measured_solve(SolveStatus status, std::string detail, long iterations, double residual,

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -32,15 +33,21 @@ public:
   const CsrView<double>& Q() const { return Q_; }
   const std::vector<double>& exit() const { return *exit_; }
   const SccResult& components() const { return *components_; }
+  // A's diagonal, A_ii = exit_i + Σ_{j≠i} Q_ij, bit for bit system_diagonal's (SparseSystem.hpp):
+  // summed by the check's pass over Q anyway, and kept so that the adjoint sweep and its residual
+  // need not sum each row again (a chain of dependent additions, the limit of those passes).
+  const std::vector<double>& diagonal() const { return diagonal_; }
 
 private:
-  CheckedSystem(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& components)
-      : Q_(Q), exit_(&exit), components_(&components) {}
+  CheckedSystem(const CsrView<double>& Q, const std::vector<double>& exit, const SccResult& components,
+                std::vector<double> diagonal)
+      : Q_(Q), exit_(&exit), components_(&components), diagonal_(std::move(diagonal)) {}
   friend std::variant<CheckedSystem, SolveResult> check_system(const CsrView<double>&, const std::vector<double>&,
                                                                const SccResult&, const SolverOptions&);
   CsrView<double> Q_;
   const std::vector<double>* exit_;
   const SccResult* components_;
+  std::vector<double> diagonal_;
 };
 
 // The checks of check_before_solve on a system with its components given, once for every solve of
@@ -77,7 +84,8 @@ SolveResult finish_solve(SolveStatus status, std::string detail, long iterations
                          bool transposed, const SolverOptions& options);
 SolveResult finish_solve(SolveStatus status, std::string detail, long iterations, const CsrView<double>& Q,
                          const std::vector<double>& exit, const Columns<double>& B, Columns<double>& X,
-                         bool transposed, const SolverOptions& options, std::vector<double>& scratch);
+                         bool transposed, const SolverOptions& options, std::vector<double>& scratch,
+                         const double* diagonal = nullptr);
 // The verdict of finish_solve on a residual measured already, by residual_inf's arithmetic on the
 // final X (the forward component sweep measures it row by row as it solves, ComponentSweep.hpp),
 // for a status other than Singular and InvalidInput.

@@ -180,7 +180,7 @@ namespace {
 // exit, or an entry out of its component), so that the three checks read the transitions once.
 template <bool Fit>
 bool plain_pass(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& rhs,
-                double row_sum_tolerance, const SccResult* scc) {
+                double row_sum_tolerance, const SccResult* scc, double* diagonal = nullptr) {
   const int n = Q.n;
   if (n <= 0 || Q.row_begin[0] != 0 || exit.size() != static_cast<std::size_t>(n)) return false;
   const std::int64_t* begin = Q.row_begin;
@@ -218,6 +218,7 @@ bool plain_pass(const CsrView<double>& Q, const std::vector<double>& exit, const
       }
       plain = largest_bits <= std::bit_cast<std::uint64_t>(std::numeric_limits<double>::max()) &&
               last_column < columns && latest <= ci && d != 0;
+      if (diagonal) diagonal[i] = d;
     } else {
       for (std::int64_t e = begin[i]; e < begin[i + 1]; ++e) {
         plain &= static_cast<unsigned>(col[e]) < columns && plain_entry(val[e]);
@@ -242,9 +243,10 @@ bool plainly_well_formed(const CsrView<double>& Q, const std::vector<double>& ex
 }  // namespace
 
 bool plainly_well_formed_and_fitting(const CsrView<double>& Q, const std::vector<double>& exit,
-                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc) {
+                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc,
+                                     double* diagonal) {
   if (!(row_sum_tolerance >= 0)) return false;
-  return plain_pass<true>(Q, exit, rhs, row_sum_tolerance, &scc);
+  return plain_pass<true>(Q, exit, rhs, row_sum_tolerance, &scc, diagonal);
 }
 
 std::optional<std::string> find_input_problem(const CsrMatrix<double>& Q, const std::vector<double>& exit,
@@ -320,6 +322,12 @@ double forward_residual(const CsrView<double>& Q, const std::vector<double>& exi
 // over Q (the same terms as system_residual's, summed in another order).
 double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed, std::vector<double>& scratch) {
+  return residual_inf(Q, exit, X, B, transposed, scratch, nullptr);
+}
+
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed, std::vector<double>& scratch,
+                    const double* diagonal) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (!has_shape(X, B, Q.n)) return kInfinity;
   for (const auto& x : X)
@@ -340,12 +348,25 @@ double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, c
     else worst = std::max(worst, std::fabs(v));
   };
   // One pass over Q: row i gives its diagonal (summed as system_diagonal does) and pushes
-  // −Q_ij x_i to every r_j, then adds A_ii x_i − b_i to r_i.
+  // −Q_ij x_i to every r_j, then adds A_ii x_i − b_i to r_i. With the diagonal given, the row is only
+  // the pushes: the one chain of dependent additions in the pass (d) is gone, and the same terms are
+  // added to r in the same order, so the value is the same.
   scratch.assign(columns * n, 0.0);
   for (std::size_t k = 0; k < columns; ++k) {  // a column at a time: plain arrays in the inner loop
     double* r = scratch.data() + k * n;
     const double* x = X[k].data();
     const double* b = B[k].data();
+    if (diagonal) {
+      for (int i = 0; i < Q.n; ++i) {
+        const double xi = x[i];
+        for (std::int64_t e = Q.row_begin[i]; e < Q.row_begin[i + 1]; ++e) {
+          const int j = Q.col[e];
+          if (j != i) r[j] -= Q.val[e] * xi;
+        }
+        r[i] += diagonal[i] * xi - b[i];
+      }
+      continue;
+    }
     for (int i = 0; i < Q.n; ++i) {
       double d = exit[i];
       const double xi = x[i];

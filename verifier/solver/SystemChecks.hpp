@@ -29,8 +29,11 @@ std::optional<std::string> find_input_problem(const CsrView<double>& Q, const st
 // components_misfit) and no component of one state is closed (find_closed_component); false when any
 // of them fails, and then those checks, run one by one, say which. scc must have passed
 // components_listing_misfit (Components.hpp). What analyze's check of a chain runs (SolveSteps.cpp).
+// With diagonal not null (n entries), the pass also writes A_ii = exit_i + Σ_{j≠i} Q_ij there, summed
+// as system_diagonal does (SparseSystem.hpp), so bit for bit its value; complete only when it says true.
 bool plainly_well_formed_and_fitting(const CsrView<double>& Q, const std::vector<double>& exit,
-                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc);
+                                     const Columns<double>& rhs, double row_sum_tolerance, const SccResult& scc,
+                                     double* diagonal = nullptr);
 // Only the sizes and offsets of Q's arrays, the part a view takes for granted: nullopt when Q can be
 // viewed (CsrView), else find_input_problem's sentence about them.
 std::optional<std::string> find_structure_problem(const CsrMatrix<double>& Q);
@@ -49,6 +52,11 @@ double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, c
 // The same value, with the storage it needs in scratch (kept by a caller that measures many solves).
 double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
                     const Columns<double>& B, bool transposed, std::vector<double>& scratch);
+// The same value again, with A's diagonal known (system_diagonal's values, as a CheckedSystem keeps
+// them; null: summed here): transposed, each row of Q is then a scatter without a chain of additions.
+double residual_inf(const CsrView<double>& Q, const std::vector<double>& exit, const Columns<double>& X,
+                    const Columns<double>& B, bool transposed, std::vector<double>& scratch,
+                    const double* diagonal);
 // The same in exact arithmetic: 0 exactly when X solves the system exactly; -1 for a wrong shape.
 mpq_class residual_inf(const CsrMatrix<mpq_class>& Q, const std::vector<mpq_class>& exit,
                        const Columns<mpq_class>& X, const Columns<mpq_class>& B, bool transposed);

@@ -318,6 +318,13 @@ TEST_CASE("The transposed residual is the largest entry of A^T x - b computed de
   const double measured = residual_inf(CsrView<double>(s.Q), s.exit, X, B, true);
   REQUIRE(measured > 0.1);  // random X: far from a solution
   REQUIRE(std::fabs(measured - worst) <= 1e-12 * worst);
+  // With A's diagonal given (a CheckedSystem's, as the adjoint solve passes it), the same value, bit
+  // for bit, both ways round.
+  const std::vector<double> diagonal = system_diagonal(s.Q, s.exit);
+  std::vector<double> scratch;
+  for (const bool transposed : {false, true})
+    CHECK(residual_inf(CsrView<double>(s.Q), s.exit, X, B, transposed, scratch, diagonal.data()) ==
+          residual_inf(CsrView<double>(s.Q), s.exit, X, B, transposed));
 }
 
 namespace {
@@ -447,6 +454,9 @@ TEST_CASE("check_system's one pass says what the input check, the components' ch
   const auto checked = check_system(CsrView<double>(Q), exit, scc, options);
   if (expected.first == SolveStatus::Converged) {
     REQUIRE(std::holds_alternative<CheckedSystem>(checked));
+    // The diagonal it keeps for the solves is system_diagonal's, bit for bit, whether the one pass
+    // said yes or the checks one by one did ("minus zero").
+    CHECK(std::get<CheckedSystem>(checked).diagonal() == system_diagonal(Q, exit));
   } else {
     REQUIRE(std::holds_alternative<SolveResult>(checked));
     CHECK(std::get<SolveResult>(checked).status == expected.first);
