@@ -105,6 +105,15 @@ void BM_ChainScaling(benchmark::State& state) {
 }
 BENCHMARK(BM_ChainScaling)->ArgsProduct({{1, 4, 16, 64}, {1, 0}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// What a simulate() call costs besides its trials: 64 trials of the chain model at 64 robots (about
+// 0.37 ms on one thread), on one thread and on every thread. On two threads a call hands
+// a block to a parked worker and waits for it (WorkerPool.hpp): their wake-ups are what this times.
+void BM_ChainCall(benchmark::State& state) {
+  const int threads = state.range(0) == 0 ? all_threads() : static_cast<int>(state.range(0));
+  run(state, chain(50, 64), 64, threads);
+}
+BENCHMARK(BM_ChainCall)->Arg(1)->Arg(0)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 void BM_AliasingInternalState(benchmark::State& state) {
   Model m = read_model_file(std::string(MRSC_SOURCE_DIR) + "/examples/aliasing/internal-state.yaml").model;
   m.robots = static_cast<int>(state.range(0));

@@ -4,6 +4,7 @@
 
 #include <pthread.h>
 
+#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace mrsc {
 struct WorkerPool::Worker {
   std::thread thread;
   std::shared_ptr<PooledJob> job;  // set (under the pool's mutex) to wake the thread
+  std::atomic<bool> has_job{false};  // job != nullptr, set with it: what the thread watches before it sleeps
   std::condition_variable wake;
 };
 
@@ -31,23 +33,56 @@ WorkerPool& WorkerPool::shared() {
   return *the_pool;
 }
 
+namespace {
+// How long a thread watches a flag before it sleeps on its condition variable. Measured on the
+// development VM (docs/performance.md): a wake-up through the kernel takes 10-50 µs there, and
+// BM_Chain/64 on two threads (a 0.17 ms call) lost a sixth of its time to the two of each call. A
+// bound, so that a thread without work gives its core back soon, also when the cores are shared.
+constexpr auto kSpin = std::chrono::microseconds(50);
+
+// True once ready() is, or false after kSpin.
+template <class Ready>
+bool watch(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int k = 0;; ++k) {
+    if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+    if ((k & 63) == 63 && std::chrono::steady_clock::now() >= until) return ready();
+  }
+}
+}  // namespace
+
 void PooledJob::wait() {
+  if (watch([&] { return done_.load(std::memory_order_acquire); })) {
+    // done_ is set under mutex_ before the notification: taking it once more orders this return
+    // after the worker's last touch of the job (its notify_all).
+    std::lock_guard lock(mutex_);
+    return;
+  }
   std::unique_lock lock(mutex_);
-  finished_.wait(lock, [&] { return done_; });
+  finished_.wait(lock, [&] { return done_.load(std::memory_order_relaxed); });
 }
 
 void WorkerPool::serve(Worker* w) {
   std::unique_lock lock(mutex_);
   for (;;) {
+    if (w->job == nullptr) {
+      lock.unlock();
+      watch([&] { return w->has_job.load(std::memory_order_acquire); });
+      lock.lock();
+    }
     w->wake.wait(lock, [&] { return w->job != nullptr; });
     std::shared_ptr<PooledJob> job = std::move(w->job);
     w->job = nullptr;
+    w->has_job.store(false, std::memory_order_relaxed);
     lock.unlock();
     job->job_();
     job->job_ = nullptr;  // the captures go before the caller is told
     {
       std::lock_guard done(job->mutex_);
-      job->done_ = true;
+      job->done_.store(true, std::memory_order_release);
       job->finished_.notify_all();
     }
     job.reset();
@@ -64,12 +99,14 @@ std::shared_ptr<PooledJob> WorkerPool::launch(std::function<void()> fn) {
     Worker* w = idle_.back();
     idle_.pop_back();
     w->job = job;
+    w->has_job.store(true, std::memory_order_release);
     w->wake.notify_one();
     return job;
   }
   idle_.reserve(static_cast<std::size_t>(workers_) + 1);  // so that the push_back of serve() cannot fail
   auto w = std::make_unique<Worker>();
   w->job = job;
+  w->has_job.store(true, std::memory_order_relaxed);
   Worker* raw = w.get();
   w->thread = std::thread([this, raw] { serve(raw); });  // may throw std::system_error: nothing changed
   w->thread.detach();  // parked between jobs for the life of the process

@@ -2,6 +2,7 @@
 // thread costs 30-130 µs here, as much as all the trials of a short run, and twice that on two threads.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -21,12 +22,15 @@ private:
   std::function<void()> job_;
   std::mutex mutex_;
   std::condition_variable finished_;
-  bool done_ = false;
+  std::atomic<bool> done_{false};  // set under mutex_; read without it while wait() spins
 };
 
 // The process's parked threads. launch() gives a job to an idle one, or starts one (throwing
 // std::system_error when the system refuses). Jobs must not throw. Never destroyed: the parked
 // threads end with the process, and a process that forks starts a new pool in the child.
+// A thread that has just finished a job, and a caller waiting for one, first watch for a few tens
+// of microseconds before they sleep (kSpin, WorkerPool.cpp): waking a sleeping thread costs about as
+// much here, twice per call, which is what a short simulate() call takes on two threads.
 class WorkerPool {
 public:
   static WorkerPool& shared();
