@@ -80,6 +80,12 @@ void WorkerPool::serve(Worker* w) {
     lock.unlock();
     job->job_();
     job->job_ = nullptr;  // the captures go before the caller is told
+    // Idle again before the caller is told: a caller that launches its next job as soon as this one
+    // is done finds this thread, instead of starting another (it did, now and then, when it was
+    // told first).
+    lock.lock();
+    idle_.push_back(w);
+    lock.unlock();
     {
       std::lock_guard done(job->mutex_);
       job->done_.store(true, std::memory_order_release);
@@ -87,7 +93,6 @@ void WorkerPool::serve(Worker* w) {
     }
     job.reset();
     lock.lock();
-    idle_.push_back(w);
   }
 }
 

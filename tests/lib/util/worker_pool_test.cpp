@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -56,4 +58,19 @@ TEST_CASE("pooled threads are reused: many small groups one after the other all 
     group.launch([&] { count.fetch_add(1); });
   }
   CHECK(count.load() == 400);
+}
+
+TEST_CASE("a job launched as soon as the one before is done runs on the same parked thread, not a new one", "[util]") {
+  // A worker is idle again before its caller is told that the job is done (WorkerPool.cpp), so one
+  // job at a time never needs a second thread, however fast the caller launches the next.
+  std::set<std::thread::id> ran_on;
+  std::mutex m;
+  for (int round = 0; round < 500; ++round) {
+    JobGroup group;
+    group.launch([&] {
+      std::lock_guard lock(m);
+      ran_on.insert(std::this_thread::get_id());
+    });
+  }
+  CHECK(ran_on.size() == 1);
 }
