@@ -141,8 +141,9 @@ void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settin
 
 namespace {
 
-// Sets the probability named `name` (not a declared parameter) to p, and validates the model again.
-void set_named_probability(LoadedModel& lm, const std::string& name, const Probability& p) {
+// Sets the probability named `name` (not a declared parameter) to p, and validates the model again
+// unless told not to (set_parameter_values validates once after several).
+void set_named_probability(LoadedModel& lm, const std::string& name, const Probability& p, bool validate = true) {
   Model& m = lm.model;
   bool done = false;
   if (auto o = observation_name(name)) {
@@ -166,6 +167,7 @@ void set_named_probability(LoadedModel& lm, const std::string& name, const Proba
                      (declared.empty() ? std::string("the model declares no parameters; ") : "the model declares " + declared + "; ") +
                      "probabilities are named O(STATE, OBSERVATION), a rule's text without \" = p\", or act[K], istate[K], comm[K]");
   }
+  if (!validate) return;
   std::vector<Diagnostic> warnings;
   validate_model(m, warnings);  // the sums and the rules, as when the file is read
   lm.warnings = std::move(warnings);
@@ -188,6 +190,25 @@ void set_parameter(LoadedModel& lm, const std::string& name, const mpq_class& va
   }
   if (value < 0 || value > 1) throw InputError("parameter " + name + ": " + exact_text(value) + " is not between 0 and 1");
   set_named_probability(lm, name, Probability(value));
+}
+
+void set_parameter_values(LoadedModel& lm, const std::vector<ParameterSetting>& settings) {
+  std::vector<ParameterSetting> declared, named;
+  for (const ParameterSetting& s : settings) (find_parameter(lm.model, s.name) ? declared : named).push_back(s);
+  set_parameters(lm, declared);  // refuses a declared name given twice
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j)
+      if (named[j].name == named[i].name)
+        throw InputError("--param " + named[i].name + " is given twice (" + named[i].name + "=" + exact_text(named[j].value) + " and " +
+                         named[i].name + "=" + exact_text(named[i].value) + "); give each parameter one value");
+    const mpq_class& v = named[i].value;
+    if (v < 0 || v > 1) throw InputError("parameter " + named[i].name + ": " + exact_text(v) + " is not between 0 and 1");
+    set_named_probability(lm, named[i].name, Probability(v), false);
+  }
+  if (named.empty()) return;
+  std::vector<Diagnostic> warnings;
+  validate_model(lm.model, warnings);  // the sums and the rules, as when the file is read
+  lm.warnings = std::move(warnings);
 }
 
 const Controller& require_controller(const Model& model) {

@@ -80,6 +80,11 @@ void set_parameter(LoadedModel& model, const std::string& name, const mpq_class&
 // Sets declared parameters (--param NAME=VALUE), re-evaluates and re-validates; InputError naming an
 // unknown name (with the declared ones) or a value outside the declared range.
 void set_parameters(LoadedModel& model, const std::vector<ParameterSetting>& settings);
+// Every command's --param NAME=VALUE: each setting as set_parameter takes it (declared parameters
+// first, all at once; then probabilities by name), and the model validated once after all of them, so
+// that two observations of one state can be moved together (each alone would break the sum).
+// InputError for a name given twice, an unknown name, or a model the values leave invalid.
+void set_parameter_values(LoadedModel& model, const std::vector<ParameterSetting>& settings);
 
 // A model given to simulate/analyze must have a controller; throws InputError naming the file.
 const Controller& require_controller(const Model& model);

@@ -25,7 +25,9 @@ std::string range_text(long long min, long long max) {
 
 LoadedModel load_model(const std::string& path, bool quiet, std::uint64_t max_bytes, const std::vector<ParameterSetting>& params) {
   LoadedModel r = mrsc::load_model(path, max_bytes);
-  set_parameters(r, params);
+  // One rule for --param NAME=VALUE in every command, the library's (set_parameter): a declared
+  // parameter comes first, else NAME is a probability by name; validated once after all of them.
+  set_parameter_values(r, params);
   if (!quiet)
     for (const auto& w : r.warnings) std::cerr << w.str() << "\n";
   return r;

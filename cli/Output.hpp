@@ -20,7 +20,8 @@ namespace mrsc::cli {
 
 // Reads and validates the model (at most max_bytes, --max-input-bytes) with the facade's load_model;
 // prints its warnings to stderr unless quiet. Throws InputError.
-// Then sets the --param values (set_parameters), validating the model again.
+// Then sets the --param values (set_parameter_values): a declared parameter, else a probability by
+// name (O(S, x), a rule's text, act[K], ...), as sweep --param and the library take them.
 LoadedModel load_model(const std::string& path, bool quiet = false, std::uint64_t max_bytes = kDefaultMaxInputBytes,
                        const std::vector<ParameterSetting>& params = {});
 

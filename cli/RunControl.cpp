@@ -31,8 +31,9 @@ void write_all(int fd, const std::string& text) {
 
 void add_param_option(CLI::App* cmd, const std::shared_ptr<RunArgs>& args, bool intervals) {
   std::string help =
-      "Set a parameter the model declares (parameters:) to an exact value, e.g. --param misread_flush=0.2; "
-      "repeatable; every probability written over it is re-evaluated and the model validated again";
+      "Set a parameter the model declares (parameters:) to an exact value, e.g. --param misread_flush=0.2, or else a "
+      "probability by name: O(S, x), a rule's text without \" = p\", act[K], istate[K], comm[K] (1-based), as sweep --param; "
+      "repeatable, each name once; every probability written over a parameter is re-evaluated and the model validated again";
   if (intervals)
     help += ". NAME=LOW:HIGH instead: also bound P(success), P(failure) and E[rounds] (infinite where P(stuck) may be > 0) at "
             "every point of that interval (a box with several), with the points where P(success) and E[rounds] are lowest and "

@@ -98,7 +98,7 @@ SweepReport run_shared(const LoadedModel& m, SweepRequest request) {
 int run_sweep(const SweepArgs& opt) {
   SweepRequest request;
   int grids = 0;
-  std::vector<std::pair<std::string, std::string>> held;
+  std::vector<ParameterSetting> held;
   require_parameters_once(opt.params);  // the grid and the held values: each name once
   for (const auto& p : opt.params) {
     if (is_grid(p)) {
@@ -108,7 +108,7 @@ int run_sweep(const SweepArgs& opt) {
     }
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError("--param " + p + ": expected NAME=FROM:TO:STEPS (the grid) or NAME=VALUE (held fixed)");
-    held.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+    held.push_back(parse_parameter_setting(p));
   }
   if (grids != 1)
     throw InputError(std::string("sweep needs exactly one --param NAME=FROM:TO:STEPS, the parameter to sweep; got ") + std::to_string(grids));
@@ -130,7 +130,7 @@ int run_sweep(const SweepArgs& opt) {
   RunContext ctx(*opt.run, "sweep", opt.json);
   request.stop = ctx.stop();
   LoadedModel m = load_model(opt.model, opt.json || ctx.quiet(), ctx.max_input_bytes());
-  for (const auto& [name, value] : held) set_parameter(m, name, value);
+  set_parameter_values(m, held);  // validated once after all: two observations of a state can move together
   // Opened before the run (a directory that does not exist stops it at once), committed after it.
   // Under mpirun rank 0 alone writes them.
   if (dist::root() && !opt.csv.empty() && opt.csv != "-") csv.emplace(opt.csv);

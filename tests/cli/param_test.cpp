@@ -69,7 +69,11 @@ TEST_CASE("option --param: errors are exit 2 naming the parameter", "[cli][param
   const std::string with = write("with.yaml", model("seen", "place", false));
   auto unknown = run_mrsc("analyze " + with + " --param sen=0.3");
   CHECK(unknown.code == 2);
-  CHECK_THAT(unknown.err, Catch::Contains("'sen'") && Catch::Contains("declared: seen, place"));
+  CHECK_THAT(unknown.err, Catch::Contains("parameter sen: no such parameter or probability") &&
+                              Catch::Contains("the model declares seen, place") && Catch::Contains("act[K]"));
+  auto no_rule = run_mrsc("analyze " + with + " --param act[3]=0.5");
+  CHECK(no_rule.code == 2);
+  CHECK_THAT(no_rule.err, Catch::Contains("act[3]"));
   auto outside = run_mrsc("check " + with + " --param seen=0.95");
   CHECK(outside.code == 2);
   CHECK_THAT(outside.err, Catch::Contains("seen=0.95 lies outside the range [0.1, 0.9]"));
@@ -81,6 +85,34 @@ TEST_CASE("option --param: errors are exit 2 naming the parameter", "[cli][param
   CHECK_THAT(leaves.err, Catch::Contains("outside [0, 1]") && Catch::Contains("place=2"));
   auto malformed = run_mrsc("analyze " + with + " --param seen");
   CHECK(malformed.code == 2);
+}
+
+TEST_CASE("option --param takes a probability by name in every command, as sweep --param and the library do", "[cli][param]") {
+  // The literal model with its first Act rule at 1/2 instead of 1, written by hand, against the same
+  // model with --param act[1]=1/2, --param 'Act(<y>, *, {}, <a>)=1/2' and O(S0, <y>) set by name.
+  const std::string lit = model("0.3", "0.8", true);
+  std::string half = lit;
+  half.replace(half.find("Act(<y>, *, {}, <a>) = 1"), 24, "Act(<y>, *, {}, <a>) = 1/2");
+  std::string fixed = lit;
+  fixed.replace(fixed.find("\"<x>\": }"), 8, "\"<x>\": 0.7}");
+  fixed.replace(fixed.find("{S1: 0.8}"), 9, "{S1: 0.8, fail: 0.2}");
+  half.replace(half.find("\"<x>\": }"), 8, "\"<x>\": 0.7}");
+  half.replace(half.find("{S1: 0.8}"), 9, "{S1: 0.8, fail: 0.2}");
+  std::string seen = fixed;
+  const std::string observed = "{\"<y>\": 0.3, \"<x>\": 0.7}";
+  seen.replace(seen.find(observed), observed.size(), "{\"<y>\": 0.6, \"<x>\": 0.4}");
+  const std::string base = write("fixed.yaml", fixed);
+  const double at_half = p_success(write("half.yaml", half));
+  CHECK(at_half != p_success(base));
+  CHECK(p_success(base + " --param act[1]=1/2") == at_half);
+  CHECK(p_success(base + " --param 'Act(<y>, *, {}, <a>)=0.5'") == at_half);
+  CHECK(p_success(base + " --param 'O(S0, <y>)=0.6' --param 'O(S0, <x>)=0.4'") == p_success(write("seen.yaml", seen)));
+  // The same rule for every command that reads a model; a name given twice is refused here too.
+  CHECK(run_mrsc("check " + base + " --param act[1]=1/2").code == 0);
+  CHECK(run_mrsc("simulate " + base + " --param act[1]=1/2 --trials 100").code == 0);
+  const auto twice = run_mrsc("analyze " + base + " --param act[1]=1/2 --param act[1]=0.3");
+  CHECK(twice.code == 2);
+  CHECK_THAT(twice.err, Catch::Contains("--param act[1] is given twice (act[1]=0.5 and act[1]=0.3)"));
 }
 
 TEST_CASE("option --param: a parameter given twice is exit 2 naming it, whatever the forms", "[cli][param]") {
