@@ -2,6 +2,7 @@
 // (api/Facade.hpp), each result handed over as the command's --json text; python/mrsc/ wraps them.
 #include "mrsc/api/Crosscheck.hpp"
 #include "mrsc/api/Facade.hpp"
+#include "mrsc/api/ParameterArgs.hpp"
 #include "mrsc/api/Sweep.hpp"
 #include "mrsc/api/Synthesize.hpp"
 #include "mrsc/model/StopCondition.hpp"
@@ -153,6 +154,17 @@ PYBIND11_MODULE(_mrsc, m) {
             return out;
           },
           py::arg("name"), py::arg("value"))
+      .def(
+          "_with_parameters",
+          [](const mrsc::LoadedModel& lm, const std::vector<std::pair<std::string, std::string>>& values) {
+            // Every command's --param NAME=VALUE (set_parameter_values): all set, then validated once.
+            std::vector<mrsc::ParameterSetting> settings;
+            for (const auto& [name, value] : values) settings.push_back(mrsc::parse_parameter_setting(name + "=" + value));
+            mrsc::LoadedModel out = lm;
+            mrsc::set_parameter_values(out, settings);
+            return out;
+          },
+          py::arg("values"))
       .def("__repr__", [](const mrsc::LoadedModel& lm) {
         return "<mrsc.Model " + lm.source + (lm.model.name.empty() ? "" : " \"" + lm.model.name + "\"") + ", " +
                std::to_string(lm.model.robots) + " robots>";

@@ -55,7 +55,15 @@ def _with_parameter(self, name, value):
     return self._with_parameter(name, _probability_text(value))
 
 
+def _with_parameters(self, values):
+    """A copy with several set at once, {name: value, ...} (names as for with_parameter, or declared
+    parameters), validated once after all of them: as several --param NAME=VALUE of a command, so that
+    two observations of one state can be moved together (one at a time, the first would break the sum)."""
+    return self._with_parameters([(name, _probability_text(value)) for name, value in dict(values).items()])
+
+
 Model.with_parameter = _with_parameter
+Model.with_parameters = _with_parameters
 
 
 def load(path_or_text, name=None, max_input_bytes=None):

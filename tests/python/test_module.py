@@ -286,3 +286,18 @@ def test_crosscheck_equals_cli_json():
     got = mrsc.crosscheck(mrsc.load(path), trials=4000, seed=3, threads=2)
     assert got.to_dict() == want
     assert got.agree == want["agree"]
+
+
+def test_with_parameters_sets_several_then_validates_once_as_the_command_does():
+    path = os.path.join(SOURCE_DIR, "examples", "aliasing", "internal-state.yaml")
+    m = mrsc.load(path)
+    # O(S0, <y>) and O(S0, <x>) sum to 1 only together: one at a time the first is refused.
+    with pytest.raises(mrsc.ModelError):
+        m.with_parameter("O(S0, <y>)", "0.9")
+    both = m.with_parameters({"O(S0, <y>)": Fraction(9, 10), "O(S0, <x>)": "0.1", "act[1]": 0.5})
+    _, want = run_cli("analyze", path, "--param", "O(S0, <y>)=0.9", "--param", "O(S0, <x>)=0.1", "--param", "act[1]=0.5")
+    got = mrsc.analyze(both, threads=1).to_dict()
+    assert without_timings(got) == without_timings(want)
+    assert got["p_success"] != mrsc.analyze(m, threads=1).to_dict()["p_success"]
+    with pytest.raises(mrsc.ModelError):
+        m.with_parameters({"O(S0, <y>)": "0.9"})  # alone it still breaks the sum
