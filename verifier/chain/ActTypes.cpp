@@ -35,10 +35,9 @@ std::size_t MoveTable::Hash::operator()(const std::vector<RoleMove>& v) const no
 }
 
 int MoveTable::add(int moves, int act, RoleId role) {
-  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(moves)) << 32) ^
-                            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(act)) << 8) ^ static_cast<std::uint32_t>(role);
-  auto found = added_.find(key);
-  if (found != added_.end()) return found->second;
+  const std::uint32_t key[3] = {static_cast<std::uint32_t>(moves), static_cast<std::uint32_t>(act), static_cast<std::uint32_t>(role)};
+  int& added = added_[std::span<const std::uint32_t>(key, 3)];
+  if (added != 0) return added - 1;
   std::vector<RoleMove> v = moves_[static_cast<std::size_t>(moves)];
   auto it = std::find_if(v.begin(), v.end(), [&](const RoleMove& m) { return m.act == act && m.role == role; });
   if (it != v.end()) ++it->count;
@@ -46,7 +45,7 @@ int MoveTable::add(int moves, int act, RoleId role) {
   std::sort(v.begin(), v.end());
   auto [slot, fresh] = index_.try_emplace(v, static_cast<int>(moves_.size()));
   if (fresh) moves_.push_back(v);
-  added_.emplace(key, slot->second);
+  added = slot->second + 1;  // no insertion into added_ since the reference was taken
   return slot->second;
 }
 

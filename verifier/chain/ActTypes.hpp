@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mrsc/model/Model.hpp"
+#include "mrsc/util/FlatKeyMap.hpp"
 #include "mrsc/world/WorldFunctions.hpp"
 
 #include <cstdint>
@@ -63,7 +64,10 @@ private:
   };
   std::vector<std::vector<RoleMove>> moves_;
   std::unordered_map<std::vector<RoleMove>, int, Hash> index_;
-  std::unordered_map<std::uint64_t, int> added_;  // (moves, act, role) -> id
+  // (moves, act, role) -> id + 1: the three words whole (one 64-bit key of them shifted together
+  // could collide once act types pass 2^24 or roles 2^8), in a flat map since the apply stage asks
+  // for every role change it sums.
+  FlatKeyMap<int> added_;
 };
 
 }  // namespace mrsc

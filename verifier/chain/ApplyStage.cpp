@@ -102,32 +102,26 @@ ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>&
 namespace {
 
 // The ends of one apply() call, merged by (state, segment, role moves) through an index: where
-// roles change, one call can have thousands of distinct ends, and a linear search is quadratic.
+// roles change, one call can have thousands of distinct ends, and a linear search is quadratic. The
+// index is the caller's, reused (ApplyStage::Level); the list keeps the order ends are first met.
 template <class Scalar>
 class EndList {
 public:
-  explicit EndList(std::vector<RoundEnd<Scalar>>& into) : into_(into) {}
+  EndList(std::vector<RoundEnd<Scalar>>& into, FlatKeyMap<std::uint32_t>& index) : into_(into), index_(index) { index_.clear(); }
   void add(StateId s, int segment, int moves, const Scalar& p) {
-    const Key k{s, segment, moves};
-    auto [it, fresh] = index_.try_emplace(k, into_.size());
-    if (fresh) into_.push_back(RoundEnd<Scalar>{s, segment, p, moves});
-    else into_[it->second].p += p;
+    const std::uint32_t key[3] = {static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(segment), static_cast<std::uint32_t>(moves)};
+    std::uint32_t& slot = index_[std::span<const std::uint32_t>(key, 3)];
+    if (slot == 0) {
+      into_.push_back(RoundEnd<Scalar>{s, segment, p, moves});
+      slot = static_cast<std::uint32_t>(into_.size());
+    } else {
+      into_[slot - 1].p += p;
+    }
   }
 
 private:
-  struct Key {
-    int state, segment, moves;
-    bool operator==(const Key&) const = default;
-  };
-  struct Hash {
-    std::size_t operator()(const Key& k) const noexcept {
-      std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.segment)) << 32) ^ static_cast<std::uint32_t>(k.moves);
-      h = (h ^ (h >> 31)) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint32_t>(k.state);
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
   std::vector<RoundEnd<Scalar>>& into_;
-  std::unordered_map<Key, std::size_t, Hash> index_;
+  FlatKeyMap<std::uint32_t>& index_;
 };
 
 template <class Scalar>
@@ -157,20 +151,33 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     total += c;
   }
   if (const std::uint32_t* found = memo_index_.find(key)) return memo_[*found - 1];
-  std::vector<std::uint32_t> own_key = key;  // the recursion below reuses lookup_
+  // This depth's level (a deque: the deeper ones the recursion adds do not move it); left again on
+  // the way out, also when an error unwinds.
+  if (levels_.size() <= depth_) levels_.emplace_back();
+  Level& level = levels_[depth_];
+  struct Deeper {
+    std::size_t& depth;
+    explicit Deeper(std::size_t& d) : depth(d) { ++depth; }
+    ~Deeper() { --depth; }
+  } deeper(depth_);
+  std::vector<std::uint32_t>& own_key = level.key;  // the recursion below reuses lookup_
+  own_key.assign(key.begin(), key.end());
 
   ApplyResult<Scalar> r;
   r.failure = Scalar(0);
-  EndList<Scalar> ends(r.end), successes(r.success);
+  EndList<Scalar> ends(r.end, level.ends), successes(r.success, level.successes);
   if (total == 0) {
     r.end.push_back(RoundEnd<Scalar>{s, 0, Scalar(1), 0});
   } else {
     using EK = typename Effect<Scalar>::Kind;
-    std::vector<std::uint32_t> next_roles(roles && with_roles ? roles : nullptr, roles && with_roles ? roles + R : nullptr);
+    std::vector<std::uint32_t>& next_roles = level.next_roles;
+    if (roles && with_roles) next_roles.assign(roles, roles + R);
+    else next_roles.clear();
+    std::vector<std::pair<int, std::uint32_t>>& rest = level.rest;
     for (std::size_t i = 0; i < K.size(); ++i) {
       // The next action applied is one of the K_t robots of act type t: probability K_t / |K|.
       Scalar pick = Scalar(K[i].second) / Scalar(total);
-      std::vector<std::pair<int, std::uint32_t>> rest = K;
+      rest.assign(K.begin(), K.end());
       if (--rest[i].second == 0) rest.erase(rest.begin() + static_cast<long>(i));
       const int act = K[i].first;
       const RoleId own = types_.role(act);

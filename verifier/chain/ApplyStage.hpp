@@ -136,6 +136,17 @@ private:
   FlatKeyMap<std::uint32_t> memo_index_;
   std::deque<ApplyResult<Scalar>> memo_;
   std::vector<std::uint32_t> lookup_;  // the key of the current lookup
+  // What a call that misses the memo works with, one per depth of the recursion and kept between
+  // calls (a deque: deeper calls add levels without moving this one's): the indexes of its ends and
+  // successes, the multiset left after each pick, the role counts, its own key. Allocated afresh per
+  // call they were a seventh of the multi-foraging build (malloc and free, docs/performance.md).
+  struct Level {
+    FlatKeyMap<std::uint32_t> ends, successes;  // (state, segment, moves) -> index + 1 into the result's list
+    std::vector<std::pair<int, std::uint32_t>> rest;
+    std::vector<std::uint32_t> next_roles, key;
+  };
+  std::deque<Level> levels_;
+  std::size_t depth_ = 0;
 };
 
 }  // namespace mrsc

@@ -1,1 +1,1 @@
-mrsc_add_test(test_verifier_chain SOURCES kernel_test.cpp LIBS mrsc_chain mrsc_test_support mrsc_parse)
+mrsc_add_test(test_verifier_chain SOURCES kernel_test.cpp act_types_test.cpp LIBS mrsc_chain mrsc_test_support mrsc_parse)
