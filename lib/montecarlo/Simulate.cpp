@@ -28,10 +28,7 @@ long double to_long_double(u128 x) {
          static_cast<long double>(static_cast<std::uint64_t>(x));
 }
 
-int hardware_threads() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(std::min(hw, 256u));
-}
+int hardware_threads() { return std::min(mrsc::hardware_threads(), 256); }  // asked once (WorkerPool.hpp)
 
 int resolve_threads(int requested) {
   if (requested > 0) return std::min(requested, max_threads());

@@ -6,6 +6,7 @@
 #include "mrsc/montecarlo/Interval.hpp"
 #include "mrsc/montecarlo/Simulate.hpp"
 #include "mrsc/montecarlo/Trial.hpp"
+#include "mrsc/util/WorkerPool.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -91,9 +92,8 @@ McCurves simulate_curves(const Model& model, const CurveOptions& options) {
   const CompiledModel compiled = compile(model);
   const std::size_t R = static_cast<std::size_t>(compiled.roles), S = static_cast<std::size_t>(compiled.state_count),
                     T = static_cast<std::size_t>(options.rounds);
-  const unsigned hw = std::thread::hardware_concurrency();
   // As simulate: at most max_threads() (4 per hardware thread), so --threads 1024 cannot exhaust the process.
-  const int threads = std::min(options.threads > 0 ? options.threads : static_cast<int>(hw == 0 ? 1 : std::min(hw, 64u)), max_threads());
+  const int threads = std::min(options.threads > 0 ? options.threads : std::min(hardware_threads(), 64), max_threads());
   constexpr std::uint64_t kBlock = 64;
   const std::uint64_t blocks = (options.trials + kBlock - 1) / kBlock;
   std::atomic<std::uint64_t> next{0};

@@ -4,6 +4,7 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -24,6 +25,14 @@ std::once_flag the_pool_once;
 // The old pool is left as it is (its threads are gone; freeing it would end the child).
 void new_pool_in_child() { the_pool = new WorkerPool; }
 }  // namespace
+
+int hardware_threads() {
+  static const int threads = [] {
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw == 0 ? 1 : static_cast<int>(std::min(hw, 1u << 20));
+  }();
+  return threads;
+}
 
 WorkerPool& WorkerPool::shared() {
   std::call_once(the_pool_once, [] {

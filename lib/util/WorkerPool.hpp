@@ -12,6 +12,11 @@
 
 namespace mrsc {
 
+// The machine's hardware threads (std::thread::hardware_concurrency, at least 1), asked once per
+// process: glibc reads /sys for it on every call, 6 µs here, which is what a short simulate() call
+// on two threads spent on asking it twice.
+int hardware_threads();
+
 // A job handed to a pooled thread; wait() returns once it has run and its captures are released.
 class PooledJob {
 public:

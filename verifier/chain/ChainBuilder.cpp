@@ -132,7 +132,7 @@ template <class Scalar>
 int build_threads(const BuildOptions& options, const Scalar*) {
   if (std::is_same_v<Scalar, RatFun> || options.track_rules) return 1;
   int t = options.threads;
-  if (t <= 0) t = static_cast<int>(std::thread::hardware_concurrency());
+  if (t <= 0) t = hardware_threads();
   return std::clamp(t, 1, 256);
 }
 
