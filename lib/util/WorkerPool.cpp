@@ -64,12 +64,10 @@ bool watch(Ready ready) {
 }  // namespace
 
 void PooledJob::wait() {
-  if (watch([&] { return done_.load(std::memory_order_acquire); })) {
-    // done_ is set under mutex_ before the notification: taking it once more orders this return
-    // after the worker's last touch of the job (its notify_all).
-    std::lock_guard lock(mutex_);
-    return;
-  }
+  // Seen set (acquire): the job's effects are visible here. The worker may still be in its
+  // notify_all, but it holds its own reference to the job until after it, so the caller may let go
+  // of its reference at once (no need to take mutex_ and wait for the worker to leave it).
+  if (watch([&] { return done_.load(std::memory_order_acquire); })) return;
   std::unique_lock lock(mutex_);
   finished_.wait(lock, [&] { return done_.load(std::memory_order_relaxed); });
 }
