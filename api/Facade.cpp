@@ -207,7 +207,14 @@ void set_parameter_values(LoadedModel& lm, const std::vector<ParameterSetting>& 
   }
   if (named.empty()) return;
   std::vector<Diagnostic> warnings;
-  validate_model(lm.model, warnings);  // the sums and the rules, as when the file is read
+  try {
+    validate_model(lm.model, warnings);  // the sums and the rules, as when the file is read
+  } catch (const InputError& e) {
+    // At the file:line the values broke, saying which values did it, as set_parameters does.
+    std::string set;
+    for (const auto& s : named) set += (set.empty() ? "" : ", ") + s.name + "=" + exact_text(s.value);
+    throw InputError(e.loc(), e.message() + " (with --param " + set + ")");
+  }
   lm.warnings = std::move(warnings);
 }
 

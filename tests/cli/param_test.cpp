@@ -110,6 +110,11 @@ TEST_CASE("option --param takes a probability by name in every command, as sweep
   // The same rule for every command that reads a model; a name given twice is refused here too.
   CHECK(run_mrsc("check " + base + " --param act[1]=1/2").code == 0);
   CHECK(run_mrsc("simulate " + base + " --param act[1]=1/2 --trials 100").code == 0);
+  // Values that leave the model invalid: the state's file:line, and which --param did it.
+  const auto broken = run_mrsc("analyze " + base + " --param 'O(S0, <y>)=0.9'");
+  CHECK(broken.code == 2);
+  CHECK_THAT(broken.err, Catch::StartsWith(base + ":") && Catch::Contains("sum to 1.6") &&
+                             Catch::Contains("(with --param O(S0, <y>)=0.9)"));
   const auto twice = run_mrsc("analyze " + base + " --param act[1]=1/2 --param act[1]=0.3");
   CHECK(twice.code == 2);
   CHECK_THAT(twice.err, Catch::Contains("--param act[1] is given twice (act[1]=0.5 and act[1]=0.3)"));
