@@ -17,6 +17,14 @@ constexpr int random_cases(int n) {
 #endif
 }
 
+// True in the sanitizer tree: for the few tests whose one big case would take most of that tree's
+// run, and which take a smaller case of the same kind there (each says which and why).
+#ifdef MRSC_SANITIZED_TESTS
+inline constexpr bool sanitized = true;
+#else
+inline constexpr bool sanitized = false;
+#endif
+
 // A test's "at least this many of the n cases exercised X" threshold, scaled as the cases are.
 constexpr int scaled_threshold(int threshold, int n) {
   return std::max(1, threshold * random_cases(n) / n);

@@ -4,6 +4,7 @@
 #include "mrsc/model/StopCondition.hpp"
 #include "mrsc/parse/ModelReader.hpp"
 #include "support/RandomModel.hpp"
+#include "support/TestScale.hpp"
 #include "mrsc/verifier/chain/AbsorbingChain.hpp"
 
 #include <catch2/catch.hpp>
@@ -140,10 +141,13 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
   }
   SECTION("the multi-foraging example at 10 robots (a population world: act types carry roles)") {
     // Act types once numbered in the order a kernel first met them; the apply stage takes acts in
-    // that order, so a helper's kernel summed in another order and found new states in another.
-    const Model m = read_model_file(example("foraging/dact-nois-nocomm.yaml")).model;
+    // that order, so a helper's kernel summed in another order and found new states in another
+    // (the 11 210-state chain showed it in 3 builds of 3). Under the sanitizers that chain takes
+    // 55 s, most of that tree's run: there the 85-state controller with messages, the same
+    // population-world paths on two threads, is what the memory checks look at.
+    const Model m = read_model_file(example(test::sanitized ? "foraging/dact-nois-comm.yaml" : "foraging/dact-nois-nocomm.yaml")).model;
     const auto one = build_chain<double>(m, with(1));
-    REQUIRE(one.size() > 10000);
+    REQUIRE(one.size() > (test::sanitized ? 50 : 10000));
     require_identical(one, build_chain<double>(m, with(2)));
   }
   SECTION("the --max-states message is the one-thread message, from the builder's guard and from the one inside a round") {
