@@ -141,6 +141,12 @@ void set_parameters(LoadedModel& lm, const std::vector<ParameterSetting>& settin
 
 namespace {
 
+// An exact value for the probability named `name`: InputError unless it lies in [0, 1].
+Probability named_value(const std::string& name, const mpq_class& value) {
+  if (value < 0 || value > 1) throw InputError("parameter " + name + ": " + exact_text(value) + " is not between 0 and 1");
+  return Probability(value);
+}
+
 // Sets the probability named `name` (not a declared parameter) to p, and validates the model again
 // unless told not to (set_parameter_values validates once after several).
 void set_named_probability(LoadedModel& lm, const std::string& name, const Probability& p, bool validate = true) {
@@ -188,8 +194,7 @@ void set_parameter(LoadedModel& lm, const std::string& name, const mpq_class& va
     set_parameters(lm, {ParameterSetting{name, value}});
     return;
   }
-  if (value < 0 || value > 1) throw InputError("parameter " + name + ": " + exact_text(value) + " is not between 0 and 1");
-  set_named_probability(lm, name, Probability(value));
+  set_named_probability(lm, name, named_value(name, value));
 }
 
 void set_parameter_values(LoadedModel& lm, const std::vector<ParameterSetting>& settings) {
@@ -201,9 +206,7 @@ void set_parameter_values(LoadedModel& lm, const std::vector<ParameterSetting>& 
       if (named[j].name == named[i].name)
         throw InputError("--param " + named[i].name + " is given twice (" + named[i].name + "=" + exact_text(named[j].value) + " and " +
                          named[i].name + "=" + exact_text(named[i].value) + "); give each parameter one value");
-    const mpq_class& v = named[i].value;
-    if (v < 0 || v > 1) throw InputError("parameter " + named[i].name + ": " + exact_text(v) + " is not between 0 and 1");
-    set_named_probability(lm, named[i].name, Probability(v), false);
+    set_named_probability(lm, named[i].name, named_value(named[i].name, named[i].value), false);
   }
   if (named.empty()) return;
   std::vector<Diagnostic> warnings;
