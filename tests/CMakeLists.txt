@@ -12,6 +12,20 @@ if(MRSC_SANITIZE)
   set_target_properties(mrsc_catch_main PROPERTIES COMPILE_OPTIONS "")
 endif()
 
+# One precompiled header for every test source: Catch2 v2's single header and the standard headers
+# most tests include. Parsing them again in each of about 140 test sources (75 in the sanitizer tree)
+# cost about a second each (measured: ComponentSweepTest.cpp 5.6 s -> 4.6 s,
+# population_world_test.cpp 4.0 s -> 2.9 s). Built once in this target, with the tests' own flags,
+# and reused by every test program; mrsc_catch_main keeps its textual include (CATCH_CONFIG_MAIN must
+# come before the header). A test source still includes what it uses. The target is an (empty)
+# executable because gcc refuses a header compiled with a library's -fPIC in a -fPIE program.
+add_executable(mrsc_test_pch test_pch.cpp)
+target_link_libraries(mrsc_test_pch PRIVATE Catch2::Catch2)
+target_compile_options(mrsc_test_pch PRIVATE ${MRSC_TEST_OPTIMIZE})
+target_precompile_headers(mrsc_test_pch PRIVATE
+  <catch2/catch.hpp> <algorithm> <array> <chrono> <cmath> <functional> <map> <memory> <numeric>
+  <optional> <random> <sstream> <string> <unordered_map> <vector>)
+
 # mrsc_add_test(NAME [RUNS_BINARY] [COST C] SOURCES... LIBS ...): one executable, one ctest entry per
 # TEST_CASE, or one for the whole program with -DMRSC_TEST_PER_CASE=OFF (the sanitizer tree of make test,
 # where most cases take less than the start of an instrumented process; no test relies on a process of
@@ -36,6 +50,15 @@ function(mrsc_add_test name)
     target_compile_definitions(${name} PRIVATE MRSC_SANITIZED_TESTS)  # fewer random cases: TestScale.hpp
   endif()
   target_link_libraries(${name} PRIVATE mrsc_catch_main ${T_LIBS})
+  target_precompile_headers(${name} REUSE_FROM mrsc_test_pch)
+  # With the standard headers precompiled, gcc 12 at -O1 no longer treats libstdc++'s inlined string
+  # concatenation as system-header code and reports the false positives of the -Wrestrict note in
+  # the top CMakeLists.txt under two more names ("forming offset [32, 49] is out of the bounds
+  # [0, 32]", "writing 49 bytes into a region of size 16") in five test sources, on code such as
+  # std::string(MRSC_SOURCE_DIR) + "/examples/...".
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     MRSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRSC_BINARY="$<TARGET_FILE:mrsc>")
