@@ -81,7 +81,7 @@ void register_export(CLI::App& app, Runner& run) {
               "Stop building the chain beyond this many states (exit 3; default 10000000, with --parametric " + std::to_string(kParametricMaxStates) + ")");
   add_integer(cmd, "--threads", opt->threads, 0, 256,
               "Threads building the chain (0: every hardware thread; the files are the same bytes for any number; "
-              "--mid-round and --parametric build on one)");
+              "--parametric builds on one)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "One chain state per count vector over every internal state, none counted together");
   cmd->add_flag("--json", opt->json, "Print what was written (paths, kinds, bytes) and the chain's size as one JSON object");
   add_run_options(cmd, opt->run, true);

@@ -21,6 +21,7 @@ struct QueryCommandOptions {
   std::optional<long long> robots;
   std::string solver = "topological";
   long long max_states = 10'000'000;
+  long long threads = 0;  // building and solving the chain (0: every hardware thread)
   bool no_lumping = false;
   bool json = false;
   std::shared_ptr<RunArgs> run = std::make_shared<RunArgs>();
@@ -38,6 +39,8 @@ int run_query(const QueryCommandOptions& opt) {
   q.solver.stop = ctx.stop();
   q.build.max_states = static_cast<std::uint64_t>(opt.max_states);
   q.build.lump = !opt.no_lumping;
+  q.build.threads = static_cast<int>(opt.threads);
+  q.solver.threads = static_cast<int>(opt.threads);
   q.build.stop = ctx.stop();
   QueryResult res = query(m, props, q);
   ctx.computed();
@@ -80,6 +83,8 @@ void register_query(CLI::App& app, Runner& run) {
   add_integer(cmd, "--robots", opt->robots, 1, kMaxRobots, "Number of robots N (overrides the file)");
   cmd->add_option("--solver", opt->solver, "Linear solver: " + solver::solver_kind_names() + " (rational: exact fractions)")->capture_default_str();
   add_integer(cmd, "--max-states", opt->max_states, 1, 4'000'000'000LL, "Stop building the chain beyond this many states (exit 3)");
+  add_integer(cmd, "--threads", opt->threads, 0, 256,
+              "Threads building and solving the chain (0: every hardware thread; the chain and results are the same for any number)");
   cmd->add_flag("--no-lumping", opt->no_lumping, "Count robots per internal state even where several act alike (always so when a property counts robots)");
   cmd->add_flag("--json", opt->json, "Print one JSON object");
   add_run_options(cmd, opt->run, true);

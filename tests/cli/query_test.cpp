@@ -13,6 +13,8 @@
 #include <fstream>
 #include <vector>
 
+#include <unistd.h>
+
 using mrsc::test::example;
 using mrsc::test::quote;
 using mrsc::test::run_mrsc;
@@ -21,7 +23,7 @@ TEST_CASE("mrsc --help lists query, and query --help its options and exit codes"
   CHECK_THAT(run_mrsc("--help").out, Catch::Contains("query"));
   auto h = run_mrsc("query --help");
   CHECK(h.code == 0);
-  for (const char* o : {"--properties", "--robots", "--solver", "--max-states", "--no-lumping", "--json", "Exit codes"})
+  for (const char* o : {"--properties", "--robots", "--solver", "--max-states", "--threads", "--no-lumping", "--json", "Exit codes"})
     CHECK_THAT(h.out, Catch::Contains(o));
   CHECK_THAT(run_mrsc("analyze --help").out, Catch::Contains("--property"));
   auto e = run_mrsc("export --help");
@@ -70,6 +72,40 @@ TEST_CASE("query --json is one object with a value per property, exact strings a
   CHECK(j["properties"][1]["verdict"] == true);
   CHECK(j["properties"][2]["value"].is_null());
   CHECK(j["properties"][2]["infinite"] == true);
+}
+
+TEST_CASE("query, analyze --explain and export --mid-round give the same answers on any number of threads", "[cli][query]") {
+  // Their chains record the moves of each round, which each thread's kernel numbers as it meets
+  // them; at 8 robots (7 137 states) the rounds are shared by the threads.
+  const std::string model = example("construction/task1-dact-is-nocomm.yaml") + " --robots 8";
+  auto untimed = [](const std::string& out) {
+    auto j = nlohmann::json::parse(out);
+    for (const char* k : {"build_seconds", "solve_seconds", "check_seconds"}) j.erase(k);
+    return j;
+  };
+  const std::string q = "query " + model + " 'P=? [ F success ]' 'P=? [ F<=40 S3 ]' 'R{\"rounds\"}=? [ F success | failure ]' --json";
+  auto q1 = run_mrsc(q + " --threads 1"), q2 = run_mrsc(q + " --threads 2");
+  REQUIRE(q1.code == 0);
+  REQUIRE(q2.code == 0);
+  CHECK(untimed(q1.out) == untimed(q2.out));
+  const std::string e = "analyze " + model + " --explain --paths 8 --json";
+  auto e1 = run_mrsc(e + " --threads 1"), e2 = run_mrsc(e + " --threads 2");
+  REQUIRE(e1.code == 0);
+  REQUIRE(e2.code == 0);
+  CHECK_THAT(e1.out, Catch::Contains("paths"));
+  CHECK(untimed(e1.out) == untimed(e2.out));
+  const auto dir = std::filesystem::temp_directory_path() / ("mrsc-query-threads-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* t : {"1", "2"})
+    REQUIRE(run_mrsc("export " + model + " --mid-round --threads " + t + " --prism " + quote((dir / t).string())).code == 0);
+  for (const char* ext : {".tra", ".lab", ".sta", ".srew"}) {
+    INFO(ext);
+    const std::string one = mrsc::test::slurp(dir / (std::string("1") + ext));
+    CHECK(one.size() > 1000);
+    CHECK(one == mrsc::test::slurp(dir / (std::string("2") + ext)));
+  }
+  std::filesystem::remove_all(dir);
+  CHECK(run_mrsc("query " + model + " 'P=? [ F success ]' --threads -1").code == 2);
 }
 
 TEST_CASE("a properties file is read line by line, its errors at file:line:column", "[cli][query]") {

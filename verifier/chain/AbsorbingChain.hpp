@@ -93,7 +93,7 @@ struct BuildOptions {
   const StopCondition* stop = nullptr;
   // Threads computing the rounds (0: every hardware thread; 1: this one). The chain is the same for
   // any number, state for state and bit for bit: rounds are computed ahead in batches and committed
-  // in state order. Chains of rational functions (RatFun) and with track_rules use one thread.
+  // in state order. Chains of rational functions (RatFun) use one thread.
   int threads = 1;
   // The threads share the batches once a batch's rounds take this long (by the rounds so far): a
   // small chain is not worth starting threads for. Tests set 0, to share every batch.

@@ -59,6 +59,7 @@ public:
   bool enabled() const { return enabled_; }
   int append(int segment, PathStep step);   // segment followed by step
   int prepend(PathStep step, int segment);  // step followed by segment
+  int add(const std::vector<PathStep>& steps) { return enabled_ ? intern(steps) : 0; }  // another table's segment
   const std::vector<PathStep>& steps(int id) const { return segments_[static_cast<std::size_t>(id)]; }
   int size() const { return static_cast<int>(segments_.size()); }
   const std::vector<std::vector<PathStep>>& all() const { return segments_; }

@@ -98,17 +98,34 @@ struct PendingRound {
   RoundDistribution<Scalar> round;
   std::optional<GuardHit> guard;
   std::exception_ptr error;
+  // With tracked moves (--explain, query): the round's segment ids are its kernel's, numbered in the
+  // order that kernel met them. The moves of each id it uses are copied here, by the thread that
+  // computed it (the kernel goes on to the next round meanwhile), for the commit to number anew.
+  std::vector<int> segment_ids;                     // sorted, distinct, nonzero
+  std::vector<std::vector<PathStep>> segment_steps;  // the moves of each
 
   void compute(RoundKernel<Scalar>& kernel, StateId s, const std::uint32_t* n) {
     guard.reset();
     error = nullptr;
     try {
       kernel.round(s, n, round);
+      if (kernel.segments().enabled()) copy_segments(kernel.segments());
     } catch (const GuardHit& g) {
       guard = g;
     } catch (...) {
       error = std::current_exception();
     }
+  }
+  void copy_segments(const SegmentTable& table) {
+    segment_ids.clear();
+    for (int id : round.target_segment) segment_ids.push_back(id);
+    for (const auto& e : round.success) segment_ids.push_back(e.segment);
+    for (const auto& f : round.failures) segment_ids.push_back(f.segment);
+    std::sort(segment_ids.begin(), segment_ids.end());
+    segment_ids.erase(std::unique(segment_ids.begin(), segment_ids.end()), segment_ids.end());
+    if (!segment_ids.empty() && segment_ids.front() == 0) segment_ids.erase(segment_ids.begin());
+    segment_steps.resize(segment_ids.size());
+    for (std::size_t k = 0; k < segment_ids.size(); ++k) segment_steps[k] = table.steps(segment_ids[k]);
   }
   std::uint64_t bytes() const {
     return round.size() * (sizeof(Scalar) + sizeof(StateId) + 8 + 4 * static_cast<std::uint64_t>(round.classes)) +
@@ -126,11 +143,10 @@ struct PendingRound {
 constexpr std::uint64_t kBatchBytes = 512u << 10;  // round distributions held at a time, about
 constexpr std::uint64_t kMaxBatch = 1024;         // states per batch at most
 
-// The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe),
-// and so do chains that track rules: the kernel numbers the segments of moves as it meets them.
+// The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe).
 template <class Scalar>
 int build_threads(const BuildOptions& options, const Scalar*) {
-  if (std::is_same_v<Scalar, RatFun> || options.track_rules) return 1;
+  if (std::is_same_v<Scalar, RatFun>) return 1;
   int t = options.threads;
   if (t <= 0) t = hardware_threads();
   return std::clamp(t, 1, 256);
@@ -301,8 +317,28 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   // equal indices in target order, as the std::map of each row did (the same sums, bit for bit).
   std::vector<std::pair<int, std::uint32_t>> row;
   std::vector<std::pair<StateId, std::uint32_t>> by_terminal;
+  // The chain's segments of moves (track_rules), numbered in the order the commits meet them, so
+  // the same on any number of threads; `chain_segment` turns a pending round's kernel id into one.
+  SegmentTable segments(options.track_rules);
+  std::vector<int> segment_of;  // per entry of the pending round's segment_ids: chain id, 0 not yet
+  const PendingRound<Scalar>* numbering = nullptr;
+  auto chain_segment = [&](int id) -> int {
+    if (id == 0) return 0;
+    const auto& ids = numbering->segment_ids;
+    const std::size_t k = static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
+    if (k == ids.size() || ids[k] != id) throw AnalysisError("internal check failed: a round uses a segment of moves it did not copy; please report this");
+    int& g = segment_of[k];
+    if (g == 0) g = segments.add(numbering->segment_steps[k]);
+    return g;
+  };
+
   // Appends state i's row from its round distribution: targets interned in target order.
-  auto commit = [&](int i, const RoundDistribution<Scalar>& round) {
+  auto commit = [&](int i, const PendingRound<Scalar>& pending) {
+    const RoundDistribution<Scalar>& round = pending.round;
+    if (options.track_rules) {
+      numbering = &pending;
+      segment_of.assign(pending.segment_ids.size(), 0);
+    }
     Scalar total(0);
     row.clear();
     for (std::size_t k = 0; k < round.size(); ++k) {
@@ -311,7 +347,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       row.emplace_back(j, static_cast<std::uint32_t>(k));
       total += round.target_p[k];
       if (options.track_rules && round.target_segment[k] != 0)
-        chain.moves.push_back(typename AbsorbingChain<Scalar>::Move{j, round.target_segment[k], round.target_p[k]});
+        chain.moves.push_back(typename AbsorbingChain<Scalar>::Move{j, chain_segment(round.target_segment[k]), round.target_p[k]});
     }
     chain.move_begin.push_back(static_cast<std::int64_t>(chain.moves.size()));
     if (!std::is_sorted(row.begin(), row.end())) std::sort(row.begin(), row.end());
@@ -331,7 +367,10 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
       if (!is_positive(round.success[e].p)) continue;
       by_terminal.emplace_back(round.success[e].state, static_cast<std::uint32_t>(e));
       success += round.success[e].p;
-      if (options.track_rules) chain.successes.push_back(round.success[e]);
+      if (options.track_rules) {
+        chain.successes.push_back(round.success[e]);
+        chain.successes.back().segment = chain_segment(round.success[e].segment);
+      }
     }
     if (!std::is_sorted(by_terminal.begin(), by_terminal.end())) std::sort(by_terminal.begin(), by_terminal.end());
     for (std::size_t a = 0; a < by_terminal.size();) {
@@ -350,7 +389,10 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     }
     chain.entries.begin.push_back(static_cast<std::int64_t>(chain.entries.value.size()));
     for (const auto& f : round.failures)
-      if (is_positive(f.p)) chain.failure_sources.push_back(f);
+      if (is_positive(f.p)) {
+        chain.failure_sources.push_back(f);
+        if (options.track_rules) chain.failure_sources.back().segment = chain_segment(f.segment);
+      }
     chain.failure_begin.push_back(static_cast<std::int64_t>(chain.failure_sources.size()));
 
     Scalar failure = is_positive(round.failure) ? round.failure : Scalar(0);
@@ -417,7 +459,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     if (!checked) before_state(i);
     if (r.guard) too_many(r.guard->state, r.guard->found);
     if (r.error) std::rethrow_exception(r.error);
-    commit(i, r.round);
+    commit(i, r);
     round_bytes += r.bytes();
     ++rounds_done;
     // Every slot would end up holding the biggest round it met (a batch of them, tens of MB at
@@ -480,7 +522,7 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
     chain.kernel.multinomial_rounds += k->stats().multinomial_rounds;
     chain.kernel.compositions += k->stats().compositions;
   }
-  if (options.track_rules) chain.segments = kernel.segments().all();
+  if (options.track_rules) chain.segments = segments.all();
   if (shared) {
     // The helpers' kernels and rounds were allocated on their threads, in malloc arenas of their
     // own, which the solver after the build would not reuse: give that memory back to the system.

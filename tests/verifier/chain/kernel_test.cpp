@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <chrono>
 #include <cstring>
 #include <map>
@@ -76,7 +77,44 @@ std::int64_t first_difference(const std::vector<T, Alloc>& a, const std::vector<
   return a.size() == b.size() ? -1 : static_cast<std::int64_t>(n);
 }
 
-// The same chain in the same build order: states, counts, rows (index and value), ends.
+// A probability as something == compares bit for bit (a double by its bits).
+template <class Scalar>
+auto exact(const Scalar& x) {
+  if constexpr (std::is_same_v<Scalar, double>) return std::bit_cast<std::uint64_t>(x);
+  else return x;
+}
+
+// The bookkeeping of a chain that tracks moves (--explain, query), the same ids included: each
+// state's moves, successes and failure sources, the segments of moves, the sent(c) labels.
+template <class Scalar>
+void require_identical_tracking(const AbsorbingChain<Scalar>& a, const AbsorbingChain<Scalar>& b) {
+  auto moves = [](const AbsorbingChain<Scalar>& c) {
+    std::vector<std::tuple<int, int, decltype(exact(Scalar{}))>> v;
+    for (const auto& m : c.moves) v.emplace_back(m.to, m.segment, exact(m.p));
+    return v;
+  };
+  auto successes = [](const AbsorbingChain<Scalar>& c) {
+    std::vector<std::tuple<StateId, int, decltype(exact(Scalar{})), int, std::uint32_t>> v;
+    for (const auto& e : c.successes) v.emplace_back(e.state, e.segment, exact(e.p), e.moves, e.sent);
+    return v;
+  };
+  auto failures = [](const AbsorbingChain<Scalar>& c) {
+    std::vector<std::tuple<StateId, int, int, decltype(exact(Scalar{})), std::uint32_t>> v;
+    for (const auto& f : c.failure_sources) v.emplace_back(f.at, f.act, f.segment, exact(f.p), f.sent);
+    return v;
+  };
+  CHECK(first_difference(a.move_begin, b.move_begin) == -1);
+  CHECK(first_difference(moves(a), moves(b)) == -1);
+  CHECK(first_difference(a.success_begin, b.success_begin) == -1);
+  CHECK(first_difference(successes(a), successes(b)) == -1);
+  CHECK(first_difference(a.failure_begin, b.failure_begin) == -1);
+  CHECK(first_difference(failures(a), failures(b)) == -1);
+  CHECK(first_difference(a.segments, b.segments) == -1);
+  CHECK(first_difference(a.sent, b.sent) == -1);
+}
+
+// The same chain in the same build order: states, counts, rows (index and value), ends, and what it
+// tracks.
 template <class Scalar>
 void require_identical(const AbsorbingChain<Scalar>& a, const AbsorbingChain<Scalar>& b) {
   REQUIRE(a.size() == b.size());
@@ -95,6 +133,7 @@ void require_identical(const AbsorbingChain<Scalar>& a, const AbsorbingChain<Sca
   CHECK(a.kernel.iid_rounds == b.kernel.iid_rounds);
   CHECK(a.kernel.multinomial_rounds == b.kernel.multinomial_rounds);
   CHECK(a.kernel.compositions == b.kernel.compositions);
+  require_identical_tracking(a, b);
 }
 
 // A LimitError's message without its time ("in 0.0123 s"), which no two runs share.
@@ -149,6 +188,38 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
     const auto one = build_chain<double>(m, with(1));
     REQUIRE(one.size() > (test::sanitized ? 50 : 10000));
     require_identical(one, build_chain<double>(m, with(2)));
+  }
+  SECTION("with its moves tracked (--explain, query), segment ids and all") {
+    // The kernels number segments of moves in the order each met them, so a helper's ids are not
+    // the main kernel's; the builder numbers them again as it commits, which is state order.
+    auto tracked = [&](int threads) {
+      BuildOptions o = with(threads);
+      o.track_rules = true;
+      return o;
+    };
+    test::RandomModelOptions big;
+    big.robots = 6;
+    for (std::uint64_t seed = 0; seed < 24; ++seed) {
+      INFO("seed " << seed);
+      const Model m = test::random_model(seed, big);
+      const auto one = build_chain<double>(m, tracked(1));
+      require_identical(one, build_chain<double>(m, tracked(2)));
+      require_identical(one, build_chain<double>(m, tracked(3)));
+      if (seed % 4 == 0) require_identical(build_chain<mpq_class>(m, tracked(1)), build_chain<mpq_class>(m, tracked(2)));
+    }
+    Model task1 = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
+    task1.robots = 4;
+    const auto one = build_chain<double>(task1, tracked(1));
+    REQUIRE(one.segments.size() > 10);
+    require_identical(one, build_chain<double>(task1, tracked(2)));
+    // A population world, with the messages sent recorded (sent(c) of mrsc query).
+    const Model f = read_model_file(example("foraging/dact-nois-comm.yaml")).model;
+    BuildOptions o = tracked(1);
+    o.track_sent = {0};
+    const auto f1 = build_chain<double>(f, o);
+    REQUIRE(f1.segments.size() > 1);
+    o.threads = 2;
+    require_identical(f1, build_chain<double>(f, o));
   }
   SECTION("the --max-states message is the one-thread message, from the builder's guard and from the one inside a round") {
     Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
