@@ -158,18 +158,20 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
     o.share_after_seconds = 0;  // every batch shared, however quick its rounds
     return o;
   };
-  SECTION("random models, doubles and rationals") {
+  // Random models built with options(T) on 1, 2 and 3 threads; every fourth also in rationals.
+  auto random_models_agree = [](auto options) {
     test::RandomModelOptions big;
     big.robots = 6;  // dozens of states: several batches, each shared by the threads
     for (std::uint64_t seed = 0; seed < 24; ++seed) {
       INFO("seed " << seed);
       const Model m = test::random_model(seed, big);
-      const auto one = build_chain<double>(m, with(1));
-      require_identical(one, build_chain<double>(m, with(2)));
-      require_identical(one, build_chain<double>(m, with(3)));
-      if (seed % 4 == 0) require_identical(build_chain<mpq_class>(m, with(1)), build_chain<mpq_class>(m, with(2)));
+      const auto one = build_chain<double>(m, options(1));
+      require_identical(one, build_chain<double>(m, options(2)));
+      require_identical(one, build_chain<double>(m, options(3)));
+      if (seed % 4 == 0) require_identical(build_chain<mpq_class>(m, options(1)), build_chain<mpq_class>(m, options(2)));
     }
-  }
+  };
+  SECTION("random models, doubles and rationals") { random_models_agree(with); }
   SECTION("Task 1 with Table 5.2's controller at 4 robots") {
     Model m = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
     m.robots = 4;
@@ -197,16 +199,7 @@ TEST_CASE("a chain built on several threads is the one-thread chain, state for s
       o.track_rules = true;
       return o;
     };
-    test::RandomModelOptions big;
-    big.robots = 6;
-    for (std::uint64_t seed = 0; seed < 24; ++seed) {
-      INFO("seed " << seed);
-      const Model m = test::random_model(seed, big);
-      const auto one = build_chain<double>(m, tracked(1));
-      require_identical(one, build_chain<double>(m, tracked(2)));
-      require_identical(one, build_chain<double>(m, tracked(3)));
-      if (seed % 4 == 0) require_identical(build_chain<mpq_class>(m, tracked(1)), build_chain<mpq_class>(m, tracked(2)));
-    }
+    random_models_agree(tracked);
     Model task1 = read_model_file(example("construction/task1-dact-is-nocomm.yaml")).model;
     task1.robots = 4;
     const auto one = build_chain<double>(task1, tracked(1));
