@@ -142,6 +142,7 @@ struct PendingRound {
 
 constexpr std::uint64_t kBatchBytes = 512u << 10;  // round distributions held at a time, about
 constexpr std::uint64_t kMaxBatch = 1024;         // states per batch at most
+constexpr std::size_t kTrimAboveBytes = 32u << 20;  // free heap after a shared build worth giving back
 
 // The threads that compute rounds. Rational functions stay on one thread (GiNaC is not thread-safe).
 template <class Scalar>
@@ -525,12 +526,16 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   if (options.track_rules) chain.segments = segments.all();
   if (shared) {
     // The helpers' kernels and rounds were allocated on their threads, in malloc arenas of their
-    // own, which the solver after the build would not reuse: give that memory back to the system.
+    // own, which the solver after the build would not reuse: give that memory back to the system
+    // when there is much of it (the multi-foraging chain's helpers leave about 116 MB free: peak
+    // 333 MB with the trim, 362-370 MB without). Not for a few MB (Task 1 at 12 robots leaves 4):
+    // the trim also returns the main arena's free pages, which the solve would have reused, and
+    // its first touches of fresh pages then cost it 2-3 ms of 12 at 10 robots (docs/performance.md).
     cur = Batch{};
     ahead = Batch{};
     kernels.resize(1);
 #ifdef __GLIBC__
-    malloc_trim(0);
+    if (mallinfo2().fordblks > kTrimAboveBytes) malloc_trim(0);
 #endif
   }
   chain.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
