@@ -2,6 +2,8 @@
 // in one arena (no allocation per key), iteration follows insertion order, clear() keeps capacity.
 #pragma once
 
+#include "mrsc/util/HugePages.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -53,8 +55,8 @@ public:
   }
 
   std::span<const std::uint32_t> key(const Entry& e) const { return {arena_.data() + e.offset, e.length}; }
-  const std::vector<Entry>& entries() const { return entries_; }
-  std::vector<Entry>& entries() { return entries_; }
+  const BigVector<Entry>& entries() const { return entries_; }
+  BigVector<Entry>& entries() { return entries_; }
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
 
@@ -141,10 +143,12 @@ private:
     }
   }
 
-  std::vector<Entry> entries_;
-  std::vector<std::uint32_t> arena_;  // keys, back to back; its size is its capacity (used_ of it in use)
+  // Past 1 MB in huge pages (HugePages.hpp): the apply stage's memo and the chain's state index grow
+  // to tens of MB by doubling, and each doubling's fresh 4 KB pages cost a fault apiece.
+  BigVector<Entry> entries_;
+  BigVector<std::uint32_t> arena_;  // keys, back to back; its size is its capacity (used_ of it in use)
   std::size_t used_ = 0;
-  std::vector<std::uint64_t> slots_;
+  BigVector<std::uint64_t> slots_;
 };
 
 }  // namespace mrsc
