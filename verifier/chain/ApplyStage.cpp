@@ -2,6 +2,8 @@
 // actions: a uniformly random order is "draw the next action uniformly from those left".
 #include "mrsc/verifier/chain/ApplyStage.hpp"
 
+#include "mrsc/util/HugePages.hpp"
+
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
 #include "mrsc/verifier/chain/RatFun.hpp"
@@ -99,6 +101,16 @@ ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>&
                                const ActTypes& types, bool track_failures)
     : world_(world), effects_(effects), segments_(segments), moves_(moves), types_(types), track_failures_(track_failures) {}
 
+void* HugePageResource::do_allocate(std::size_t bytes, std::size_t alignment) {
+  if (huge_pages::kSupported && bytes >= huge_pages::kFrom) return huge_pages::map(bytes);  // 2 MB-aligned
+  return ::operator new(bytes, std::align_val_t{alignment});
+}
+
+void HugePageResource::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
+  if (huge_pages::kSupported && bytes >= huge_pages::kFrom) return huge_pages::unmap(p, bytes);
+  ::operator delete(p, bytes, std::align_val_t{alignment});
+}
+
 namespace {
 
 // The ends of one apply() call, merged by (state, segment, role moves) through an index: where
@@ -150,7 +162,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     key.push_back(c);
     total += c;
   }
-  if (const std::uint32_t* found = memo_index_.find(key)) return memo_[*found - 1];
+  if (const std::uint32_t* found = memo_index_.find(key)) return (*memo_)[*found - 1];
   // This depth's level (a deque: the deeper ones the recursion adds do not move it); left again on
   // the way out, also when an error unwinds.
   if (levels_.size() <= depth_) levels_.emplace_back();
@@ -163,7 +175,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
   std::vector<std::uint32_t>& own_key = level.key;  // the recursion below reuses lookup_
   own_key.assign(key.begin(), key.end());
 
-  ApplyResult<Scalar> r;
+  ApplyDraft<Scalar> r;
   r.failure = Scalar(0);
   EndList<Scalar> ends(r.end, level.ends), successes(r.success, level.successes);
   if (total == 0) {
@@ -227,9 +239,33 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     }
   }
   // Indexed only now: the recursion above inserts into memo_index_, which may move its values.
-  memo_.push_back(std::move(r));
-  memo_index_[own_key] = static_cast<std::uint32_t>(memo_.size());
-  return memo_.back();
+  ApplyResult<Scalar> kept;
+  kept.failure = r.failure;
+  if constexpr (std::is_trivially_destructible_v<Scalar>) {
+    kept.end = keep(r.end);
+    kept.success = keep(r.success);
+    kept.entries = keep(r.entries);
+    kept.failures = keep(r.failures);
+  } else {
+    const ApplyDraft<Scalar>& d = drafts_.emplace_back(std::move(r));  // a deque: it stays in place
+    kept.end = d.end;
+    kept.success = d.success;
+    kept.entries = d.entries;
+    kept.failures = d.failures;
+  }
+  memo_->push_back(std::move(kept));
+  memo_index_[own_key] = static_cast<std::uint32_t>(memo_->size());
+  return memo_->back();
+}
+
+template <class Scalar>
+template <class T>
+std::span<const T> ApplyStage<Scalar>::keep(const std::vector<T>& v) {
+  static_assert(std::is_trivially_destructible_v<T>);
+  if (v.empty()) return {};
+  T* at = static_cast<T*>(arena_.allocate(v.size() * sizeof(T), alignof(T)));
+  std::uninitialized_copy(v.begin(), v.end(), at);
+  return {at, v.size()};
 }
 
 template class EffectTable<double>;

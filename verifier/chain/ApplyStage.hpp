@@ -11,6 +11,10 @@
 #include <compare>
 #include <cstdint>
 #include <deque>
+#include <memory_resource>
+#include <optional>
+#include <span>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -98,13 +102,30 @@ struct RoundEnd {
 
 // The distribution of what the apply stage does to the task, for one start configuration and one
 // multiset of act types. Entries count every task state entered (the start excluded), for reach.
+// As apply() returns it: views of the memo's copy (ApplyStage), which stays in place.
 template <class Scalar>
 struct ApplyResult {
-  std::vector<RoundEnd<Scalar>> end;                // the round ends here, task still running
-  std::vector<RoundEnd<Scalar>> success;            // the terminal state reached
+  std::span<const RoundEnd<Scalar>> end;                // the round ends here, task still running
+  std::span<const RoundEnd<Scalar>> success;            // the terminal state reached
   Scalar failure{};
-  std::vector<std::pair<StateId, Scalar>> entries;  // expected entries into each task state
-  std::vector<FailureSource<Scalar>> failures;      // split of `failure` (when tracked)
+  std::span<const std::pair<StateId, Scalar>> entries;  // expected entries into each task state
+  std::span<const FailureSource<Scalar>> failures;      // split of `failure` (when tracked)
+};
+
+// The same while apply() computes it.
+template <class Scalar>
+struct ApplyDraft {
+  std::vector<RoundEnd<Scalar>> end, success;
+  Scalar failure{};
+  std::vector<std::pair<StateId, Scalar>> entries;
+  std::vector<FailureSource<Scalar>> failures;
+};
+
+// Memory for the memo's arena: chunks past 1 MB mapped in huge pages (HugePages.hpp).
+class HugePageResource : public std::pmr::memory_resource {
+  void* do_allocate(std::size_t bytes, std::size_t alignment) override;
+  void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override;
+  bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
 };
 
 // Apply(s, roles, K) for a multiset K of act types, memoised: a pure function of the model, shared by
@@ -119,10 +140,13 @@ public:
   // the start of the apply stage (read only where roles matter).
   const ApplyResult<Scalar>& apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K);
 
-  std::size_t memo_size() const { return memo_.size(); }
+  std::size_t memo_size() const { return memo_->size(); }
   void clear() {
-    memo_.clear();
     memo_index_.clear();
+    memo_.reset();  // before the arena's memory goes
+    drafts_.clear();
+    arena_.release();
+    memo_.emplace(&arena_);
   }
 
 private:
@@ -133,9 +157,18 @@ private:
   const ActTypes& types_;
   bool track_failures_;
   // The memo: key [s, roles (where they matter), K as act, count, ...] -> index + 1 into memo_, a
-  // deque so that the references apply() returns stay valid as it grows.
+  // deque so that the references apply() returns stay valid as it grows. A finished result's lists
+  // are copied at their size into arena_, which only grows (nothing in the memo is ever dropped
+  // alone), in huge pages: as vectors of their own, with a heap allocation each, they were about
+  // half of the multi-foraging build's page faults. Number types that need destroying (rationals,
+  // rational functions) keep their drafts instead, in drafts_, and the views point there.
   FlatKeyMap<std::uint32_t> memo_index_;
-  std::deque<ApplyResult<Scalar>> memo_;
+  HugePageResource pages_;
+  std::pmr::monotonic_buffer_resource arena_{std::size_t{64} << 10, &pages_};  // small chunks first: most memos are small
+  std::optional<std::pmr::deque<ApplyResult<Scalar>>> memo_{std::in_place, &arena_};
+  std::deque<ApplyDraft<Scalar>> drafts_;
+  template <class T>
+  std::span<const T> keep(const std::vector<T>& v);
   std::vector<std::uint32_t> lookup_;  // the key of the current lookup
   // What a call that misses the memo works with, one per depth of the recursion and kept between
   // calls (a deque: deeper calls add levels without moving this one's): the indexes of its ends and
