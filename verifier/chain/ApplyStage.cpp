@@ -162,7 +162,7 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     key.push_back(c);
     total += c;
   }
-  if (const std::uint32_t* found = memo_index_.find(key)) return (*memo_)[*found - 1];
+  if (const std::uint32_t* found = memo_index_.find(key)) return memo_[*found - 1];
   // This depth's level (a deque: the deeper ones the recursion adds do not move it); left again on
   // the way out, also when an error unwinds.
   if (levels_.size() <= depth_) levels_.emplace_back();
@@ -253,9 +253,9 @@ const ApplyResult<Scalar>& ApplyStage<Scalar>::apply(StateId s, const std::uint3
     kept.entries = d.entries;
     kept.failures = d.failures;
   }
-  memo_->push_back(std::move(kept));
-  memo_index_[own_key] = static_cast<std::uint32_t>(memo_->size());
-  return memo_->back();
+  memo_.push_back(std::move(kept));
+  memo_index_[own_key] = static_cast<std::uint32_t>(memo_.size());
+  return memo_.back();
 }
 
 template <class Scalar>

@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <deque>
 #include <memory_resource>
-#include <optional>
 #include <span>
 #include <type_traits>
 #include <unordered_map>
@@ -140,14 +139,6 @@ public:
   // the start of the apply stage (read only where roles matter).
   const ApplyResult<Scalar>& apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K);
 
-  std::size_t memo_size() const { return memo_->size(); }
-  void clear() {
-    memo_index_.clear();
-    memo_.reset();  // before the arena's memory goes
-    drafts_.clear();
-    arena_.release();
-    memo_.emplace(&arena_);
-  }
 
 private:
   const WorldFunctions& world_;
@@ -165,7 +156,7 @@ private:
   FlatKeyMap<std::uint32_t> memo_index_;
   HugePageResource pages_;
   std::pmr::monotonic_buffer_resource arena_{std::size_t{64} << 10, &pages_};  // small chunks first: most memos are small
-  std::optional<std::pmr::deque<ApplyResult<Scalar>>> memo_{std::in_place, &arena_};
+  std::pmr::deque<ApplyResult<Scalar>> memo_{&arena_};
   std::deque<ApplyDraft<Scalar>> drafts_;
   template <class T>
   std::span<const T> keep(const std::vector<T>& v);
