@@ -139,7 +139,6 @@ public:
   // the start of the apply stage (read only where roles matter).
   const ApplyResult<Scalar>& apply(StateId s, const std::uint32_t* roles, const std::vector<std::pair<int, std::uint32_t>>& K);
 
-
 private:
   const WorldFunctions& world_;
   EffectTable<Scalar>& effects_;
