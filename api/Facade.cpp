@@ -213,10 +213,7 @@ void set_parameter_values(LoadedModel& lm, const std::vector<ParameterSetting>& 
   try {
     validate_model(lm.model, warnings);  // the sums and the rules, as when the file is read
   } catch (const InputError& e) {
-    // At the file:line the values broke, saying which values did it, as set_parameters does.
-    std::string set;
-    for (const auto& s : named) set += (set.empty() ? "" : ", ") + s.name + "=" + exact_text(s.value);
-    throw InputError(e.loc(), e.message() + " (with --param " + set + ")");
+    throw blamed_on_settings(e, named);  // at the file:line the values broke, as set_parameters says it
   }
   lm.warnings = std::move(warnings);
 }

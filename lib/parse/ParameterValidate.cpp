@@ -472,10 +472,14 @@ void apply_parameter_settings(Model& m, const std::vector<ParameterSetting>& set
     std::vector<Diagnostic> ignored;  // the warnings were given when the model was read
     validate_model(m, ignored);
   } catch (const InputError& e) {
-    std::string set;
-    for (const auto& s : settings) set += (set.empty() ? "" : ", ") + s.name + "=" + exact_text(s.value);
-    throw InputError(e.loc(), e.message() + " (with --param " + set + ")");
+    throw blamed_on_settings(e, settings);
   }
+}
+
+InputError blamed_on_settings(const InputError& e, const std::vector<ParameterSetting>& settings) {
+  std::string set;
+  for (const auto& s : settings) set += (set.empty() ? "" : ", ") + s.name + "=" + exact_text(s.value);
+  return InputError(e.loc(), e.message() + " (with --param " + set + ")");
 }
 
 }  // namespace mrsc

@@ -2,6 +2,7 @@
 // distribution summing right at the current point and over the whole declared range; --param values.
 #pragma once
 
+#include "mrsc/model/Errors.hpp"
 #include "mrsc/model/Model.hpp"
 #include "mrsc/parse/ModelReader.hpp"
 
@@ -41,6 +42,9 @@ struct ParameterSetting {
 // Sets the named parameters (unknown name, a name given twice, or a value outside the declared range:
 // InputError naming it), re-evaluates every expression and re-validates the model at the new point.
 void apply_parameter_settings(Model& model, const std::vector<ParameterSetting>& settings);
+
+// `e` at its file:line, saying which --param values broke the model: "... (with --param a=1/2, b=0.3)".
+InputError blamed_on_settings(const InputError& e, const std::vector<ParameterSetting>& settings);
 
 // "misread=0.3, p_slip=1/50": a parameter point as messages show it (only the ids listed).
 std::string point_text(const Model& model, const std::vector<mpq_class>& point, const std::vector<int>& ids);

@@ -1,10 +1,11 @@
-// An allocator for the big arrays that are filled once (the chain's transitions): past 1 MB they
-// are mapped in 2 MB-aligned memory advised for huge pages, since first touches of 4 KB pages cost.
+// An allocator and a std::pmr resource for big arrays (the chain's transitions, FlatKeyMap, the memo's
+// arena): past 1 MB mapped in 2 MB-aligned memory advised for huge pages, since first touches of 4 KB pages cost.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <new>
 #include <vector>
 
@@ -43,10 +44,19 @@ inline void* map(std::size_t) { throw std::bad_alloc(); }
 inline void unmap(void*, std::size_t) noexcept {}
 inline constexpr bool kSupported = false;
 #endif
+// Heap memory below 1 MB (kFrom), a mapping of map() above.
+inline void* allocate(std::size_t bytes, std::size_t alignment) {
+  if (kSupported && bytes >= kFrom) return map(bytes);  // 2 MB-aligned
+  return ::operator new(bytes, std::align_val_t{alignment});
+}
+inline void deallocate(void* p, std::size_t bytes, std::size_t alignment) noexcept {
+  if (kSupported && bytes >= kFrom) return unmap(p, bytes);
+  ::operator delete(p, bytes, std::align_val_t{alignment});
+}
 }  // namespace huge_pages
 
-// std::allocator below 1 MB; above, the mapping of huge_pages::map. Stateless, so vectors of it
-// move and swap like std::vector.
+// The heap below 1 MB; above, the mapping of huge_pages::map. Stateless, so vectors of it move and
+// swap like std::vector.
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -55,15 +65,20 @@ struct HugePageAllocator {
   HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
 
   T* allocate(std::size_t n) {
-    if (huge_pages::kSupported && n * sizeof(T) >= huge_pages::kFrom) return static_cast<T*>(huge_pages::map(n * sizeof(T)));
-    return std::allocator<T>{}.allocate(n);
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(huge_pages::allocate(n * sizeof(T), alignof(T)));
   }
-  void deallocate(T* p, std::size_t n) noexcept {
-    if (huge_pages::kSupported && n * sizeof(T) >= huge_pages::kFrom) return huge_pages::unmap(p, n * sizeof(T));
-    std::allocator<T>{}.deallocate(p, n);
-  }
+  void deallocate(T* p, std::size_t n) noexcept { huge_pages::deallocate(p, n * sizeof(T), alignof(T)); }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+};
+
+// The same for a std::pmr arena (the apply stage's memo, verifier/chain/ApplyStage.hpp): its big
+// chunks in huge pages.
+class HugePageResource : public std::pmr::memory_resource {
+  void* do_allocate(std::size_t bytes, std::size_t alignment) override { return huge_pages::allocate(bytes, alignment); }
+  void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override { huge_pages::deallocate(p, bytes, alignment); }
+  bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
 };
 
 // The chain's big arrays.

@@ -2,8 +2,6 @@
 // actions: a uniformly random order is "draw the next action uniformly from those left".
 #include "mrsc/verifier/chain/ApplyStage.hpp"
 
-#include "mrsc/util/HugePages.hpp"
-
 #include "mrsc/verifier/chain/Dual.hpp"
 #include "mrsc/verifier/chain/Interval.hpp"
 #include "mrsc/verifier/chain/RatFun.hpp"
@@ -100,16 +98,6 @@ template <class Scalar>
 ApplyStage<Scalar>::ApplyStage(const WorldFunctions& world, EffectTable<Scalar>& effects, SegmentTable& segments, MoveTable& moves,
                                const ActTypes& types, bool track_failures)
     : world_(world), effects_(effects), segments_(segments), moves_(moves), types_(types), track_failures_(track_failures) {}
-
-void* HugePageResource::do_allocate(std::size_t bytes, std::size_t alignment) {
-  if (huge_pages::kSupported && bytes >= huge_pages::kFrom) return huge_pages::map(bytes);  // 2 MB-aligned
-  return ::operator new(bytes, std::align_val_t{alignment});
-}
-
-void HugePageResource::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
-  if (huge_pages::kSupported && bytes >= huge_pages::kFrom) return huge_pages::unmap(p, bytes);
-  ::operator delete(p, bytes, std::align_val_t{alignment});
-}
 
 namespace {
 

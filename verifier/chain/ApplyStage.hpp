@@ -4,6 +4,7 @@
 
 #include "mrsc/model/Model.hpp"
 #include "mrsc/util/FlatKeyMap.hpp"
+#include "mrsc/util/HugePages.hpp"
 #include "mrsc/verifier/chain/ActTypes.hpp"
 #include "mrsc/verifier/chain/Scalar.hpp"
 #include "mrsc/world/WorldFunctions.hpp"
@@ -120,12 +121,6 @@ struct ApplyDraft {
   std::vector<FailureSource<Scalar>> failures;
 };
 
-// Memory for the memo's arena: chunks past 1 MB mapped in huge pages (HugePages.hpp).
-class HugePageResource : public std::pmr::memory_resource {
-  void* do_allocate(std::size_t bytes, std::size_t alignment) override;
-  void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override;
-  bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
-};
 
 // Apply(s, roles, K) for a multiset K of act types, memoised: a pure function of the model, shared by
 // every chain state. Recursion: the next action is act type t with probability K_t / |K|.

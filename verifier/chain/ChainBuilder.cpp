@@ -103,6 +103,7 @@ struct PendingRound {
   // computed it (the kernel goes on to the next round meanwhile), for the commit to number anew.
   std::vector<int> segment_ids;                     // sorted, distinct, nonzero
   std::vector<std::vector<PathStep>> segment_steps;  // the moves of each
+  std::vector<int> chain_ids;                        // the chain's id of each, 0 until the commit needs it
 
   void compute(RoundKernel<Scalar>& kernel, StateId s, const std::uint32_t* n) {
     guard.reset();
@@ -126,6 +127,16 @@ struct PendingRound {
     if (!segment_ids.empty() && segment_ids.front() == 0) segment_ids.erase(segment_ids.begin());
     segment_steps.resize(segment_ids.size());
     for (std::size_t k = 0; k < segment_ids.size(); ++k) segment_steps[k] = table.steps(segment_ids[k]);
+    chain_ids.assign(segment_ids.size(), 0);
+  }
+  // The chain's id of this round's segment `id` (0 stays 0), added to `chain` the first time.
+  int chain_segment(int id, SegmentTable& chain) {
+    if (id == 0) return 0;
+    const std::size_t k = static_cast<std::size_t>(std::lower_bound(segment_ids.begin(), segment_ids.end(), id) - segment_ids.begin());
+    if (k == segment_ids.size() || segment_ids[k] != id)
+      throw AnalysisError("internal check failed: a round uses a segment of moves it did not copy; please report this");
+    if (chain_ids[k] == 0) chain_ids[k] = chain.add(segment_steps[k]);
+    return chain_ids[k];
   }
   std::uint64_t bytes() const {
     return round.size() * (sizeof(Scalar) + sizeof(StateId) + 8 + 4 * static_cast<std::uint64_t>(round.classes)) +
@@ -319,27 +330,12 @@ AbsorbingChain<Scalar> build_chain(const Model& model, const BuildOptions& optio
   std::vector<std::pair<int, std::uint32_t>> row;
   std::vector<std::pair<StateId, std::uint32_t>> by_terminal;
   // The chain's segments of moves (track_rules), numbered in the order the commits meet them, so
-  // the same on any number of threads; `chain_segment` turns a pending round's kernel id into one.
+  // the same on any number of threads (PendingRound::chain_segment).
   SegmentTable segments(options.track_rules);
-  std::vector<int> segment_of;  // per entry of the pending round's segment_ids: chain id, 0 not yet
-  const PendingRound<Scalar>* numbering = nullptr;
-  auto chain_segment = [&](int id) -> int {
-    if (id == 0) return 0;
-    const auto& ids = numbering->segment_ids;
-    const std::size_t k = static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
-    if (k == ids.size() || ids[k] != id) throw AnalysisError("internal check failed: a round uses a segment of moves it did not copy; please report this");
-    int& g = segment_of[k];
-    if (g == 0) g = segments.add(numbering->segment_steps[k]);
-    return g;
-  };
-
   // Appends state i's row from its round distribution: targets interned in target order.
-  auto commit = [&](int i, const PendingRound<Scalar>& pending) {
+  auto commit = [&](int i, PendingRound<Scalar>& pending) {
     const RoundDistribution<Scalar>& round = pending.round;
-    if (options.track_rules) {
-      numbering = &pending;
-      segment_of.assign(pending.segment_ids.size(), 0);
-    }
+    auto chain_segment = [&](int id) { return pending.chain_segment(id, segments); };
     Scalar total(0);
     row.clear();
     for (std::size_t k = 0; k < round.size(); ++k) {
